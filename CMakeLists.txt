@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.22)
+project(walkopt VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Debian's Simbody 3.7 was built without NDEBUG and some of its header classes change
+# layout with it: code compiled with -DNDEBUG segfaults inside Simbody while realizing the
+# topology. So the optimised build is plain -O2, never CMake's Release (-O3 -DNDEBUG).
+# tests/env/ndebug_guard_test.cc fails if NDEBUG ever leaks back in.
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Optimized CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_OPTIMIZED "-O2 -g1" CACHE STRING "walkopt optimised flags (no NDEBUG)")
+string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
+string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
+
+add_compile_options(-Wall -Wextra)
+
+option(WALKOPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(WALKOPT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Each dependency with the Debian package that provides it.
+macro(walkopt_require pkg debian)
+  find_package(${pkg} ${ARGN} QUIET)
+  if(NOT ${pkg}_FOUND)
+    message(FATAL_ERROR "walkopt: ${pkg} not found. Install it with: apt-get install ${debian} "
+                        "(or run scripts/install-deps)")
+  endif()
+endmacro()
+
+walkopt_require(Simbody libsimbody-dev)
+walkopt_require(Eigen3 libeigen3-dev)
+walkopt_require(NLopt libnlopt-cxx-dev)
+walkopt_require(Ceres libceres-dev)
+walkopt_require(yaml-cpp libyaml-cpp-dev)
+walkopt_require(GTest libgtest-dev)
+walkopt_require(CLI11 libcli11-dev)
+walkopt_require(nlohmann_json nlohmann-json3-dev)
+walkopt_require(tinyxml2 libtinyxml2-dev)
+find_package(Threads REQUIRED)
+find_package(benchmark QUIET)
+
+set(WALKOPT_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+add_compile_definitions(WALKOPT_VERSION="${PROJECT_VERSION}"
+                        WALKOPT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# Dependency direction: study -> optimizers, problems -> env. Never back.
+add_subdirectory(env)
+add_subdirectory(problems)
+add_subdirectory(optimizers)
+add_subdirectory(study)
+
+enable_testing()
+add_subdirectory(tests)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,76 @@
+#ifndef WALKOPT_OPTIMIZERS_OPTIMIZER_H_
+#define WALKOPT_OPTIMIZERS_OPTIMIZER_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "optimizers/types.h"
+
+namespace walkopt {
+
+// Evaluates candidates; the caller (study runner) may do so in parallel but must return the
+// objectives in the order of `xs`. May throw: the run loop turns that into kFailure.
+class BatchObjective {
+ public:
+  virtual ~BatchObjective() = default;
+  virtual std::vector<double> EvaluateBatch(const std::vector<Vector>& xs) = 0;
+};
+
+// Called after each generation; returning false stops the run (kStoppedByCaller).
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual bool OnGeneration(const Progress& progress) = 0;
+};
+
+// Every algorithm sits behind this interface. Two ways to drive it:
+//  * ask/tell (GA, CMA-ES, random search): Ask() hands out a batch of independent
+//    candidates, Tell() takes their objectives. RunAskTell() is the one loop over them.
+//  * loop-owning libraries (NLopt, Ceres) override Minimize() and return OwnsLoop() = true.
+class Optimizer {
+ public:
+  virtual ~Optimizer() = default;
+
+  // Registry name, e.g. "ga", "cmaes", "nlopt:LN_BOBYQA".
+  virtual std::string Name() const = 0;
+
+  // Resets the optimizer for a new run over `bounds` with all randomness from `seed`.
+  virtual void Initialize(const Bounds& bounds, uint64_t seed) = 0;
+
+  virtual bool OwnsLoop() const { return false; }
+
+  // Ask/tell. `max_count` is the number of evaluations left in the budget (> 0); an optimizer
+  // returns at most that many candidates so a budget is honoured exactly.
+  virtual std::vector<Vector> Ask(int64_t max_count) = 0;
+  virtual void Tell(const std::vector<Vector>& xs, const std::vector<double>& objectives) = 0;
+
+  // kNone while running, otherwise why the optimizer itself wants to stop (e.g. kConverged).
+  virtual StopReason ShouldStop() const { return StopReason::kNone; }
+  virtual std::string StopMessage() const { return ""; }
+
+  // Best point told so far.
+  virtual Vector BestX() const = 0;
+  virtual double BestObjective() const = 0;
+
+  // Full state, random generator included, so a run can resume exactly.
+  virtual nlohmann::json SaveState() const = 0;
+  virtual void LoadState(const nlohmann::json& state) = 0;
+
+  // Default: RunAskTell(*this, ...). Loop-owning optimizers override.
+  virtual OptimizeResult Minimize(BatchObjective& objective, const Budget& budget,
+                                  Observer* observer);
+};
+
+// The single run loop over ask/tell: ask, evaluate, tell, check budget/target/observer/
+// convergence. Assumes Initialize() (or LoadState()) was called. `evaluations_done` and
+// `generations_done` let a resumed run continue its counters.
+OptimizeResult RunAskTell(Optimizer& optimizer, BatchObjective& objective, const Budget& budget,
+                          Observer* observer, int64_t evaluations_done = 0,
+                          int64_t generations_done = 0, double elapsed_before = 0);
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_OPTIMIZERS_OPTIMIZER_H_

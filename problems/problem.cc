@@ -1,0 +1,51 @@
+#include "problems/problem.h"
+
+#include <cmath>
+#include <limits>
+
+namespace walkopt {
+
+std::vector<std::string> Problem::VariableNames() const {
+  std::vector<std::string> names;
+  for (int i = 0; i < Dimension(); ++i) names.push_back("x" + std::to_string(i));
+  return names;
+}
+
+double Problem::WorstFitness() const {
+  // The walking score is >= 1 for any episode, so 0 is below every real result.
+  return sense() == Sense::kMaximize ? 0.0 : std::numeric_limits<double>::max();
+}
+
+EvaluationRecord Problem::Evaluate(const std::vector<double>& x, uint64_t seed) {
+  if (static_cast<int>(x.size()) != Dimension()) {
+    EvaluationRecord r;
+    r.fitness = WorstFitness();
+    r.error = "genome has " + std::to_string(x.size()) + " values, problem needs " +
+              std::to_string(Dimension());
+    return r;
+  }
+  for (double v : x) {
+    if (!std::isfinite(v)) {
+      EvaluationRecord r;
+      r.fitness = WorstFitness();
+      r.error = "genome contains a non-finite value";
+      return r;
+    }
+  }
+  EvaluationRecord r = DoEvaluate(x, seed);
+  if (!std::isfinite(r.fitness)) {
+    r.fitness = WorstFitness();
+    if (r.error.empty()) r.error = "objective was not finite";
+  }
+  return r;
+}
+
+double MinimizedObjective(Sense sense, double fitness) {
+  return sense == Sense::kMaximize ? -fitness : fitness;
+}
+
+double FitnessFromObjective(Sense sense, double objective) {
+  return sense == Sense::kMaximize ? -objective : objective;
+}
+
+}  // namespace walkopt

@@ -1,0 +1,70 @@
+#ifndef WALKOPT_PROBLEMS_PROBLEM_H_
+#define WALKOPT_PROBLEMS_PROBLEM_H_
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace walkopt {
+
+// One episode of a walking evaluation (the columns of the paper's Tables 3 and 5).
+struct RunRecord {
+  uint64_t seed = 0;
+  double duration_s = 0;  // simulated time survived
+  double dx = 0;          // torso displacement along x (m)
+  double dy = 0;          // torso displacement along y (m)
+  double distance = 0;    // straight-line displacement sqrt(dx^2 + dy^2)
+  double vx = 0;          // dx / duration
+  bool fell = false;
+  bool blew_up = false;   // simulation became non-finite or unstable; scored as a fall
+  std::string end_reason;  // "time_limit", "fall", "ramp_drift", "ramp_backwards", ...
+  double score = 0;       // paper equation 5
+};
+
+// The result of one Evaluate(): fitness in the problem's own sense plus what produced it.
+struct EvaluationRecord {
+  double fitness = 0;
+  std::vector<RunRecord> runs;    // walking problem: one per episode; empty for test functions
+  std::vector<double> residuals;  // optional least-squares residuals (Ceres path)
+  std::string error;              // non-empty when the genome could not be evaluated
+};
+
+enum class Sense { kMinimize, kMaximize };
+
+// An objective: name, dimension, bounds, Evaluate(x, seed). Each worker thread owns a Clone()
+// (the walking problem owns a Simbody system, which is not shareable between threads).
+class Problem {
+ public:
+  virtual ~Problem() = default;
+  virtual std::string Name() const = 0;
+  virtual int Dimension() const = 0;
+  virtual std::vector<double> Lower() const = 0;
+  virtual std::vector<double> Upper() const = 0;
+  virtual std::vector<std::string> VariableNames() const;  // default x0, x1, ...
+  virtual Sense sense() const = 0;
+  // Best achievable fitness, when known (test functions).
+  virtual std::optional<double> KnownOptimum() const { return std::nullopt; }
+  virtual std::vector<double> KnownMinimizer() const { return {}; }
+  virtual std::unique_ptr<Problem> Clone() const = 0;
+
+  // Never throws for a bad genome: a wrong size, NaN or out-of-bounds x is scored (worst value
+  // for size/NaN, evaluated as given when out of bounds) and explained in `error`.
+  EvaluationRecord Evaluate(const std::vector<double>& x, uint64_t seed);
+
+  // The worst fitness this problem hands out (for NaN or malformed genomes).
+  double WorstFitness() const;
+
+ protected:
+  virtual EvaluationRecord DoEvaluate(const std::vector<double>& x, uint64_t seed) = 0;
+};
+
+// THE one place where a problem's fitness becomes the optimizer framework's minimised
+// objective: maximised fitness is negated.
+double MinimizedObjective(Sense sense, double fitness);
+double FitnessFromObjective(Sense sense, double objective);
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_PROBLEMS_PROBLEM_H_

@@ -1,0 +1,37 @@
+include(GoogleTest)
+# One test binary per source folder; files named *_slow_test.cc go into a second binary whose
+# tests carry the ctest label `slow` (excluded from bin/test, run by bin/test --all).
+foreach(dir env problems optimizers study)
+  file(GLOB fast CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cc)
+  file(GLOB slow CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_slow_test.cc)
+  if(slow)
+    list(REMOVE_ITEM fast ${slow})
+  endif()
+  set(libs walkopt_${dir})
+  if(dir STREQUAL "study")
+    set(libs walkopt_study)
+  endif()
+  if(fast)
+    add_executable(${dir}_tests ${fast})
+    target_link_libraries(${dir}_tests PRIVATE ${libs} GTest::gtest GTest::gtest_main)
+    if(dir STREQUAL "env")
+      set_target_properties(${dir}_tests PROPERTIES CXX_STANDARD 17)  # includes Simbody
+    endif()
+    gtest_discover_tests(${dir}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "fast;${dir}"
+                         TIMEOUT 600)
+  endif()
+  if(slow)
+    add_executable(${dir}_slow_tests ${slow})
+    target_link_libraries(${dir}_slow_tests PRIVATE ${libs} GTest::gtest GTest::gtest_main)
+    if(dir STREQUAL "env")
+      set_target_properties(${dir}_slow_tests PROPERTIES CXX_STANDARD 17)
+    endif()
+    gtest_discover_tests(${dir}_slow_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "slow;${dir}"
+                         TIMEOUT 3600)
+  endif()
+endforeach()
+# The study CLI tests run the real executable.
+if(TARGET study_tests)
+  target_compile_definitions(study_tests PRIVATE WALKOPT_STUDY_BIN="$<TARGET_FILE:study>")
+  add_dependencies(study_tests study)
+endif()
