@@ -1,0 +1,96 @@
+#ifndef WALKOPT_ENV_ENV_CONFIG_H_
+#define WALKOPT_ENV_ENV_CONFIG_H_
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "env/config_reader.h"
+
+namespace walkopt {
+
+// Position servo of one joint: tau = clamp(kp (target - q) - kd qdot, +-max_torque), with the
+// torque available in the direction of motion falling linearly to zero at no_load_speed
+// (a DC motor's torque-speed line), so a joint cannot be driven faster than its motor allows.
+struct ServoSettings {
+  double kp = 0;             // N m / rad
+  double kd = 0;             // N m s / rad
+  double max_torque = 0;     // N m (stall torque at the joint)
+  double no_load_speed = 0;  // rad/s
+};
+
+struct ContactSettings {
+  double stiffness = 2.0e4;           // N/m per contact sphere (linear spring)
+  double damping = 30.0;              // N s/m per contact sphere
+  double mu_static = 1.0;             // Coulomb friction coefficient (regularised)
+  double mu_dynamic = 0.8;
+  double transition_velocity = 0.05;  // m/s: slip speed at which friction saturates
+  double sphere_radius = 0.005;       // m, sole contact spheres
+  int spheres_per_sole_side = 2;      // 2 -> 4 corner spheres per sole, 3 -> 9 (grid)
+};
+
+struct TerrainSettings {
+  std::string type = "flat";      // flat | ramp
+  double ramp_angle_deg = 5.0;    // uphill along +x
+  double ramp_start_x = 0.5;      // m ahead of the start, flat before
+};
+
+struct EpisodeSettings {
+  double control_tick = 0.025;     // s: targets set once per tick, held between
+  double time_limit = 15.0;        // s; <= 0 means no limit
+  double fall_drop = 0.15;         // m below the running maximum torso height
+  double ramp_max_drift = 1.0;     // m sideways (|dy|) before a ramp run stops
+  double ramp_backwards = 0.3;     // m back down (x below the best x reached) stops a ramp run
+  double max_distance = 0;         // m of straight-line travel that ends a run; 0 = none
+  double settle_time = 0.5;        // s of standing in the initial pose before each episode
+};
+
+struct NoiseSettings {
+  double initial_joint_stddev = 0;  // rad, per actuated joint, on the initial pose
+  double target_stddev = 0;         // rad, per joint per tick, on the servo targets
+  double friction_rel_stddev = 0;   // relative, one draw per episode
+  double push_stddev = 0;           // N, horizontal force on the torso, one draw per tick
+  bool enabled() const {
+    return initial_joint_stddev > 0 || target_stddev > 0 || friction_rel_stddev > 0 ||
+           push_stddev > 0;
+  }
+};
+
+struct IntegratorSettings {
+  std::string method = "semi_explicit_euler2";  // see env/README in docs/environment.md
+  double step = 0.001;                          // s, fixed step
+};
+
+struct EnvConfig {
+  std::string urdf;  // empty -> env/models/nao_h25.urdf
+  // Joints driven by servos, in action order. Every other joint is locked at its initial
+  // angle and its body merged into the parent. RHipYawPitch is coupled to LHipYawPitch.
+  std::vector<std::string> actuated = {
+      "LHipRoll",  "LHipPitch",  "LKneePitch",  "LAnklePitch",  "LAnkleRoll",     "RHipRoll",
+      "RHipPitch", "RKneePitch", "RAnklePitch", "RAnkleRoll",   "LShoulderPitch", "RShoulderPitch"};
+  // Initial joint angles (rad); joints not named start at 0.
+  std::map<std::string, double> initial_pose = {{"LShoulderPitch", 1.57},
+                                                {"RShoulderPitch", 1.57}};
+  std::map<std::string, ServoSettings> servo;  // per joint; defaults by motor type
+  double servo_kp_scale = 1.0;                 // multiplies every default kp
+  double gravity = 9.81;
+  ContactSettings contact;
+  TerrainSettings terrain;
+  EpisodeSettings episode;
+  NoiseSettings noise;
+  IntegratorSettings integrator;
+
+  std::string ResolvedUrdf() const;
+  // Servo settings of a joint: configured, else the default for its motor type.
+  ServoSettings ServoFor(const std::string& joint) const;
+};
+
+// Reads the `env:` mapping (all keys optional; documented in docs/environment.md).
+EnvConfig ParseEnvConfig(const ConfigReader& env);
+// Reads the same settings split over `env`, `terrain`, `episode`, `noise` siblings, as the
+// walking problem's config lays them out.
+EnvConfig ParseEnvConfigSections(const ConfigReader& problem);
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_ENV_ENV_CONFIG_H_

@@ -1,0 +1,113 @@
+#ifndef WALKOPT_ENV_WALKING_ENV_H_
+#define WALKOPT_ENV_WALKING_ENV_H_
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "env/env_config.h"
+
+namespace walkopt {
+
+// Observation layout (all in the ground frame, x forward, y left, z up):
+//   [0..2]   torso position (m)
+//   [3..6]   torso orientation quaternion (w, x, y, z)
+//   [7..9]   torso linear velocity (m/s)
+//   [10..12] torso angular velocity (rad/s)
+//   [13 .. 13+n)     actuated joint angles (rad), in EnvConfig::actuated order
+//   [13+n .. 13+2n)  actuated joint speeds (rad/s)
+//   [13+2n, 13+2n+1] left and right foot vertical contact force (N)
+struct StepResult {
+  std::vector<double> observation;
+  double reward = 0;      // increase of the equation-5 score over this tick
+  bool terminated = false;
+  bool truncated = false;
+  struct Info {
+    double time = 0;
+    int ticks = 0;           // control ticks survived
+    bool fell = false;
+    bool blew_up = false;
+    std::string end_reason;  // "", time_limit, fall, blow_up, ramp_drift, ramp_backwards,
+                             // max_distance
+  } info;
+};
+
+struct TorsoSample {
+  double t, x, y, z;
+};
+
+// Pose of every body at one tick, for replays.
+struct BodyPoses {
+  double t;
+  std::vector<std::array<double, 7>> poses;  // x, y, z, qw, qx, qy, qz per body
+};
+
+struct ModelFacts {
+  double total_mass_kg = 0;
+  int urdf_links = 0;
+  int simulated_bodies = 0;  // after merging locked bodies
+  int degrees_of_freedom = 0;
+  std::vector<std::string> actuated_joints;
+  std::vector<std::string> body_names;
+  double zero_pose_torso_height_m = 0;
+  double stand_torso_height_m = 0;
+};
+
+// A Gymnasium-style walking environment around a Simbody NAO. The Simbody system is built
+// once in the constructor; Reset() only resets the State. Not thread-safe: use one instance
+// per thread (instances share nothing).
+class WalkingEnv {
+ public:
+  explicit WalkingEnv(const EnvConfig& config);
+  ~WalkingEnv();
+  WalkingEnv(const WalkingEnv&) = delete;
+  WalkingEnv& operator=(const WalkingEnv&) = delete;
+
+  const EnvConfig& config() const;
+  const std::vector<std::string>& ActuatedJoints() const;
+  // Joint limits of the actuated joints (rad), in action order.
+  const std::vector<double>& LowerLimits() const;
+  const std::vector<double>& UpperLimits() const;
+  int ObservationSize() const;
+
+  // Starts an episode: initial pose (with seeded noise), settled for settle_time.
+  std::vector<double> Reset(uint64_t seed);
+  // Holds `targets` (rad, action order; clamped to the joint limits) for one control tick.
+  // Never throws: a simulation blow-up ends the episode as a fall with info.blew_up.
+  StepResult Step(const std::vector<double>& targets);
+  // Paper equation 5 for the episode so far: 1 + 15 ticks/600 + 10 D + 20 max(dx, 0).
+  double Score() const;
+
+  bool done() const;
+  double time() const;      // simulated seconds since Reset (settling excluded)
+  int ticks() const;
+  double dx() const;        // torso displacement since Reset
+  double dy() const;
+  const StepResult::Info& info() const;
+
+  void set_record_bodies(bool on);
+  const std::vector<TorsoSample>& torso_trajectory() const;  // one sample per tick
+  const std::vector<BodyPoses>& body_trajectory() const;
+
+  // Physics-level access used by tests and the benchmark.
+  ModelFacts Facts();
+  std::vector<double> JointAngles() const;          // actuated joints
+  std::vector<double> JointTorques() const;         // last applied servo torques
+  std::array<double, 3> TorsoPosition() const;
+  void ApplyTorsoPush(const std::array<double, 3>& force_n, double duration_s);
+  // Simulated seconds computed per wall second by the last Reset+Steps (diagnostic).
+  double SimulatedSeconds() const;
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The paper's equation 5.
+double PaperScore(int ticks, double dx, double dy);
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_ENV_WALKING_ENV_H_

@@ -1,0 +1,74 @@
+#ifndef WALKOPT_PROBLEMS_WALKING_PROBLEM_H_
+#define WALKOPT_PROBLEMS_WALKING_PROBLEM_H_
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "env/config_reader.h"
+#include "env/env_config.h"
+#include "problems/genome.h"
+#include "problems/problem.h"
+
+namespace walkopt {
+
+class WalkingEnv;
+
+// Per-tick hook: time (s), joint names, commanded targets before any limit clamp.
+using TraceFn = std::function<void(double, const std::vector<std::string>&,
+                                   const std::vector<double>&)>;
+
+// The walking-gait problem: genome -> sinusoid gait -> `runs` episodes -> mean eq-5 score.
+// Maximised. Owns one WalkingEnv (built lazily), so Clone() per worker thread.
+class WalkingProblem : public Problem {
+ public:
+  WalkingProblem(EnvConfig env, GenomeSpec genome, int runs, YAML::Node settings);
+  ~WalkingProblem() override;
+
+  // problem: {type: walking, runs: 3, env: {...}, terrain: {...}, episode: {...},
+  //           noise: {...}, genome: [...]}
+  static std::unique_ptr<WalkingProblem> FromConfig(const ConfigReader& problem);
+
+  std::string Name() const override { return "walking"; }
+  int Dimension() const override;
+  std::vector<double> Lower() const override;
+  std::vector<double> Upper() const override;
+  std::vector<std::string> VariableNames() const override;
+  Sense sense() const override { return Sense::kMaximize; }
+  std::unique_ptr<Problem> Clone() const override;
+
+  const GenomeSpec& genome() const { return genome_; }
+  const EnvConfig& env_config() const { return env_; }
+  EnvConfig& mutable_env_config() { return env_; }  // before the first evaluation
+  int runs() const { return runs_; }
+  void set_runs(int runs) { runs_ = runs; }
+  // The problem settings as YAML, as an individual file records them.
+  const YAML::Node& settings() const { return settings_; }
+
+  // Seed of run r of an evaluation with seed `seed`.
+  static uint64_t RunSeed(uint64_t seed, int run);
+
+  // One episode of a full gene map (free and fixed genes). `trace` gets every tick's targets.
+  RunRecord RunEpisode(const std::map<std::string, double>& genes, uint64_t seed,
+                       const TraceFn& trace = nullptr);
+  // The environment of the last episode (its torso / body trajectories), or null.
+  WalkingEnv* env();
+
+ protected:
+  EvaluationRecord DoEvaluate(const std::vector<double>& x, uint64_t seed) override;
+
+ private:
+  EnvConfig env_;
+  GenomeSpec genome_;
+  int runs_;
+  YAML::Node settings_;
+  std::unique_ptr<WalkingEnv> walking_env_;
+};
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_PROBLEMS_WALKING_PROBLEM_H_
