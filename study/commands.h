@@ -9,8 +9,8 @@ namespace walkopt {
 // Exit codes: 0 success, 1 run failure, 2 bad input (config, file, flags).
 void RegisterEnvCommands(CLI::App& app, int& exit_code);       // study env info|bench
 void RegisterOptimizeCommand(CLI::App& app, int& exit_code);   // study optimize
-void RegisterStudyCommands(CLI::App& app, int& exit_code);     // run, validate, replay, check,
-                                                               // bench, plot
+void RegisterStudyCommands(CLI::App& app, int& exit_code);     // run, validate, replay, check
+void RegisterAnalysisCommands(CLI::App& app, int& exit_code);  // bench, plot
 
 }  // namespace walkopt
 

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = 0;
   walkopt::RegisterStudyCommands(app, exit_code);
+  walkopt::RegisterAnalysisCommands(app, exit_code);
   walkopt::RegisterOptimizeCommand(app, exit_code);
   walkopt::RegisterEnvCommands(app, exit_code);
   try {
