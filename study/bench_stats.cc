@@ -1,0 +1,97 @@
+#include "study/bench_stats.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace walkopt {
+
+double Quantile(std::vector<double> values, double p) {
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(values.begin(), values.end());
+  const double h = std::clamp(p, 0.0, 1.0) * static_cast<double>(values.size() - 1);
+  const size_t lo = static_cast<size_t>(std::floor(h));
+  const size_t hi = std::min(lo + 1, values.size() - 1);
+  const double frac = h - static_cast<double>(lo);
+  // Written so that equal neighbours (including infinities) give that value, not NaN.
+  if (frac == 0 || values[lo] == values[hi]) return values[lo];
+  return values[lo] + frac * (values[hi] - values[lo]);
+}
+
+double Median(std::vector<double> values) { return Quantile(std::move(values), 0.5); }
+
+Quartiles ComputeQuartiles(std::vector<double> values) {
+  Quartiles q;
+  q.q1 = Quantile(values, 0.25);
+  q.median = Quantile(values, 0.5);
+  q.q3 = Quantile(std::move(values), 0.75);
+  return q;
+}
+
+BoxStats ComputeBoxStats(std::vector<double> values) {
+  BoxStats box;
+  box.count = static_cast<int>(values.size());
+  if (values.empty()) return box;
+  std::sort(values.begin(), values.end());
+  box.quartiles = ComputeQuartiles(values);
+  const double iqr = box.quartiles.q3 - box.quartiles.q1;
+  const double lo_fence = box.quartiles.q1 - 1.5 * iqr;
+  const double hi_fence = box.quartiles.q3 + 1.5 * iqr;
+  box.whisker_low = box.quartiles.q1;
+  box.whisker_high = box.quartiles.q3;
+  for (double v : values) {
+    if (v < lo_fence || v > hi_fence) {
+      box.outliers.push_back(v);
+    } else {
+      box.whisker_low = std::min(box.whisker_low, v);
+      box.whisker_high = std::max(box.whisker_high, v);
+    }
+  }
+  return box;
+}
+
+std::optional<int64_t> EvaluationsToTarget(const std::vector<TracePoint>& trace, double target) {
+  for (const TracePoint& p : trace) {
+    if (p.best <= target) return p.evaluation;
+  }
+  return std::nullopt;
+}
+
+double SuccessRate(const std::vector<RunOutcome>& runs) {
+  if (runs.empty()) return 0;
+  const auto successes = std::count_if(runs.begin(), runs.end(),
+                                       [](const RunOutcome& r) { return r.evals_to_target; });
+  return static_cast<double>(successes) / static_cast<double>(runs.size());
+}
+
+double AverageRunningTime(const std::vector<RunOutcome>& runs) {
+  double total = 0;
+  int successes = 0;
+  for (const RunOutcome& r : runs) {
+    if (r.evals_to_target) {
+      total += static_cast<double>(*r.evals_to_target);
+      ++successes;
+    } else {
+      total += static_cast<double>(r.evaluations);
+    }
+  }
+  if (successes == 0) return std::numeric_limits<double>::infinity();
+  return total / successes;
+}
+
+std::vector<EcdfPoint> Ecdf(const std::vector<RunOutcome>& runs) {
+  std::map<int64_t, int> hits;  // ordered: the ECDF is cumulative in evaluations
+  for (const RunOutcome& r : runs) {
+    if (r.evals_to_target) ++hits[*r.evals_to_target];
+  }
+  std::vector<EcdfPoint> points;
+  int cumulative = 0;
+  for (const auto& [evals, count] : hits) {
+    cumulative += count;
+    points.push_back({evals, static_cast<double>(cumulative) / static_cast<double>(runs.size())});
+  }
+  return points;
+}
+
+}  // namespace walkopt

@@ -1,0 +1,65 @@
+#ifndef WALKOPT_STUDY_BENCH_STATS_H_
+#define WALKOPT_STUDY_BENCH_STATS_H_
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace walkopt {
+
+// Quantile with linear interpolation between order statistics (R type 7, numpy's default):
+// p = 0 is the minimum, p = 1 the maximum. NaN for an empty input.
+double Quantile(std::vector<double> values, double p);
+double Median(std::vector<double> values);
+
+struct Quartiles {
+  double q1 = 0;
+  double median = 0;
+  double q3 = 0;
+};
+Quartiles ComputeQuartiles(std::vector<double> values);
+
+// Box-plot statistics with Tukey whiskers: the whiskers end at the most extreme values within
+// 1.5 IQR of the box; values beyond them are outliers.
+struct BoxStats {
+  Quartiles quartiles;
+  double whisker_low = 0;
+  double whisker_high = 0;
+  std::vector<double> outliers;
+  int count = 0;
+};
+BoxStats ComputeBoxStats(std::vector<double> values);
+
+// Best-so-far trace of one run: one point per improvement, `evaluation` counting from 1.
+struct TracePoint {
+  int64_t evaluation = 0;
+  double best = 0;
+};
+
+// First evaluation whose best-so-far objective is <= target (minimisation), if any.
+std::optional<int64_t> EvaluationsToTarget(const std::vector<TracePoint>& trace, double target);
+
+// What aRT and the ECDF need of one run.
+struct RunOutcome {
+  int64_t evaluations = 0;                // evaluations the run spent
+  std::optional<int64_t> evals_to_target;  // set when the run reached the target
+};
+
+double SuccessRate(const std::vector<RunOutcome>& runs);
+
+// COCO's average running time: evaluations summed over all runs (a successful run counts its
+// evaluations to the target, an unsuccessful one all it spent) over the number of successes.
+// +inf without a success (and for no runs at all).
+double AverageRunningTime(const std::vector<RunOutcome>& runs);
+
+// Empirical run-length distribution: after `evaluations` evaluations, `fraction` of all runs
+// had reached the target. One point per distinct success count, ascending; a step function.
+struct EcdfPoint {
+  int64_t evaluations = 0;
+  double fraction = 0;
+};
+std::vector<EcdfPoint> Ecdf(const std::vector<RunOutcome>& runs);
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_STUDY_BENCH_STATS_H_
