@@ -1,0 +1,126 @@
+#include "problems/individual.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "env/config_reader.h"
+#include "problems/genome.h"
+
+namespace walkopt {
+namespace {
+
+// Shortest text that reads back as the same double, so files round-trip exactly and stay
+// readable (yaml-cpp's emitter would print 17 digits: 0.10000000000000001).
+std::string ShortestRepr(double v) {
+  char buf[64];
+  const auto result = std::to_chars(buf, buf + sizeof(buf), v);
+  return std::string(buf, result.ptr);
+}
+
+std::vector<std::string> GeneNames() {
+  const GenomeSpec spec = GenomeSpec::PaperDefault();
+  std::vector<std::string> names;
+  for (const auto& g : spec.genes()) names.push_back(g.name);
+  return names;
+}
+
+}  // namespace
+
+Individual LoadIndividual(const std::string& file) {
+  const ConfigReader root = ConfigReader::FromFile(file);
+  for (const char* key : {"fitness", "genes", "problem"}) root.Allow(key);
+  Individual ind;
+  ind.name = root.GetString("name", std::filesystem::path(file).stem().string());
+  ind.source = root.GetString("source", "");
+  if (root.Has("fitness")) ind.fitness = root.GetDouble("fitness", 0);
+
+  if (!root.Has("genes")) root.Fail("genes", "required mapping of gene name to value is missing");
+  const ConfigReader genes = root.Child("genes");
+  const std::vector<std::string> known = GeneNames();
+  for (const auto& key : genes.Keys()) {
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      const std::string suggestion = SuggestKey(key, known);
+      genes.Fail(key, "unknown gene" + (suggestion.empty() ? std::string()
+                                                           : " (did you mean '" + suggestion +
+                                                                 "'?)"));
+    }
+    ind.genes[key] = genes.RequireDouble(key);
+  }
+  // Every gene, free and fixed, so a replay never depends on today's defaults.
+  for (const auto& name : known) {
+    if (!ind.genes.count(name)) genes.Fail(name, "gene is missing (files list every gene)");
+  }
+
+  if (root.Has("problem")) {
+    const YAML::Node problem = root.node()["problem"];
+    if (!problem.IsMap()) root.Fail("problem", "expected a mapping of walking problem settings");
+    ind.problem = YAML::Clone(problem);
+  }
+  root.CheckNoUnknownKeys();
+  return ind;
+}
+
+void SaveIndividual(const Individual& individual, const std::string& file) {
+  const std::vector<std::string> known = GeneNames();
+  for (const auto& [name, value] : individual.genes) {
+    // Refused here because LoadIndividual would refuse the file.
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      throw std::invalid_argument(file + ": unknown gene '" + name + "'");
+    }
+    if (!std::isfinite(value)) {
+      throw std::invalid_argument(file + ": gene '" + name + "' is not finite");
+    }
+  }
+  for (const auto& name : known) {
+    if (!individual.genes.count(name)) {
+      throw std::invalid_argument(file + ": gene '" + name + "' is missing");
+    }
+  }
+  if (individual.fitness && !std::isfinite(*individual.fitness)) {
+    throw std::invalid_argument(file + ": fitness is not finite");
+  }
+
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << individual.name;
+  out << YAML::Key << "source" << YAML::Value << individual.source;
+  if (individual.fitness) {
+    out << YAML::Key << "fitness" << YAML::Value << ShortestRepr(*individual.fitness);
+  }
+  // Genes in the genome's order (the paper's), not the map's alphabetical one.
+  out << YAML::Key << "genes" << YAML::Value << YAML::BeginMap;
+  for (const auto& name : known) {
+    out << YAML::Key << name << YAML::Value << ShortestRepr(individual.genes.at(name));
+  }
+  out << YAML::EndMap;
+  if (individual.problem.IsDefined() && !individual.problem.IsNull()) {
+    out << YAML::Key << "problem" << YAML::Value << individual.problem;
+  }
+  out << YAML::EndMap;
+  if (!out.good()) throw std::runtime_error(file + ": cannot emit YAML: " + out.GetLastError());
+
+  // Written beside the target and renamed over it, so a reader never sees half a file.
+  const std::string tmp = file + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::trunc);
+    f << out.c_str() << "\n";
+    f.close();
+    if (!f) {
+      std::remove(tmp.c_str());
+      throw std::runtime_error(file + ": cannot write " + tmp);
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, file, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(file + ": cannot rename " + tmp + ": " + ec.message());
+  }
+}
+
+}  // namespace walkopt

@@ -1,0 +1,51 @@
+#include "problems/registry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "problems/noisy_problem.h"
+#include "problems/test_functions.h"
+
+namespace walkopt {
+
+// Defined in registry_walking.cc: the one file of the registry that sees the walking problem.
+std::unique_ptr<Problem> MakeWalkingProblemFromConfig(const ConfigReader& problem);
+
+std::vector<std::string> TestProblemNames() { return TestFunction::Names(); }
+
+std::unique_ptr<Problem> MakeTestProblem(const std::string& name, int dimension,
+                                         double noise_stddev) {
+  if (!(noise_stddev >= 0) || !std::isfinite(noise_stddev)) {
+    throw std::invalid_argument("noise_stddev must be finite and >= 0");
+  }
+  std::unique_ptr<Problem> problem = TestFunction::Create(name, dimension);
+  if (noise_stddev > 0) problem = std::make_unique<NoisyProblem>(std::move(problem), noise_stddev);
+  return problem;
+}
+
+std::unique_ptr<Problem> MakeProblem(const ConfigReader& problem) {
+  const std::string type = problem.RequireString("type");
+  if (type == "walking") return MakeWalkingProblemFromConfig(problem);
+
+  std::vector<std::string> types = TestProblemNames();
+  if (std::find(types.begin(), types.end(), type) == types.end()) {
+    types.insert(types.begin(), "walking");
+    const std::string suggestion = SuggestKey(type, types);
+    std::string list;
+    for (const auto& t : types) list += (list.empty() ? "" : ", ") + t;
+    problem.Fail("type", "unknown problem type '" + type + "'" +
+                             (suggestion.empty() ? "" : " (did you mean '" + suggestion + "'?)") +
+                             "; known: " + list);
+  }
+  const int64_t dimension = problem.GetInt("dimension", 10);
+  if (dimension < 1 || dimension > 1000000) {
+    problem.Fail("dimension", "must be between 1 and 1000000, got " + std::to_string(dimension));
+  }
+  const double noise = problem.GetDouble("noise_stddev", 0.0);
+  if (noise < 0) problem.Fail("noise_stddev", "must be >= 0, got " + std::to_string(noise));
+  problem.CheckNoUnknownKeys();
+  return MakeTestProblem(type, static_cast<int>(dimension), noise);
+}
+
+}  // namespace walkopt

@@ -1,0 +1,115 @@
+#include "problems/sinusoid_gait.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace walkopt {
+namespace {
+
+// Phase accumulated from repeated tick/T additions lands a few ulps short of 1 when T is a
+// whole number of ticks (10 x 0.1 = 0.9999999999999999); without a tolerance that cycle would
+// last one tick longer than the equations say.
+constexpr double kWrapTolerance = 1e-9;
+
+// Oscillator slots: left joints then right joints.
+enum Slot { kHipRoll = 0, kHipPitch = 1, kKnee = 2, kShoulder = 3, kPerSide = 4 };
+
+double Gene(const std::map<std::string, double>& genes, const std::string& name) {
+  auto it = genes.find(name);
+  if (it == genes.end()) throw std::invalid_argument("sinusoid gait: missing gene '" + name + "'");
+  return it->second;
+}
+
+double WrapUnit(double phase) { return phase - std::floor(phase); }
+
+}  // namespace
+
+double SinusoidGait::Oscillator::Angle() const {
+  const double amplitude = phase < 0.5 ? alpha : beta;
+  return offset + ramp * amplitude * std::sin(2.0 * std::numbers::pi * phase);
+}
+
+void SinusoidGait::Oscillator::Advance(double dphase) {
+  phase += dphase;
+  if (phase + kWrapTolerance >= 1.0) {
+    // The authors' rule, taken literally: the phase restarts at 0 rather than at phase - 1, so
+    // every cycle after the first rounds up to a whole number of ticks.
+    phase = 0.0;
+    ramp = std::min(1.0, ramp + 0.25);  // equation 4: n/4 for the first 4 cycles
+  }
+}
+
+SinusoidGait::SinusoidGait(const std::map<std::string, double>& genes, double control_tick_s)
+    : period_s_(Gene(genes, "T") / 1000.0), tick_s_(control_tick_s) {
+  if (!(period_s_ > 0) || !std::isfinite(period_s_)) {
+    throw std::invalid_argument("sinusoid gait: gene T must be a positive period in ms");
+  }
+  if (!(tick_s_ > 0) || !std::isfinite(tick_s_)) {
+    throw std::invalid_argument("sinusoid gait: control tick must be positive");
+  }
+  struct Joint {
+    double offset, alpha, beta, tau;
+  };
+  Joint left[kPerSide];
+  left[kHipRoll] = {Gene(genes, "Or"), Gene(genes, "E"), Gene(genes, "Eb"), 0.0};
+  left[kHipPitch] = {Gene(genes, "Oc"), Gene(genes, "A"), Gene(genes, "B"), Gene(genes, "th")};
+  left[kKnee] = {Gene(genes, "Oj"), Gene(genes, "C"), Gene(genes, "Cb"), Gene(genes, "tj")};
+  left[kShoulder] = {Gene(genes, "Os"), Gene(genes, "Dp"), Gene(genes, "Dn"), Gene(genes, "ts")};
+  for (int side = 0; side < 2; ++side) {
+    for (int j = 0; j < kPerSide; ++j) {
+      Joint joint = left[j];
+      // Right joints run half a cycle behind; the right hip roll mirrors the left one.
+      if (side == 1 && j == kHipRoll) {
+        joint.alpha = -joint.alpha;
+        joint.beta = -joint.beta;
+      }
+      const double phase0 = WrapUnit(joint.tau + 0.5 * side);
+      oscillators_.push_back({joint.offset, joint.alpha, joint.beta, phase0, phase0, 0.0});
+    }
+  }
+}
+
+const std::vector<std::string>& SinusoidGait::JointNames() {
+  static const std::vector<std::string> names = {
+      "LHipRoll",  "LHipPitch",  "LKneePitch",  "LAnklePitch",  "LAnkleRoll",     "RHipRoll",
+      "RHipPitch", "RKneePitch", "RAnklePitch", "RAnkleRoll",   "LShoulderPitch", "RShoulderPitch"};
+  return names;
+}
+
+void SinusoidGait::Reset() {
+  for (auto& o : oscillators_) {
+    o.phase = o.phase0;
+    o.ramp = 0.0;
+  }
+  tick_ = 0;
+}
+
+std::vector<double> SinusoidGait::NextTargets() {
+  std::vector<double> targets;
+  targets.reserve(JointNames().size());
+  for (int side = 0; side < 2; ++side) {
+    const Oscillator* o = &oscillators_[side * kPerSide];
+    const double hip_roll = o[kHipRoll].Angle();
+    const double hip_pitch = o[kHipPitch].Angle();
+    const double knee = o[kKnee].Angle();
+    targets.push_back(hip_roll);
+    targets.push_back(hip_pitch);
+    targets.push_back(knee);
+    // Ankles compensate the commanded hip and knee so the foot stays parallel to the torso.
+    targets.push_back(-(hip_pitch + knee));
+    targets.push_back(-hip_roll);
+  }
+  targets.push_back(oscillators_[kShoulder].Angle());
+  targets.push_back(oscillators_[kPerSide + kShoulder].Angle());
+
+  const double dphase = tick_s_ / period_s_;
+  for (auto& o : oscillators_) o.Advance(dphase);
+  ++tick_;
+  return targets;
+}
+
+double SinusoidGait::time() const { return tick_ * tick_s_; }
+
+}  // namespace walkopt

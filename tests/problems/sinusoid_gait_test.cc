@@ -1,0 +1,232 @@
+#include "problems/sinusoid_gait.h"
+
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace walkopt {
+namespace {
+
+// Output indices, in SinusoidGait::JointNames() order.
+enum {
+  kLHipRoll,
+  kLHipPitch,
+  kLKnee,
+  kLAnklePitch,
+  kLAnkleRoll,
+  kRHipRoll,
+  kRHipPitch,
+  kRKnee,
+  kRAnklePitch,
+  kRAnkleRoll,
+  kLShoulder,
+  kRShoulder
+};
+
+constexpr double kTick = 0.025;
+constexpr double kTol = 1e-12;
+
+// T = 250 ms with 25 ms ticks: the phase grows by exactly 0.1 per tick, 10 ticks per cycle.
+// Every gene distinct and non-zero so that a mixed-up gene shows.
+std::map<std::string, double> Genes() {
+  return {{"T", 250},   {"A", -0.6},  {"B", -0.2},   {"Oc", -0.3}, {"C", 1.0},  {"Oj", 0.5},
+          {"tj", 0.25}, {"Dp", 0.4},  {"Dn", 0.3},   {"E", 0.1},   {"th", 0.0}, {"Os", 1.57},
+          {"ts", 0.0},  {"Or", 0.02}, {"Cb", 0.05},  {"Eb", 0.03}};
+}
+
+std::vector<std::vector<double>> RunTicks(SinusoidGait& gait, int ticks) {
+  std::vector<std::vector<double>> out;
+  for (int i = 0; i < ticks; ++i) out.push_back(gait.NextTargets());
+  return out;
+}
+
+double S(double phase) { return std::sin(2 * std::numbers::pi * phase); }
+
+TEST(SinusoidGaitTest, JointNamesAndTargetCount) {
+  const auto& names = SinusoidGait::JointNames();
+  ASSERT_EQ(names.size(), 12u);
+  EXPECT_EQ(names[kLHipRoll], "LHipRoll");
+  EXPECT_EQ(names[kLAnklePitch], "LAnklePitch");
+  EXPECT_EQ(names[kRKnee], "RKneePitch");
+  EXPECT_EQ(names[kRShoulder], "RShoulderPitch");
+  SinusoidGait gait(Genes(), kTick);
+  EXPECT_EQ(gait.NextTargets().size(), 12u);
+}
+
+TEST(SinusoidGaitTest, FirstCycleHoldsNeutralAngles) {
+  // f = 0 until a joint's first wrap: the right knee (phase 0.75) wraps first, at tick 3.
+  SinusoidGait gait(Genes(), kTick);
+  for (const auto& t : RunTicks(gait, 3)) {
+    EXPECT_NEAR(t[kLHipRoll], 0.02, kTol);
+    EXPECT_NEAR(t[kLHipPitch], -0.3, kTol);
+    EXPECT_NEAR(t[kLKnee], 0.5, kTol);
+    EXPECT_NEAR(t[kLAnklePitch], -0.2, kTol);
+    EXPECT_NEAR(t[kLAnkleRoll], -0.02, kTol);
+    EXPECT_NEAR(t[kRHipRoll], 0.02, kTol);
+    EXPECT_NEAR(t[kRHipPitch], -0.3, kTol);
+    EXPECT_NEAR(t[kRKnee], 0.5, kTol);
+    EXPECT_NEAR(t[kLShoulder], 1.57, kTol);
+    EXPECT_NEAR(t[kRShoulder], 1.57, kTol);
+  }
+}
+
+TEST(SinusoidGaitTest, HipPitchRampsInByQuarterPerCycle) {
+  SinusoidGait gait(Genes(), kTick);
+  const auto t = RunTicks(gait, 60);
+  // Left hip pitch: phase 0 at ticks 0, 10, 20, ...; f = 0, .25, .5, .75, 1, 1.
+  EXPECT_NEAR(t[2][kLHipPitch], -0.3, kTol);
+  EXPECT_NEAR(t[12][kLHipPitch], -0.3 + 0.25 * -0.6 * S(0.2), kTol);
+  EXPECT_NEAR(t[22][kLHipPitch], -0.3 + 0.50 * -0.6 * S(0.2), kTol);
+  EXPECT_NEAR(t[32][kLHipPitch], -0.3 + 0.75 * -0.6 * S(0.2), kTol);
+  EXPECT_NEAR(t[42][kLHipPitch], -0.3 + 1.00 * -0.6 * S(0.2), kTol);
+  EXPECT_NEAR(t[52][kLHipPitch], -0.3 + 1.00 * -0.6 * S(0.2), kTol);  // capped at 1
+  // Second half-cycle uses beta.
+  EXPECT_NEAR(t[17][kLHipPitch], -0.3 + 0.25 * -0.2 * S(0.7), kTol);
+  EXPECT_NEAR(t[47][kLHipPitch], -0.3 + 1.00 * -0.2 * S(0.7), kTol);
+  // Exactly half-way the amplitude switches to beta and sin(pi) = 0.
+  EXPECT_NEAR(t[45][kLHipPitch], -0.3, kTol);
+}
+
+TEST(SinusoidGaitTest, RightSideRunsHalfACycleBehind) {
+  SinusoidGait gait(Genes(), kTick);
+  const auto t = RunTicks(gait, 60);
+  // Right hip pitch starts at phase 0.5, so it wraps (f = .25) at tick 5, then every 10 ticks.
+  EXPECT_NEAR(t[4][kRHipPitch], -0.3, kTol);
+  EXPECT_NEAR(t[7][kRHipPitch], -0.3 + 0.25 * -0.6 * S(0.2), kTol);
+  EXPECT_NEAR(t[12][kRHipPitch], -0.3 + 0.25 * -0.2 * S(0.7), kTol);
+  EXPECT_NEAR(t[17][kRHipPitch], -0.3 + 0.50 * -0.6 * S(0.2), kTol);
+  // Once both are at f = 1 the right leg repeats the left leg 5 ticks later.
+  for (int i = 42; i < 55; ++i) {
+    EXPECT_NEAR(t[i + 5][kRHipPitch], t[i][kLHipPitch], kTol) << "tick " << i;
+    EXPECT_NEAR(t[i + 5][kRShoulder], t[i][kLShoulder], kTol) << "tick " << i;
+  }
+}
+
+TEST(SinusoidGaitTest, KneePhaseAndWrapRoundsCycleUpToWholeTicks) {
+  SinusoidGait gait(Genes(), kTick);
+  const auto t = RunTicks(gait, 40);
+  // Left knee starts at tau = 0.25: phase 0.95 at tick 7, 1.05 >= 1 -> restarts at 0 at tick 8
+  // (the 0.05 overshoot is dropped), so its cycles last 10 ticks from tick 8 on.
+  EXPECT_NEAR(t[7][kLKnee], 0.5, kTol);
+  EXPECT_NEAR(t[8][kLKnee], 0.5, kTol);  // phase 0, f = .25, sin 0
+  EXPECT_NEAR(t[11][kLKnee], 0.5 + 0.25 * 1.0 * S(0.3), kTol);
+  EXPECT_NEAR(t[17][kLKnee], 0.5 + 0.25 * 0.05 * S(0.9), kTol);  // Cb in the second half
+  EXPECT_NEAR(t[21][kLKnee], 0.5 + 0.50 * 1.0 * S(0.3), kTol);
+  // Right knee: 0.25 + 0.5 = 0.75, wraps at tick 3, then 13, 23.
+  EXPECT_NEAR(t[2][kRKnee], 0.5, kTol);
+  EXPECT_NEAR(t[4][kRKnee], 0.5 + 0.25 * 1.0 * S(0.1), kTol);
+  EXPECT_NEAR(t[14][kRKnee], 0.5 + 0.50 * 1.0 * S(0.1), kTol);
+}
+
+TEST(SinusoidGaitTest, WholeTickPeriodWrapsDespiteRounding) {
+  // 0.1 added ten times is 0.9999999999999999: the cycle must still be 10 ticks, not 11.
+  SinusoidGait gait(Genes(), kTick);
+  const auto t = RunTicks(gait, 12);
+  EXPECT_NEAR(t[10][kLHipPitch], -0.3, kTol);  // phase 0 with f = .25
+  EXPECT_NEAR(t[11][kLHipPitch], -0.3 + 0.25 * -0.6 * S(0.1), kTol);
+}
+
+TEST(SinusoidGaitTest, AnklesCompensateCommandedHipAndKnee) {
+  SinusoidGait gait(Genes(), kTick);
+  const auto t = RunTicks(gait, 50);
+  // Tick 42: left hip/roll phase 0.2, left knee phase 0.4 (wraps at 8, 18, 28, 38), all f = 1.
+  const double l_hip = -0.3 + -0.6 * S(0.2);
+  const double l_knee = 0.5 + 1.0 * S(0.4);
+  const double l_roll = 0.02 + 0.1 * S(0.2);
+  EXPECT_NEAR(t[42][kLHipPitch], l_hip, kTol);
+  EXPECT_NEAR(t[42][kLKnee], l_knee, kTol);
+  EXPECT_NEAR(t[42][kLAnklePitch], -(l_hip + l_knee), kTol);
+  EXPECT_NEAR(t[42][kLAnkleRoll], -l_roll, kTol);
+  // Right at tick 42: hip phase 0.7 (wraps at 35), knee phase 0.9 (wraps at 33).
+  const double r_hip = -0.3 + -0.2 * S(0.7);
+  const double r_knee = 0.5 + 0.05 * S(0.9);
+  EXPECT_NEAR(t[42][kRAnklePitch], -(r_hip + r_knee), kTol);
+  EXPECT_NEAR(t[42][kRAnkleRoll], -(0.02 - 0.03 * S(0.7)), kTol);
+  for (const auto& v : t) {
+    EXPECT_DOUBLE_EQ(v[kLAnklePitch], -(v[kLHipPitch] + v[kLKnee]));
+    EXPECT_DOUBLE_EQ(v[kRAnkleRoll], -v[kRHipRoll]);
+  }
+}
+
+TEST(SinusoidGaitTest, HipRollMirroredOnTheRight) {
+  SinusoidGait gait(Genes(), kTick);
+  const auto t = RunTicks(gait, 50);
+  EXPECT_NEAR(t[42][kLHipRoll], 0.02 + 0.1 * S(0.2), kTol);    // +E, first half
+  EXPECT_NEAR(t[47][kLHipRoll], 0.02 + 0.03 * S(0.7), kTol);   // +Eb, second half
+  EXPECT_NEAR(t[47][kRHipRoll], 0.02 - 0.1 * S(0.2), kTol);    // -E, phase 0.2 at tick 47
+  EXPECT_NEAR(t[42][kRHipRoll], 0.02 - 0.03 * S(0.7), kTol);   // -Eb
+  // Around Or the two legs roll to opposite sides.
+  EXPECT_GT(t[42][kLHipRoll], 0.02);
+  EXPECT_LT(t[47][kRHipRoll], 0.02);
+}
+
+TEST(SinusoidGaitTest, ShoulderUsesDpThenDnAroundOs) {
+  SinusoidGait gait(Genes(), kTick);
+  const auto t = RunTicks(gait, 50);
+  EXPECT_NEAR(t[42][kLShoulder], 1.57 + 0.4 * S(0.2), kTol);
+  EXPECT_NEAR(t[47][kLShoulder], 1.57 + 0.3 * S(0.7), kTol);
+  EXPECT_NEAR(t[42][kRShoulder], 1.57 + 0.3 * S(0.7), kTol);
+}
+
+TEST(SinusoidGaitTest, ShoulderPhaseGeneShiftsTheArms) {
+  auto genes = Genes();
+  genes["ts"] = 0.5;
+  SinusoidGait gait(genes, kTick);
+  const auto t = RunTicks(gait, 50);
+  // Left shoulder now starts at 0.5 (wraps at 5, 15, ...), right at 0 (wraps at 10, 20, ...).
+  EXPECT_NEAR(t[42][kLShoulder], 1.57 + 0.3 * S(0.7), kTol);
+  EXPECT_NEAR(t[42][kRShoulder], 1.57 + 0.4 * S(0.2), kTol);
+}
+
+TEST(SinusoidGaitTest, PeriodGeneIsInMilliseconds) {
+  auto genes = Genes();
+  genes["T"] = 500;  // 0.5 s: 0.05 cycles per 25 ms tick, first wrap at tick 20
+  SinusoidGait gait(genes, kTick);
+  const auto t = RunTicks(gait, 25);
+  EXPECT_NEAR(t[19][kLHipPitch], -0.3, kTol);
+  EXPECT_NEAR(t[20][kLHipPitch], -0.3, kTol);
+  EXPECT_NEAR(t[23][kLHipPitch], -0.3 + 0.25 * -0.6 * S(0.15), kTol);
+  EXPECT_NEAR(gait.time(), 25 * kTick, kTol);
+}
+
+TEST(SinusoidGaitTest, TimeCountsTicksAndResetRestarts) {
+  SinusoidGait gait(Genes(), kTick);
+  EXPECT_EQ(gait.time(), 0.0);
+  const auto first = RunTicks(gait, 30);
+  EXPECT_NEAR(gait.time(), 0.75, kTol);
+  gait.Reset();
+  EXPECT_EQ(gait.time(), 0.0);
+  const auto again = RunTicks(gait, 30);
+  EXPECT_EQ(first, again);
+}
+
+TEST(SinusoidGaitTest, PhasesOutsideUnitIntervalWrap) {
+  auto shifted = Genes();
+  shifted["tj"] = 1.25;
+  auto negative = Genes();
+  negative["tj"] = -0.75;
+  SinusoidGait base(Genes(), kTick), a(shifted, kTick), b(negative, kTick);
+  const auto t0 = RunTicks(base, 30), t1 = RunTicks(a, 30), t2 = RunTicks(b, 30);
+  for (int i = 0; i < 30; ++i) {
+    EXPECT_NEAR(t1[i][kLKnee], t0[i][kLKnee], kTol);
+    EXPECT_NEAR(t2[i][kRKnee], t0[i][kRKnee], kTol);
+  }
+}
+
+TEST(SinusoidGaitTest, MissingGeneOrBadPeriodThrows) {
+  auto genes = Genes();
+  genes.erase("Cb");
+  EXPECT_THROW(SinusoidGait(genes, kTick), std::invalid_argument);
+  genes = Genes();
+  genes["T"] = 0;
+  EXPECT_THROW(SinusoidGait(genes, kTick), std::invalid_argument);
+  EXPECT_THROW(SinusoidGait(Genes(), 0.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace walkopt
