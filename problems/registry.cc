@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "problems/noisy_problem.h"
@@ -43,7 +44,11 @@ std::unique_ptr<Problem> MakeProblem(const ConfigReader& problem) {
     problem.Fail("dimension", "must be between 1 and 1000000, got " + std::to_string(dimension));
   }
   const double noise = problem.GetDouble("noise_stddev", 0.0);
-  if (noise < 0) problem.Fail("noise_stddev", "must be >= 0, got " + std::to_string(noise));
+  if (noise < 0) {
+    std::ostringstream got;
+    got << noise;
+    problem.Fail("noise_stddev", "must be >= 0, got " + got.str());
+  }
   problem.CheckNoUnknownKeys();
   return MakeTestProblem(type, static_cast<int>(dimension), noise);
 }
