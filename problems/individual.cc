@@ -45,9 +45,9 @@ Individual LoadIndividual(const std::string& file) {
   for (const auto& key : genes.Keys()) {
     if (std::find(known.begin(), known.end(), key) == known.end()) {
       const std::string suggestion = SuggestKey(key, known);
-      genes.Fail(key, "unknown gene" + (suggestion.empty() ? std::string()
-                                                           : " (did you mean '" + suggestion +
-                                                                 "'?)"));
+      genes.Fail(
+          key, "unknown gene" +
+                   (suggestion.empty() ? std::string() : " (did you mean '" + suggestion + "'?)"));
     }
     ind.genes[key] = genes.RequireDouble(key);
   }

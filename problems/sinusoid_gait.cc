@@ -73,8 +73,8 @@ SinusoidGait::SinusoidGait(const std::map<std::string, double>& genes, double co
 
 const std::vector<std::string>& SinusoidGait::JointNames() {
   static const std::vector<std::string> names = {
-      "LHipRoll",  "LHipPitch",  "LKneePitch",  "LAnklePitch",  "LAnkleRoll",     "RHipRoll",
-      "RHipPitch", "RKneePitch", "RAnklePitch", "RAnkleRoll",   "LShoulderPitch", "RShoulderPitch"};
+      "LHipRoll",  "LHipPitch",  "LKneePitch",  "LAnklePitch", "LAnkleRoll",     "RHipRoll",
+      "RHipPitch", "RKneePitch", "RAnklePitch", "RAnkleRoll",  "LShoulderPitch", "RShoulderPitch"};
   return names;
 }
 

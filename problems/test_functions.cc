@@ -56,8 +56,8 @@ TestFunction::TestFunction(Kind kind, int dimension) : kind_(kind), dimension_(d
 
 const std::vector<std::string>& TestFunction::Names() {
   // Same order as Kind.
-  static const std::vector<std::string> names = {"sphere",    "ellipsoid", "rosenbrock",
-                                                 "rastrigin", "ackley",    "griewank",
+  static const std::vector<std::string> names = {"sphere",    "ellipsoid",      "rosenbrock",
+                                                 "rastrigin", "ackley",         "griewank",
                                                  "schwefel",  "styblinski_tang"};
   return names;
 }
@@ -127,8 +127,7 @@ double TestFunction::Value(const std::vector<double>& x) const {
       }
       // Grouped so that the value at 0 is exactly 0 rather than a rounding residue.
       const double e = std::exp(1.0);
-      return 20.0 * (1.0 - std::exp(-0.2 * std::sqrt(squares / n))) +
-             (e - std::exp(cosines / n));
+      return 20.0 * (1.0 - std::exp(-0.2 * std::sqrt(squares / n))) + (e - std::exp(cosines / n));
     }
     case Kind::kGriewank: {
       double product = 1.0;

@@ -1,11 +1,11 @@
 #include "problems/genome.h"
 
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
 
 namespace walkopt {
 namespace {
@@ -33,8 +33,8 @@ const GeneSpec& Gene(const GenomeSpec& spec, const std::string& name) {
 
 TEST(GenomeSpecTest, PaperDefaultHasTheAuthorsFreeGenesInOrder) {
   const GenomeSpec spec = GenomeSpec::PaperDefault();
-  EXPECT_EQ(spec.FreeNames(), (std::vector<std::string>{"T", "A", "B", "Oc", "C", "Oj", "tj",
-                                                        "Dp", "Dn", "E"}));
+  EXPECT_EQ(spec.FreeNames(),
+            (std::vector<std::string>{"T", "A", "B", "Oc", "C", "Oj", "tj", "Dp", "Dn", "E"}));
   EXPECT_EQ(spec.FreeCount(), 10);
   EXPECT_EQ(spec.FreeLower(),
             (std::vector<double>{200, -1.0, -0.4, -0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0}));
@@ -66,8 +66,8 @@ genome:
   - {name: ts, lower: 0, upper: 0.5, description: "shoulder phase, free"}
   - {name: Os, fixed: 1.4}
 )");
-  EXPECT_EQ(spec.FreeNames(), (std::vector<std::string>{"T", "A", "B", "Oc", "C", "Oj", "tj",
-                                                        "Dp", "Dn", "ts"}));
+  EXPECT_EQ(spec.FreeNames(),
+            (std::vector<std::string>{"T", "A", "B", "Oc", "C", "Oj", "tj", "Dp", "Dn", "ts"}));
   EXPECT_EQ(Gene(spec, "T").lower, 250);
   EXPECT_EQ(Gene(spec, "T").upper, 400);
   EXPECT_EQ(Gene(spec, "C").lower, 0.2);  // kept
@@ -124,8 +124,9 @@ TEST(GenomeSpecTest, NestedKeyPathIncludesParent) {
     GenomeSpec::FromConfig(root.Child("problem"), "genome");
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(), "s.yaml: problem.genome[0].upper: lower bound -0.4 is above upper "
-                           "bound -0.5");
+    EXPECT_STREQ(e.what(),
+                 "s.yaml: problem.genome[0].upper: lower bound -0.4 is above upper "
+                 "bound -0.5");
   }
 }
 

@@ -1,5 +1,6 @@
 #include "problems/individual.h"
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -8,8 +9,6 @@
 #include <map>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "env/config_reader.h"
 #include "problems/genome.h"
@@ -167,9 +166,9 @@ TEST(PaperIndividualsTest, Table4FlatLoads) {
 TEST(PaperIndividualsTest, Table6RampLoads) {
   const Individual ind = LoadIndividual(Config("paper_table6_ramp.yaml"));
   EXPECT_EQ(ind.name, "paper_table6_ramp");
-  EXPECT_EQ(GenomeSpec::PaperDefault().Compress(ind.genes),
-            (std::vector<double>{235, -0.675, -0.222, -0.176, 1.29, 0.572, 0.127, 0.463, 0.709,
-                                 -0.136}));
+  EXPECT_EQ(
+      GenomeSpec::PaperDefault().Compress(ind.genes),
+      (std::vector<double>{235, -0.675, -0.222, -0.176, 1.29, 0.572, 0.127, 0.463, 0.709, -0.136}));
   EXPECT_EQ(ind.problem["terrain"]["type"].as<std::string>(), "ramp");
   EXPECT_EQ(ind.problem["terrain"]["ramp_angle_deg"].as<double>(), 5.0);
   EXPECT_NO_THROW(SinusoidGait(ind.genes, 0.025));

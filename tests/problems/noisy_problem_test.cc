@@ -1,12 +1,12 @@
 #include "problems/noisy_problem.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <stdexcept>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "problems/test_functions.h"
 

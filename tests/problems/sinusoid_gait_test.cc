@@ -1,13 +1,13 @@
 #include "problems/sinusoid_gait.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <map>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace walkopt {
 namespace {
@@ -34,9 +34,9 @@ constexpr double kTol = 1e-12;
 // T = 250 ms with 25 ms ticks: the phase grows by exactly 0.1 per tick, 10 ticks per cycle.
 // Every gene distinct and non-zero so that a mixed-up gene shows.
 std::map<std::string, double> Genes() {
-  return {{"T", 250},   {"A", -0.6},  {"B", -0.2},   {"Oc", -0.3}, {"C", 1.0},  {"Oj", 0.5},
-          {"tj", 0.25}, {"Dp", 0.4},  {"Dn", 0.3},   {"E", 0.1},   {"th", 0.0}, {"Os", 1.57},
-          {"ts", 0.0},  {"Or", 0.02}, {"Cb", 0.05},  {"Eb", 0.03}};
+  return {{"T", 250},   {"A", -0.6},  {"B", -0.2},  {"Oc", -0.3}, {"C", 1.0},  {"Oj", 0.5},
+          {"tj", 0.25}, {"Dp", 0.4},  {"Dn", 0.3},  {"E", 0.1},   {"th", 0.0}, {"Os", 1.57},
+          {"ts", 0.0},  {"Or", 0.02}, {"Cb", 0.05}, {"Eb", 0.03}};
 }
 
 std::vector<std::vector<double>> RunTicks(SinusoidGait& gait, int ticks) {
@@ -156,10 +156,10 @@ TEST(SinusoidGaitTest, AnklesCompensateCommandedHipAndKnee) {
 TEST(SinusoidGaitTest, HipRollMirroredOnTheRight) {
   SinusoidGait gait(Genes(), kTick);
   const auto t = RunTicks(gait, 50);
-  EXPECT_NEAR(t[42][kLHipRoll], 0.02 + 0.1 * S(0.2), kTol);    // +E, first half
-  EXPECT_NEAR(t[47][kLHipRoll], 0.02 + 0.03 * S(0.7), kTol);   // +Eb, second half
-  EXPECT_NEAR(t[47][kRHipRoll], 0.02 - 0.1 * S(0.2), kTol);    // -E, phase 0.2 at tick 47
-  EXPECT_NEAR(t[42][kRHipRoll], 0.02 - 0.03 * S(0.7), kTol);   // -Eb
+  EXPECT_NEAR(t[42][kLHipRoll], 0.02 + 0.1 * S(0.2), kTol);   // +E, first half
+  EXPECT_NEAR(t[47][kLHipRoll], 0.02 + 0.03 * S(0.7), kTol);  // +Eb, second half
+  EXPECT_NEAR(t[47][kRHipRoll], 0.02 - 0.1 * S(0.2), kTol);   // -E, phase 0.2 at tick 47
+  EXPECT_NEAR(t[42][kRHipRoll], 0.02 - 0.03 * S(0.7), kTol);  // -Eb
   // Around Or the two legs roll to opposite sides.
   EXPECT_GT(t[42][kLHipRoll], 0.02);
   EXPECT_LT(t[47][kRHipRoll], 0.02);

@@ -1,5 +1,7 @@
 #include "problems/test_functions.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -7,8 +9,6 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace walkopt {
 namespace {
@@ -75,8 +75,8 @@ TEST(TestFunctionTest, ValuesComputedByHand) {
   EXPECT_DOUBLE_EQ(Eval("rosenbrock", {-1, 1, 0}), 4 + 100);
   EXPECT_DOUBLE_EQ(Eval("rosenbrock", {3}), 4);
   EXPECT_NEAR(Eval("rastrigin", {1, 0.5}), 20 + (1 - 10) + (0.25 + 10), 1e-12);
-  EXPECT_NEAR(Eval("ackley", {1, 1}),
-              20 * (1 - std::exp(-0.2)) + std::exp(1.0) - std::exp(1.0), 1e-12);
+  EXPECT_NEAR(Eval("ackley", {1, 1}), 20 * (1 - std::exp(-0.2)) + std::exp(1.0) - std::exp(1.0),
+              1e-12);
   EXPECT_NEAR(Eval("ackley", {0.5}), 20 * (1 - std::exp(-0.1)) + std::exp(1.0) - std::exp(-1.0),
               1e-12);
   EXPECT_NEAR(Eval("griewank", {kPi, 0}), 1 + kPi * kPi / 4000 + 1, 1e-12);
