@@ -2,6 +2,7 @@
 #define WALKOPT_STUDY_PARALLEL_EVALUATOR_H_
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -21,6 +22,13 @@ class ParallelEvaluator {
                                          int64_t first_index);
   int threads() const;
   const Problem& prototype() const;
+
+  // Called from the calling thread while a batch runs, at most every `interval_s`, with the
+  // evaluations of the batch completed so far (for the progress heartbeat).
+  using ProgressFn = std::function<void(int64_t done, int64_t total)>;
+  void set_progress(ProgressFn fn, double interval_s);
+  // Debug aid for the kill/resume tests: each evaluation also sleeps this long.
+  void set_eval_delay_ms(int ms);
 
  private:
   class Impl;

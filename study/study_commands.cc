@@ -1,11 +1,153 @@
+// study run | validate | replay | check.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "env/config_reader.h"
+#include "study/check.h"
 #include "study/commands.h"
+#include "study/config.h"
+#include "study/replay.h"
+#include "study/results_writer.h"
+#include "study/runner.h"
 
 namespace walkopt {
+namespace {
 
-// Placeholder until this command family lands.
+struct RunFlags {
+  std::string config;
+  int threads = -1;  // -1: the file's value
+  std::string out;
+  std::optional<uint64_t> seed;
+  bool resume = false;
+  int eval_delay_ms = 0;
+};
+
+StudyOverrides Overrides(const RunFlags& f) {
+  StudyOverrides o;
+  if (f.threads >= 0) o.threads = f.threads;
+  if (!f.out.empty()) o.output = f.out;
+  o.seed = f.seed;
+  return o;
+}
+
+void RegisterRun(CLI::App& app, int& exit_code) {
+  auto flags = std::make_shared<RunFlags>();
+  CLI::App* run = app.add_subcommand("run", "Run a study described by a YAML file");
+  run->add_option("config", flags->config, "Study YAML file")->required();
+  run->add_option("--threads", flags->threads, "Worker threads (0 = all cores)");
+  run->add_option("--out", flags->out, "Results folder (default: the file's output)");
+  run->add_option("--seed", flags->seed, "Seed (replaces the file's)");
+  run->add_flag("--resume", flags->resume, "Continue from the folder's last checkpoint");
+  run->add_option("--debug-eval-delay-ms", flags->eval_delay_ms,
+                  "Debug: sleep this long in every evaluation (kill/resume tests)")
+      ->group("");  // hidden: a test aid, not a study setting
+  run->callback([flags, &exit_code] {
+    const StudyConfig config = LoadStudyConfig(flags->config, Overrides(*flags));
+    RunOptions options;
+    options.resume = flags->resume;
+    options.eval_delay_ms = flags->eval_delay_ms;
+    const RunOutcome outcome = RunStudy(config, options);
+    exit_code = outcome.result.stop_reason == StopReason::kFailure ? 1 : 0;
+  });
+}
+
+void RegisterValidate(CLI::App& app, int& exit_code) {
+  auto file = std::make_shared<std::string>();
+  CLI::App* validate = app.add_subcommand("validate", "Check a study YAML file; runs nothing");
+  validate->add_option("config", *file, "Study YAML file")->required();
+  validate->callback([file, &exit_code] {
+    LoadStudyConfig(*file);
+    std::cout << "ok: " << *file << "\n";
+    exit_code = 0;
+  });
+}
+
+struct ReplayFlags {
+  std::string input;
+  std::optional<int> runs;
+  std::optional<std::string> terrain;
+  uint64_t seed = 0;
+  std::string trace, record;
+  bool no_time_limit = false;
+  std::optional<double> max_distance;
+  int threads = 1;
+  bool json = false;
+};
+
+void RegisterReplay(CLI::App& app, int& exit_code) {
+  auto f = std::make_shared<ReplayFlags>();
+  CLI::App* replay = app.add_subcommand("replay", "Replay an individual (or a study's best)");
+  replay->add_option("individual", f->input, "Individual YAML file or results folder")
+      ->required();
+  replay->add_option("--runs", f->runs, "Episodes (default: the individual's runs)");
+  replay->add_option("--terrain", f->terrain, "flat or ramp (default: the individual's)");
+  replay->add_option("--seed", f->seed, "Seed; run r uses RunSeed(seed, r)");
+  replay->add_option("--trace", f->trace, "Write the gait's joint targets per tick (first run)");
+  replay->add_option("--record", f->record, "Write every body's pose per tick (first run)");
+  replay->add_flag("--no-time-limit", f->no_time_limit, "Walk until a fall (or --max-distance)");
+  replay->add_option("--max-distance", f->max_distance, "End a run after this distance (m)");
+  replay->add_option("--threads", f->threads, "Runs in parallel (0 = all cores)");
+  replay->add_flag("--json", f->json, "Print JSON instead of the table");
+  replay->callback([f, &exit_code] {
+    const Individual individual = LoadReplayIndividual(f->input);
+    ReplayOptions options;
+    options.runs = f->runs;
+    options.terrain = f->terrain;
+    options.seed = f->seed;
+    options.trace_file = f->trace;
+    options.record_file = f->record;
+    if (f->no_time_limit) options.time_limit = 0;
+    options.max_distance = f->max_distance;
+    options.threads = f->threads;
+    const ReplayResult result = Replay(individual, options);
+    if (f->json) {
+      std::cout << ReplayJson(result).dump(2) << "\n";
+    } else {
+      std::cout << result.individual << " on " << result.terrain << ", "
+                << (result.time_limit > 0 ? FormatDouble(result.time_limit) + " s" : "no time limit")
+                << (result.max_distance > 0 ? ", up to " + FormatDouble(result.max_distance) + " m"
+                                            : "")
+                << "\n\n"
+                << FormatRunTable(result.runs) << "\nfitness (mean score): "
+                << FormatDouble(result.fitness) << "\n";
+    }
+    exit_code = 0;
+  });
+}
+
+void RegisterCheck(CLI::App& app, int& exit_code) {
+  auto dir = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  auto options = std::make_shared<CheckOptions>();
+  CLI::App* check =
+      app.add_subcommand("check", "Replay a study's best as the paper did and compare");
+  check->add_option("results", *dir, "Results folder of a walking study")->required();
+  check->add_flag("--json", *json, "Print JSON instead of Markdown");
+  check->add_option("--long-runs", options->long_runs,
+                    "Runs of the flat long test (no time limit, 200 m; 0 skips it)");
+  check->add_option("--threads", options->threads, "Episodes in parallel (0 = all cores)");
+  check->callback([dir, json, options, &exit_code] {
+    if (options->long_runs < 0) throw ConfigError("--long-runs: must be >= 0");
+    const CheckReport report = RunCheck(*dir, *options);
+    const std::string md = CheckMarkdown(report);
+    const std::string js = CheckJson(report).dump(2) + "\n";
+    const std::filesystem::path folder(*dir);
+    WriteFileAtomic(folder / "check.md", md);
+    WriteFileAtomic(folder / "check.json", js);
+    std::cout << (*json ? js : md);
+    exit_code = 0;
+  });
+}
+
+}  // namespace
+
 void RegisterStudyCommands(CLI::App& app, int& exit_code) {
-  (void)app;
-  (void)exit_code;
+  RegisterRun(app, exit_code);
+  RegisterValidate(app, exit_code);
+  RegisterReplay(app, exit_code);
+  RegisterCheck(app, exit_code);
 }
 
 }  // namespace walkopt

@@ -1,0 +1,212 @@
+#include "study/replay.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <thread>
+
+#include "env/config_reader.h"
+#include "env/walking_env.h"
+#include "problems/registry.h"
+#include "study/config.h"
+#include "study/results_writer.h"
+
+namespace walkopt {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
+  return buf;
+}
+
+std::string Pad(const std::string& s, size_t width) {
+  return s.size() >= width ? s : std::string(width - s.size(), ' ') + s;
+}
+
+// The first run's per-tick CSVs: gait targets (--trace) and body poses (--record).
+void WriteTrace(const std::string& file, const std::vector<std::string>& names,
+                const std::vector<std::vector<double>>& rows) {
+  std::string out = "time";
+  for (const auto& n : names) out += "," + n;
+  out += "\n";
+  for (const auto& row : rows) {
+    for (size_t i = 0; i < row.size(); ++i) out += (i ? "," : "") + FormatDouble(row[i]);
+    out += "\n";
+  }
+  WriteFileAtomic(file, out);
+}
+
+void WriteRecord(const std::string& file, WalkingEnv& env) {
+  const std::vector<std::string> bodies = env.Facts().body_names;
+  const auto& traj = env.body_trajectory();
+  const size_t n = traj.empty() ? bodies.size() : traj.front().poses.size();
+  std::string out = "t";
+  for (size_t b = 0; b < n; ++b) {
+    const std::string name = b < bodies.size() ? bodies[b] : "body" + std::to_string(b);
+    for (const char* c : {"x", "y", "z", "qw", "qx", "qy", "qz"}) out += "," + name + "_" + c;
+  }
+  out += "\n";
+  for (const BodyPoses& p : traj) {
+    out += FormatDouble(p.t);
+    for (const auto& pose : p.poses) {
+      for (double v : pose) out += "," + FormatDouble(v);
+    }
+    out += "\n";
+  }
+  WriteFileAtomic(file, out);
+}
+
+RunRecord RunFirst(WalkingProblem& problem, const std::map<std::string, double>& genes,
+                   uint64_t seed, const ReplayOptions& options) {
+  if (!options.record_file.empty()) {
+    // Body recording is switched on through the env, which exists after a first episode.
+    if (!problem.env()) problem.RunEpisode(genes, seed);
+    problem.env()->set_record_bodies(true);
+  }
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> rows;
+  TraceFn trace;
+  if (!options.trace_file.empty()) {
+    trace = [&](double t, const std::vector<std::string>& joints,
+                const std::vector<double>& targets) {
+      if (names.empty()) names = joints;
+      std::vector<double> row = {t};
+      row.insert(row.end(), targets.begin(), targets.end());
+      rows.push_back(std::move(row));
+    };
+  }
+  RunRecord run = problem.RunEpisode(genes, seed, trace);
+  if (!options.trace_file.empty()) WriteTrace(options.trace_file, names, rows);
+  if (!options.record_file.empty()) WriteRecord(options.record_file, *problem.env());
+  return run;
+}
+
+}  // namespace
+
+Individual LoadReplayIndividual(const std::string& path) {
+  if (fs::is_directory(path)) {
+    const fs::path best = fs::path(path) / "best.yaml";
+    if (!fs::exists(best)) throw ConfigError(path + ": no best.yaml in this results folder");
+    return LoadIndividual(best.string());
+  }
+  if (!fs::exists(path)) throw ConfigError(path + ": no such file or folder");
+  return LoadIndividual(path);
+}
+
+std::unique_ptr<WalkingProblem> ReplayProblem(const Individual& individual,
+                                              const ReplayOptions& options) {
+  YAML::Node node = individual.problem && individual.problem.IsMap()
+                        ? YAML::Clone(individual.problem)
+                        : YAML::Node(YAML::NodeType::Map);
+  if (!node["type"]) node["type"] = "walking";
+  const std::string where = individual.name.empty() ? "individual" : individual.name;
+  std::unique_ptr<Problem> problem = MakeProblem(ConfigReader(node, where, "problem"));
+  std::unique_ptr<WalkingProblem> walking(dynamic_cast<WalkingProblem*>(problem.get()));
+  if (!walking) throw ConfigError(where + ": problem: replay needs a walking problem");
+  problem.release();
+  EnvConfig& env = walking->mutable_env_config();
+  if (options.terrain) {
+    if (*options.terrain != "flat" && *options.terrain != "ramp") {
+      throw ConfigError("--terrain: expected flat or ramp, got '" + *options.terrain + "'");
+    }
+    env.terrain.type = *options.terrain;
+  }
+  if (options.time_limit) env.episode.time_limit = std::max(0.0, *options.time_limit);
+  if (options.max_distance) {
+    if (*options.max_distance < 0) throw ConfigError("--max-distance: must be >= 0");
+    env.episode.max_distance = *options.max_distance;
+  }
+  if (options.runs) {
+    if (*options.runs < 1) throw ConfigError("--runs: must be >= 1");
+    walking->set_runs(*options.runs);
+  }
+  return walking;
+}
+
+ReplayResult Replay(const Individual& individual, const ReplayOptions& options) {
+  std::unique_ptr<WalkingProblem> prototype = ReplayProblem(individual, options);
+  ReplayResult result;
+  result.individual = individual.name;
+  result.terrain = prototype->env_config().terrain.type;
+  result.time_limit = prototype->env_config().episode.time_limit;
+  result.max_distance = prototype->env_config().episode.max_distance;
+  const int runs = prototype->runs();
+  result.runs.resize(static_cast<size_t>(runs));
+
+  const int workers = std::min(runs, ResolveThreads(options.threads));
+  std::atomic<int> next{0};
+  std::exception_ptr error;
+  std::mutex mutex;
+  auto work = [&]() {
+    std::unique_ptr<Problem> own = prototype->Clone();
+    auto& problem = static_cast<WalkingProblem&>(*own);
+    for (int r = next++; r < runs; r = next++) {
+      try {
+        const uint64_t seed = WalkingProblem::RunSeed(options.seed, r);
+        result.runs[static_cast<size_t>(r)] =
+            r == 0 ? RunFirst(problem, individual.genes, seed, options)
+                   : problem.RunEpisode(individual.genes, seed);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!error) error = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+
+  double sum = 0;
+  for (const auto& r : result.runs) sum += r.score;
+  result.fitness = runs > 0 ? sum / runs : 0;
+  return result;
+}
+
+std::string FormatRunTable(const std::vector<RunRecord>& runs) {
+  const std::vector<size_t> w = {4, 8, 8, 8, 9, 5, 8};
+  auto row = [&](const std::vector<std::string>& cells) {
+    // Run label left-aligned, numbers right-aligned.
+    std::string line = cells[0] + std::string(w[0] - std::min(w[0], cells[0].size()), ' ');
+    for (size_t i = 1; i < cells.size(); ++i) line += "  " + Pad(cells[i], w[i]);
+    return line + "\n";
+  };
+  std::string out = row({"Run", "T (s)", "dx (m)", "dy (m)", "Vx (m/s)", "fell", "score"});
+  double t = 0, dx = 0, dy = 0, vx = 0, score = 0;
+  int fell = 0;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const RunRecord& r = runs[i];
+    out += row({std::to_string(i + 1), Fixed(r.duration_s, 2), Fixed(r.dx, 3), Fixed(r.dy, 3),
+                Fixed(r.vx, 3), r.fell ? "yes" : "no", Fixed(r.score, 1)});
+    t += r.duration_s, dx += r.dx, dy += r.dy, vx += r.vx, score += r.score;
+    fell += r.fell ? 1 : 0;
+  }
+  if (!runs.empty()) {
+    const double n = static_cast<double>(runs.size());
+    out += row({"AVG", Fixed(t / n, 2), Fixed(dx / n, 3), Fixed(dy / n, 3), Fixed(vx / n, 3),
+                std::to_string(fell) + "/" + std::to_string(runs.size()), Fixed(score / n, 1)});
+  }
+  return out;
+}
+
+nlohmann::json ReplayJson(const ReplayResult& result) {
+  nlohmann::json j;
+  j["individual"] = result.individual;
+  j["terrain"] = result.terrain;
+  j["time_limit"] = result.time_limit;
+  j["max_distance"] = result.max_distance;
+  j["runs"] = nlohmann::json::array();
+  for (const auto& r : result.runs) j["runs"].push_back(RunJson(r));
+  j["fitness"] = result.fitness;
+  return j;
+}
+
+}  // namespace walkopt
