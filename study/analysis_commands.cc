@@ -1,11 +1,118 @@
+// `study bench` (optimizer comparison over seeds) and `study plot` (the paper's figures).
+#include <cerrno>
+#include <cmath>
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "env/config_reader.h"
+#include "study/bench.h"
 #include "study/commands.h"
+#include "study/plot.h"
 
 namespace walkopt {
+namespace {
 
-// Placeholder until this command family lands.
+struct BenchArgs {
+  std::string config;
+  std::string out;
+  std::string threads = "0";
+  bool no_plot = false;
+  bool quiet = false;
+};
+
+struct PlotArgs {
+  PlotOptions options;
+  std::string joints;
+  std::string t_from = "0";
+  std::string t_to = "3";
+};
+
+double ParseNumberFlag(const std::string& flag, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v)) {
+    throw ConfigError(flag + ": expected a finite number, got '" + text + "'");
+  }
+  return v;
+}
+
+int ParseThreads(const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno != 0 || v < 0 || v > 1024) {
+    throw ConfigError("--threads: expected 0 (all cores) .. 1024, got '" + text + "'");
+  }
+  return static_cast<int>(v);
+}
+
+int RunBenchCommand(const BenchArgs& args) {
+  const int threads = ParseThreads(args.threads);
+  const BenchConfig config = LoadBenchConfig(args.config);
+  const std::string out = args.out.empty() ? "results/bench/" + config.name : args.out;
+  if (!args.no_plot) GnuplotTerminal(100, 100);  // fail before hours of runs, not after
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<BenchRun> runs = RunBench(config, threads, args.quiet ? nullptr : &std::cerr);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  WriteBenchResults(config, runs, out, !args.no_plot);
+  std::cout << BenchTableMarkdown(config, SummarizeBench(config, runs)) << "\n"
+            << "wrote " << out << "/ (" << runs.size() << " runs in " << FormatDouble(wall)
+            << " s wall)\n";
+  int failed = 0;
+  for (const BenchRun& r : runs) failed += r.stop_reason == StopReason::kFailure;
+  if (failed > 0) {
+    std::cerr << "study bench: " << failed << " runs failed (see the message column of "
+              << out << "/runs.csv)\n";
+    return 1;
+  }
+  return 0;
+}
+
+int RunPlotCommand(PlotArgs args) {
+  args.options.t_from = ParseNumberFlag("--t-from", args.t_from);
+  args.options.t_to = ParseNumberFlag("--t-to", args.t_to);
+  std::stringstream joints(args.joints);
+  for (std::string j; std::getline(joints, j, ',');) {
+    if (!j.empty()) args.options.joints.push_back(j);
+  }
+  for (const std::string& png : PlotStudyResults(args.options)) std::cout << png << "\n";
+  return 0;
+}
+
+}  // namespace
+
 void RegisterAnalysisCommands(CLI::App& app, int& exit_code) {
-  (void)app;
-  (void)exit_code;
+  CLI::App* bench = app.add_subcommand(
+      "bench", "Compare optimizers over problems and seeds (runs.csv, table.md, ECDF plots)");
+  auto b = std::make_shared<BenchArgs>();
+  bench->add_option("config", b->config, "Bench YAML file")->required();
+  bench->add_option("--out", b->out, "Output folder (default results/bench/<bench>)");
+  bench->add_option("--threads", b->threads, "Threads, 0 = all cores (default 0)");
+  bench->add_flag("--no-plot", b->no_plot, "Skip the ECDF figures (no gnuplot needed)");
+  bench->add_flag("--quiet", b->quiet, "No per-run progress lines");
+  bench->callback([b, &exit_code] { exit_code = RunBenchCommand(*b); });
+
+  CLI::App* plot = app.add_subcommand(
+      "plot", "Draw the paper's Figures 11-14 (PNG via gnuplot) from a results folder");
+  auto p = std::make_shared<PlotArgs>();
+  plot->add_option("results", p->options.results_dir, "Results folder of a study")->required();
+  plot->add_option("--out", p->options.out_dir, "Output folder (default <results>/plots)");
+  plot->add_option("--trace", p->options.trace,
+                   "Joint trace CSV (time, one column per joint); default <results>/trace.csv");
+  plot->add_option("--compare-trace", p->options.compare_trace,
+                   "A second individual's joint trace, overlaid");
+  plot->add_option("--trace-label", p->options.trace_label, "Legend of --trace");
+  plot->add_option("--compare-label", p->options.compare_label, "Legend of --compare-trace");
+  plot->add_option("--joints", p->joints,
+                   "Comma-separated joints (default LHipPitch,LKneePitch,LShoulderPitch,LHipRoll)");
+  plot->add_option("--t-from", p->t_from, "Start of the joint plot window, s (default 0)");
+  plot->add_option("--t-to", p->t_to, "End of the joint plot window, s (default 3)");
+  plot->callback([p, &exit_code] { exit_code = RunPlotCommand(*p); });
 }
 
 }  // namespace walkopt

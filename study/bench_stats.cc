@@ -58,17 +58,17 @@ std::optional<int64_t> EvaluationsToTarget(const std::vector<TracePoint>& trace,
   return std::nullopt;
 }
 
-double SuccessRate(const std::vector<RunOutcome>& runs) {
+double SuccessRate(const std::vector<RunLength>& runs) {
   if (runs.empty()) return 0;
   const auto successes = std::count_if(runs.begin(), runs.end(),
-                                       [](const RunOutcome& r) { return r.evals_to_target; });
+                                       [](const RunLength& r) { return r.evals_to_target; });
   return static_cast<double>(successes) / static_cast<double>(runs.size());
 }
 
-double AverageRunningTime(const std::vector<RunOutcome>& runs) {
+double AverageRunningTime(const std::vector<RunLength>& runs) {
   double total = 0;
   int successes = 0;
-  for (const RunOutcome& r : runs) {
+  for (const RunLength& r : runs) {
     if (r.evals_to_target) {
       total += static_cast<double>(*r.evals_to_target);
       ++successes;
@@ -80,9 +80,9 @@ double AverageRunningTime(const std::vector<RunOutcome>& runs) {
   return total / successes;
 }
 
-std::vector<EcdfPoint> Ecdf(const std::vector<RunOutcome>& runs) {
+std::vector<EcdfPoint> Ecdf(const std::vector<RunLength>& runs) {
   std::map<int64_t, int> hits;  // ordered: the ECDF is cumulative in evaluations
-  for (const RunOutcome& r : runs) {
+  for (const RunLength& r : runs) {
     if (r.evals_to_target) ++hits[*r.evals_to_target];
   }
   std::vector<EcdfPoint> points;

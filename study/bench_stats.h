@@ -40,17 +40,17 @@ struct TracePoint {
 std::optional<int64_t> EvaluationsToTarget(const std::vector<TracePoint>& trace, double target);
 
 // What aRT and the ECDF need of one run.
-struct RunOutcome {
+struct RunLength {
   int64_t evaluations = 0;                // evaluations the run spent
   std::optional<int64_t> evals_to_target;  // set when the run reached the target
 };
 
-double SuccessRate(const std::vector<RunOutcome>& runs);
+double SuccessRate(const std::vector<RunLength>& runs);
 
 // COCO's average running time: evaluations summed over all runs (a successful run counts its
 // evaluations to the target, an unsuccessful one all it spent) over the number of successes.
 // +inf without a success (and for no runs at all).
-double AverageRunningTime(const std::vector<RunOutcome>& runs);
+double AverageRunningTime(const std::vector<RunLength>& runs);
 
 // Empirical run-length distribution: after `evaluations` evaluations, `fraction` of all runs
 // had reached the target. One point per distinct success count, ascending; a step function.
@@ -58,7 +58,7 @@ struct EcdfPoint {
   int64_t evaluations = 0;
   double fraction = 0;
 };
-std::vector<EcdfPoint> Ecdf(const std::vector<RunOutcome>& runs);
+std::vector<EcdfPoint> Ecdf(const std::vector<RunLength>& runs);
 
 }  // namespace walkopt
 

@@ -56,19 +56,19 @@ TEST(BenchStatsTest, EvaluationsToTargetIsTheFirstTracePointAtOrBelowIt) {
 TEST(BenchStatsTest, AverageRunningTimeFollowsCoco) {
   // Two successes (100 and 300 evaluations) and a failure that spent 1000:
   // (100 + 300 + 1000) / 2 = 700.
-  const std::vector<RunOutcome> runs = {{500, 100}, {1000, std::nullopt}, {400, 300}};
+  const std::vector<RunLength> runs = {{500, 100}, {1000, std::nullopt}, {400, 300}};
   EXPECT_DOUBLE_EQ(AverageRunningTime(runs), 700.0);
   EXPECT_DOUBLE_EQ(SuccessRate(runs), 2.0 / 3.0);
   // With every run successful, aRT is the mean evaluations to target.
   EXPECT_DOUBLE_EQ(AverageRunningTime({{9, 10}, {9, 30}}), 20.0);
-  const std::vector<RunOutcome> failures = {{1000, std::nullopt}, {800, std::nullopt}};
+  const std::vector<RunLength> failures = {{1000, std::nullopt}, {800, std::nullopt}};
   EXPECT_EQ(AverageRunningTime(failures), std::numeric_limits<double>::infinity());
   EXPECT_DOUBLE_EQ(SuccessRate(failures), 0.0);
   EXPECT_EQ(AverageRunningTime({}), std::numeric_limits<double>::infinity());
 }
 
 TEST(BenchStatsTest, EcdfCountsFractionOfAllRunsAtEachSuccess) {
-  const std::vector<RunOutcome> runs = {
+  const std::vector<RunLength> runs = {
       {1000, 100}, {1000, 300}, {1000, std::nullopt}, {1000, 100}};
   const std::vector<EcdfPoint> ecdf = Ecdf(runs);
   ASSERT_EQ(ecdf.size(), 2u);

@@ -1,0 +1,203 @@
+// `study plot` on small synthetic results folders: the PNGs exist and are real images.
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "study/plot.h"
+
+namespace walkopt {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Output {
+  int code = -1;
+  std::string out;
+  std::string err;
+};
+
+Output Study(const std::string& args) {
+  const std::string err_file =
+      (fs::temp_directory_path() / ("plot_test_err_" + std::to_string(getpid()))).string();
+  const std::string command = std::string(WALKOPT_STUDY_BIN) + " " + args + " 2>" + err_file;
+  Output o;
+  FILE* pipe = popen(command.c_str(), "r");
+  char buf[4096];
+  for (size_t n; (n = fread(buf, 1, sizeof(buf), pipe)) > 0;) o.out.append(buf, n);
+  const int status = pclose(pipe);
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err_file);
+  o.err.assign(std::istreambuf_iterator<char>(in), {});
+  fs::remove(err_file);
+  return o;
+}
+
+// PNG signature, then the IHDR chunk's big-endian width and height.
+bool IsPng(const fs::path& file, int min_width = 300) {
+  std::ifstream in(file, std::ios::binary);
+  const std::string bytes(std::istreambuf_iterator<char>(in), {});
+  if (bytes.size() < 5000 || bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) return false;
+  if (bytes.compare(12, 4, "IHDR") != 0) return false;
+  auto be32 = [&](size_t at) {
+    return (static_cast<unsigned char>(bytes[at]) << 24) |
+           (static_cast<unsigned char>(bytes[at + 1]) << 16) |
+           (static_cast<unsigned char>(bytes[at + 2]) << 8) |
+           static_cast<unsigned char>(bytes[at + 3]);
+  };
+  return static_cast<int>(be32(16)) >= min_width && be32(20) >= 200u;
+}
+
+class PlotCliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("plot_cli_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+            std::to_string(getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "results/trajectories");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  void Write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+  }
+
+  // A walking-like study: 4 generations of 12 scores that improve, each generation's best
+  // trajectory, two long runs, and two joint traces with the gait's shape.
+  void WriteResults() {
+    std::ostringstream evals, gens;
+    evals << "index,generation,seed,T,A,fitness\n";
+    gens << "generation,evaluations,best,mean,median,q1,q3,min,max,best_so_far,elapsed_s\n";
+    int index = 0;
+    for (int g = 1; g <= 4; ++g) {
+      for (int i = 0; i < 12; ++i, ++index) {
+        const double score = 20 * g + 3 * i + (i == 11 ? 60 : 0);  // one outlier a generation
+        evals << index << "," << g << "," << 1000 + index << ",300,-0.5," << score << "\n";
+      }
+      gens << g << "," << 12 * g << "," << 20 * g + 93 << ",40,36,28,45,20,93,93,1.5\n";
+    }
+    Write("results/evaluations.csv", evals.str());
+    Write("results/generations.csv", gens.str());
+    Write("results/summary.json", R"({"problem": "walking", "optimizer": "ga"})");
+    for (int g = 1; g <= 4; ++g) {
+      std::ostringstream traj;
+      traj << "t,x,y,z\n";
+      for (int k = 0; k <= 60; ++k) {
+        const double t = 0.25 * k;
+        traj << t << "," << 0.1 * g * t << "," << -0.01 * g * t + 0.02 * std::sin(3 * t)
+             << ",0.31\n";
+      }
+      Write("results/trajectories/gen_" + std::to_string(g) + ".csv", traj.str());
+    }
+    for (int r = 1; r <= 2; ++r) {
+      std::ostringstream run;
+      run << "t,x,y,z\n";
+      for (int k = 0; k <= 100; ++k) {
+        run << k << "," << 0.5 * k << "," << (r == 1 ? 1 : -1) * 0.0005 * k * k << ",0.31\n";
+      }
+      Write("results/long_run_" + std::to_string(r) + ".csv", run.str());
+    }
+    for (const auto& [name, amp] : {std::pair{"results/trace.csv", 1.0}, {"ramp.csv", 0.5}}) {
+      std::ostringstream trace;
+      trace << "time,LHipRoll,LHipPitch,LKneePitch,LAnklePitch,LShoulderPitch\n";
+      for (int k = 0; k <= 200; ++k) {
+        const double t = 0.025 * k, s = std::sin(2 * M_PI * t / 0.3);
+        trace << t << "," << -0.01 * amp * s << "," << -0.2 - 0.8 * amp * s << ","
+              << 0.6 + 3 * amp * std::max(0.0, s) << ",0," << 1.57 + 0.3 * s << "\n";
+      }
+      Write(name, trace.str());
+    }
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(PlotCliTest, DrawsFiguresElevenToFourteen) {
+  WriteResults();
+  const fs::path results = dir_ / "results";
+  const Output o = Study("plot " + results.string() + " --compare-trace " +
+                         (dir_ / "ramp.csv").string() + " --trace-label plane --compare-label ramp");
+  ASSERT_EQ(o.code, 0) << o.err;
+  for (const char* png : {"fig11_scores.png", "fig12_trajectories.png", "fig13_long_runs.png",
+                          "fig14_joints.png"}) {
+    EXPECT_TRUE(IsPng(results / "plots" / png)) << png;
+    EXPECT_NE(o.out.find(png), std::string::npos) << o.out;
+    // The gnuplot script stays beside the figure, so it can be edited and re-run.
+    EXPECT_TRUE(fs::exists(results / "plots" / (fs::path(png).stem().string() + ".gp")));
+  }
+  // The outliers (one per generation) were found by the Tukey rule.
+  std::ifstream outliers(results / "plots/fig11_outliers.dat");
+  int lines = 0;
+  for (std::string line; std::getline(outliers, line);) lines += !line.empty();
+  EXPECT_EQ(lines, 4);
+}
+
+TEST_F(PlotCliTest, UsesGenerationsCsvWithoutEvaluationsAndHonoursOut) {
+  WriteResults();
+  fs::remove(dir_ / "results/evaluations.csv");
+  fs::remove_all(dir_ / "results/trajectories");
+  const fs::path out = dir_ / "figs";
+  const Output o = Study("plot " + (dir_ / "results").string() + " --out " + out.string() +
+                         " --joints LKneePitch,LHipPitch --t-from 1 --t-to 2");
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_TRUE(IsPng(out / "fig11_scores.png"));
+  EXPECT_FALSE(fs::exists(out / "fig12_trajectories.png"));
+  EXPECT_TRUE(IsPng(out / "fig14_joints.png"));
+  std::ifstream gp(out / "fig11_scores.gp");
+  const std::string script(std::istreambuf_iterator<char>(gp), {});
+  EXPECT_NE(script.find("generations.csv"), std::string::npos);
+}
+
+TEST_F(PlotCliTest, BadInputIsExitTwoAndWritesNothing) {
+  const std::string results = (dir_ / "results").string();
+  Output o = Study("plot " + results);
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("nothing to plot"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(dir_ / "results/plots"));
+
+  o = Study("plot " + (dir_ / "missing").string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("no such directory"), std::string::npos) << o.err;
+
+  WriteResults();
+  o = Study("plot " + results + " --joints LNoSuchJoint");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("no column 'LNoSuchJoint'"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(dir_ / "results/plots"));
+
+  o = Study("plot " + results + " --t-to abc");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("--t-to: expected a finite number"), std::string::npos) << o.err;
+
+  Write("results/evaluations.csv", "index,generation,fitness\n0,1,12\n1,1,oops\n");
+  o = Study("plot " + results);
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("evaluations.csv: line 3: column 'fitness': expected a number, got 'oops'"),
+            std::string::npos)
+      << o.err;
+  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+  EXPECT_FALSE(fs::exists(dir_ / "results/plots"));
+}
+
+TEST(PlotHelpersTest, CsvFieldsRoundTripThroughTheReader) {
+  const fs::path file = fs::temp_directory_path() / ("csv_" + std::to_string(getpid()));
+  std::ofstream(file) << "a,b\n" << CsvField("x,y") << "," << CsvField("say \"hi\"") << "\n";
+  const CsvTable t = ReadCsv(file.string());
+  fs::remove(file);
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_EQ(t.rows[0][0], "x,y");
+  EXPECT_EQ(t.rows[0][1], "say \"hi\"");
+  EXPECT_EQ(t.Column("b"), 1);
+  EXPECT_EQ(t.Column("c"), -1);
+}
+
+}  // namespace
+}  // namespace walkopt
