@@ -48,11 +48,14 @@ std::string WithSuggestion(const std::string& what, const std::string& name,
 }
 
 void ReadBudget(const ConfigReader& budget, StudyConfig& config) {
+  for (const char* key : {"max_evaluations", "max_generations", "max_wall_seconds", "target"}) {
+    budget.Allow(key);
+  }
+  budget.CheckNoUnknownKeys();
   config.max_evaluations = budget.GetInt("max_evaluations", 0);
   config.max_generations = budget.GetInt("max_generations", 0);
   config.max_wall_seconds = budget.GetDouble("max_wall_seconds", 0);
   if (budget.Has("target")) config.target_fitness = budget.GetDouble("target", 0);
-  budget.CheckNoUnknownKeys();
   if (config.max_evaluations < 0) budget.Fail("max_evaluations", "must be >= 0");
   if (config.max_generations < 0) budget.Fail("max_generations", "must be >= 0");
   if (config.max_wall_seconds < 0) budget.Fail("max_wall_seconds", "must be >= 0");
@@ -87,11 +90,13 @@ void ReadProblem(const ConfigReader& root, StudyConfig& config) {
 void ReadOptimizer(const ConfigReader& root, StudyConfig& config) {
   if (!root.Has("optimizer")) root.Fail("optimizer", "required mapping is missing");
   const ConfigReader optimizer = root.Child("optimizer");
+  optimizer.Allow("name");
+  optimizer.Allow("params");
+  optimizer.CheckNoUnknownKeys();
   config.optimizer_name = optimizer.RequireString("name");
   const ConfigReader params = optimizer.Child("params");
   config.optimizer_params = YamlToJson(params.node());
   if (config.optimizer_params.is_null()) config.optimizer_params = nlohmann::json::object();
-  optimizer.CheckNoUnknownKeys();
   const std::vector<std::string> names = OptimizerNames();
   if (std::find(names.begin(), names.end(), config.optimizer_name) == names.end()) {
     optimizer.Fail("name", WithSuggestion("unknown optimizer '" + config.optimizer_name + "'",
@@ -159,6 +164,12 @@ int ResolveThreads(int configured) {
 
 StudyConfig LoadStudyConfig(const std::string& file, const StudyOverrides& overrides) {
   const ConfigReader root = ConfigReader::FromFile(file);
+  // Unknown keys first, so a misspelt section is reported as such, not as a missing one.
+  for (const char* key : {"study", "seed", "threads", "output", "checkpoint_every", "problem",
+                          "optimizer", "budget"}) {
+    root.Allow(key);
+  }
+  root.CheckNoUnknownKeys();
   StudyConfig config;
   config.file = file;
   config.name = root.RequireString("study");
@@ -178,7 +189,6 @@ StudyConfig LoadStudyConfig(const std::string& file, const StudyOverrides& overr
   ReadProblem(root, config);
   ReadOptimizer(root, config);
   ReadBudget(root.Child("budget"), config);
-  root.CheckNoUnknownKeys();
 
   if (overrides.threads) {
     if (*overrides.threads < 0) throw ConfigError("--threads: must be >= 0");

@@ -1,5 +1,7 @@
 #include "study/problem_objective.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -25,7 +27,7 @@ void ProblemObjective::set_replay_cache(std::vector<EvaluatedPoint> cache) {
   cache_ = std::move(cache);
 }
 
-std::vector<double> ProblemObjective::EvaluateBatch(const std::vector<Vector>& xs) {
+std::vector<EvaluatedPoint> ProblemObjective::EvaluatePoints(const std::vector<Vector>& xs) {
   const int64_t first = next_index_;
   std::vector<EvaluatedPoint> points(xs.size());
   std::vector<Vector> fresh_xs;
@@ -57,12 +59,52 @@ std::vector<double> ProblemObjective::EvaluateBatch(const std::vector<Vector>& x
     for (size_t k = 0; k < fresh_at.size(); ++k) points[fresh_at[k]].record = std::move(records[k]);
   }
   next_index_ += static_cast<int64_t>(xs.size());
-
-  std::vector<double> objectives;
-  objectives.reserve(points.size());
-  for (const auto& p : points) objectives.push_back(MinimizedObjective(sense_, p.record.fitness));
   if (on_batch_) on_batch_(points);
+  return points;
+}
+
+std::vector<double> ProblemObjective::EvaluateBatch(const std::vector<Vector>& xs) {
+  std::vector<double> objectives;
+  for (const auto& p : EvaluatePoints(xs)) {
+    objectives.push_back(MinimizedObjective(sense_, p.record.fitness));
+  }
   return objectives;
+}
+
+int ProblemObjective::NumResiduals() const {
+  if (num_residuals_ < 0) {
+    const Problem& problem = evaluator_.prototype();
+    std::vector<double> mid;
+    const std::vector<double> lo = problem.Lower(), hi = problem.Upper();
+    for (size_t i = 0; i < lo.size(); ++i) mid.push_back(0.5 * (lo[i] + hi[i]));
+    num_residuals_ = static_cast<int>(problem.Clone()->Evaluate(mid, 0).residuals.size());
+  }
+  return num_residuals_ > 0 ? num_residuals_ : BatchObjective::NumResiduals();
+}
+
+std::vector<Vector> ProblemObjective::EvaluateResidualsBatch(const std::vector<Vector>& xs) {
+  NumResiduals();  // probes once
+  if (num_residuals_ == 0) {
+    return BatchObjective::EvaluateResidualsBatch(xs);
+  }
+  const size_t n = static_cast<size_t>(num_residuals_);
+  std::vector<EvaluatedPoint> points = EvaluatePoints(xs);
+  std::vector<Vector> out;
+  for (auto& p : points) {
+    if (p.from_cache && p.record.residuals.empty()) {
+      p.record.residuals =
+          evaluator_.Evaluate({p.x}, base_seed_, p.index).front().residuals;
+    }
+    Vector r = p.record.residuals;
+    if (r.size() != n) {
+      // A genome the problem could not evaluate: spread its (worst) objective over the
+      // residuals so sum r^2 still equals it, capped to stay finite for Ceres.
+      const double f = std::min(std::abs(MinimizedObjective(sense_, p.record.fitness)), 1e200);
+      r.assign(n, std::sqrt(f / static_cast<double>(n)));
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
 }
 
 }  // namespace walkopt

@@ -36,6 +36,14 @@ class ProblemObjective : public BatchObjective {
 
   std::vector<double> EvaluateBatch(const std::vector<Vector>& xs) override;
 
+  // Least-squares view for ceres:lsq: the problem's own residuals (sum r^2 = objective for the
+  // test functions). A problem without residuals (the walking problem) keeps the framework's
+  // default single residual. The count is learnt from one probe evaluation of a spare clone,
+  // which is not part of the study. Residuals are not stored in evaluations.csv, so a cached
+  // point's residuals are recomputed under its own seed (deterministic, not a new evaluation).
+  int NumResiduals() const override;
+  std::vector<Vector> EvaluateResidualsBatch(const std::vector<Vector>& xs) override;
+
   void set_on_batch(BatchFn fn) { on_batch_ = std::move(fn); }
   // cache[i] must be evaluation i (index == i).
   void set_replay_cache(std::vector<EvaluatedPoint> cache);
@@ -45,6 +53,8 @@ class ProblemObjective : public BatchObjective {
   Sense sense() const { return sense_; }
 
  private:
+  std::vector<EvaluatedPoint> EvaluatePoints(const std::vector<Vector>& xs);
+
   ParallelEvaluator& evaluator_;
   uint64_t base_seed_;
   int64_t next_index_;
@@ -52,6 +62,7 @@ class ProblemObjective : public BatchObjective {
   BatchFn on_batch_;
   std::vector<EvaluatedPoint> cache_;
   int64_t cache_hits_ = 0;
+  mutable int num_residuals_ = -1;  // -1: not probed yet; 0: the problem has none
 };
 
 }  // namespace walkopt

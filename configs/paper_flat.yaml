@@ -1,0 +1,33 @@
+# The paper's flat-floor experiment (Villela & Colombini, Section 5.1), with the settings the
+# authors' code used (shared/paper/implementation-facts.md). Run: bin/study run configs/paper_flat.yaml
+study: paper_flat
+seed: 100                 # the authors' GAlib seed
+threads: 0                # all cores; results do not depend on it
+checkpoint_every: 1
+problem:
+  type: walking
+  runs: 3                 # each individual walks 3 times; fitness = mean equation-5 score
+  terrain: {type: flat}
+  episode:
+    control_tick: 0.025   # 25 ms: the paper halved V-REP's default 50 ms
+    time_limit: 15.0      # 600 ticks
+    fall_drop: 0.15       # fall: torso 0.15 m below its highest height so far
+  # genome: the default is Table 1 with the authors' bounds (GenomeSpec::PaperDefault)
+optimizer:
+  name: ga                # GAlib's steady-state GA
+  params:
+    population: 150
+    replacement: 0.8      # 120 offspring a generation
+    crossover_probability: 0.9
+    blx_alpha: 0.5
+    bound_handling: none  # GAlib's blend crossover does not clip children
+    mutation_probability: 0.05
+    mutation_stddev: 1.0
+    selection: roulette
+    scaling_multiplier: 1.2   # GAlib's default linear scaling
+    # "evolved ... until there were no significant improvements between two subsequent
+    # generations": stop once the best improves by less than 1% from one generation to the next.
+    convergence_threshold: 0.01
+    convergence_generations: 1
+budget:
+  max_generations: 20     # 150 + 20 * 120 = 2550 evaluations at most

@@ -1,0 +1,115 @@
+// The comparison against the paper's published figures.
+#include "study/check.h"
+
+#include <gtest/gtest.h>
+
+namespace walkopt {
+namespace {
+
+RunRecord Run(double duration, double dx, double score, bool fell = false,
+              double distance = -1) {
+  RunRecord r;
+  r.duration_s = duration;
+  r.dx = dx;
+  r.vx = duration > 0 ? dx / duration : 0;
+  r.score = score;
+  r.fell = fell;
+  r.distance = distance >= 0 ? distance : dx;
+  return r;
+}
+
+const CheckRow& Row(const std::vector<CheckRow>& rows, const std::string& quantity) {
+  for (const auto& r : rows) {
+    if (r.published.quantity == quantity) return r;
+  }
+  throw std::runtime_error("no row " + quantity);
+}
+
+TEST(StudyCheckTest, CompareUsesFivePercentAndTheQuantitysDirection) {
+  EXPECT_EQ(Compare(8.1, 8.1, true), Verdict::kMatches);
+  EXPECT_EQ(Compare(7.7, 8.1, true), Verdict::kMatches);  // -4.9%
+  EXPECT_EQ(Compare(7.6, 8.1, true), Verdict::kShort);    // -6.2%
+  EXPECT_EQ(Compare(8.6, 8.1, true), Verdict::kBeats);
+  EXPECT_EQ(Compare(0.5, 1.0, false), Verdict::kBeats);  // fewer falls is better
+  EXPECT_EQ(Compare(1.0, 1.0, false), Verdict::kMatches);
+  EXPECT_EQ(ToString(Verdict::kShort), "short");
+}
+
+TEST(StudyCheckTest, PublishedTableHoldsThePapersFigures) {
+  EXPECT_DOUBLE_EQ(FindPublished("flat", "dx_mean").value, 8.1);
+  EXPECT_DOUBLE_EQ(FindPublished("flat", "vx_mean").value, 0.54);
+  EXPECT_DOUBLE_EQ(FindPublished("flat", "score_mean").value, 260);
+  EXPECT_DOUBLE_EQ(FindPublished("ramp", "dx_mean").value, 4.9);
+  EXPECT_DOUBLE_EQ(FindPublished("ramp", "vx_mean").value, 0.326);
+  EXPECT_DOUBLE_EQ(FindPublished("long", "past_50m").value, 0.9);
+  EXPECT_DOUBLE_EQ(FindPublished("long", "reached_200m").value, 0.1);
+  for (const auto& f : PublishedFigures()) EXPECT_FALSE(f.source.empty()) << f.quantity;
+  EXPECT_THROW(FindPublished("flat", "nothing"), std::invalid_argument);
+}
+
+TEST(StudyCheckTest, ShortNumbersAreMarkedShort) {
+  ReplayResult main;
+  // A gait that falls after 4 s having walked 1 m: short on everything.
+  main.runs = {Run(4, 1, 30, true), Run(4, 1, 30, true), Run(4, 1, 30, true)};
+  const auto rows = MainRows("flat", main);
+  ASSERT_EQ(rows.size(), 4u);
+  for (const auto& r : rows) EXPECT_EQ(r.verdict, Verdict::kShort) << r.published.quantity;
+  EXPECT_DOUBLE_EQ(Row(rows, "dx_mean").measured, 1.0);
+  EXPECT_DOUBLE_EQ(Row(rows, "vx_mean").measured, 0.25);
+}
+
+TEST(StudyCheckTest, PaperLikeNumbersMatchAndBetterOnesBeat) {
+  ReplayResult main;
+  main.runs = {Run(15, 8.1, 260), Run(15, 8.0, 258), Run(15, 8.2, 262)};
+  const auto flat = MainRows("flat", main);
+  for (const auto& r : flat) EXPECT_EQ(r.verdict, Verdict::kMatches) << r.published.quantity;
+  ReplayResult ramp;
+  ramp.runs = {Run(15, 6, 150), Run(15, 6, 150), Run(15, 6, 150)};
+  const auto rows = MainRows("ramp", ramp);
+  EXPECT_EQ(rows.size(), 3u);  // the ramp score is not published
+  EXPECT_EQ(Row(rows, "dx_mean").verdict, Verdict::kBeats);
+  EXPECT_EQ(Row(rows, "duration_mean").verdict, Verdict::kMatches);
+}
+
+TEST(StudyCheckTest, LongAndTransferRowsCountRuns) {
+  ReplayResult long_test;
+  for (int i = 0; i < 8; ++i) long_test.runs.push_back(Run(100, 55, 0, true, 55));
+  long_test.runs.push_back(Run(100, 30, 0, true, 30));
+  RunRecord capped = Run(370, 200, 0, false, 200);
+  capped.end_reason = "max_distance";
+  long_test.runs.push_back(capped);
+  const auto rows = LongRows(long_test);
+  EXPECT_EQ(Row(rows, "past_50m").measured_text, "9/10");
+  EXPECT_EQ(Row(rows, "past_50m").published_text, "9/10");
+  EXPECT_EQ(Row(rows, "past_50m").verdict, Verdict::kMatches);
+  EXPECT_EQ(Row(rows, "reached_200m").verdict, Verdict::kMatches);
+
+  ReplayResult fewer;
+  fewer.runs.assign(10, Run(60, 20, 0, true, 20));
+  EXPECT_EQ(Row(LongRows(fewer), "past_50m").verdict, Verdict::kShort);
+
+  ReplayResult transfer;
+  transfer.runs = {Run(3, 0.6, 10, true), Run(3, 0.6, 10, true), Run(3, 0.6, 10, true)};
+  EXPECT_EQ(TransferRows(transfer)[0].verdict, Verdict::kMatches);  // falls, as in the paper
+  transfer.runs = {Run(15, 4, 100), Run(15, 4, 100), Run(15, 4, 100)};
+  EXPECT_EQ(TransferRows(transfer)[0].verdict, Verdict::kBeats);
+  EXPECT_EQ(TransferRows(transfer)[0].measured_text, "0/3");
+}
+
+TEST(StudyCheckTest, MarkdownHasOneRowPerFigure) {
+  CheckReport report;
+  report.individual = "x_best";
+  report.terrain = "flat";
+  report.main.runs = {Run(4, 1, 30, true)};
+  report.rows = MainRows("flat", report.main);
+  const std::string md = CheckMarkdown(report);
+  EXPECT_NE(md.find("| flat | distance along x per run | 1.000 | 8.100 | m | **short** |"),
+            std::string::npos)
+      << md;
+  const nlohmann::json j = CheckJson(report);
+  EXPECT_EQ(j["rows"].size(), 4u);
+  EXPECT_EQ(j["rows"][1]["verdict"], "short");
+}
+
+}  // namespace
+}  // namespace walkopt

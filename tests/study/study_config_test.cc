@@ -1,0 +1,121 @@
+// LoadStudyConfig in process: defaults, overrides, the YAML -> JSON parameter conversion.
+#include "study/config.h"
+
+#include <gtest/gtest.h>
+
+#include "env/config_reader.h"
+#include "problems/problem.h"
+#include "tests/study/study_test_util.h"
+
+namespace walkopt {
+namespace {
+
+using study_test::TempDir;
+using study_test::WriteFile;
+
+TEST(StudyYamlToJsonTest, ScalarsTakeTheirNaturalTypes) {
+  const YAML::Node n = YAML::Load(
+      "{i: 150, neg: -3, d: 0.8, e: 1e-3, t: true, f: false, s: roulette, q: '150', "
+      "list: [1, 2.5], nested: {a: 1}, nul: ~}");
+  const nlohmann::json j = YamlToJson(n);
+  EXPECT_TRUE(j["i"].is_number_integer());
+  EXPECT_EQ(j["i"], 150);
+  EXPECT_EQ(j["neg"], -3);
+  EXPECT_TRUE(j["d"].is_number_float());
+  EXPECT_DOUBLE_EQ(j["d"].get<double>(), 0.8);
+  EXPECT_DOUBLE_EQ(j["e"].get<double>(), 1e-3);
+  EXPECT_EQ(j["t"], true);
+  EXPECT_EQ(j["f"], false);
+  EXPECT_EQ(j["s"], "roulette");
+  EXPECT_EQ(j["q"], "150");  // quoted stays a string
+  EXPECT_EQ(j["list"], nlohmann::json::parse("[1, 2.5]"));
+  EXPECT_EQ(j["nested"]["a"], 1);
+  EXPECT_TRUE(j["nul"].is_null());
+  // And back: the resolved config keeps the parameters' values.
+  EXPECT_EQ(YamlToJson(JsonToYaml(j)), j);
+}
+
+class StudyConfigTest : public ::testing::Test {
+ protected:
+  std::string Write(const std::string& text) {
+    const std::string file = tmp_ / "study.yaml";
+    WriteFile(file, text);
+    return file;
+  }
+  TempDir tmp_;
+};
+
+TEST_F(StudyConfigTest, DefaultsAndBudgetConversion) {
+  const std::string file = Write(
+      "study: s1\nproblem: {type: sphere, dimension: 4}\noptimizer: {name: random}\n"
+      "budget: {max_evaluations: 50, target: 0.5}\n");
+  const StudyConfig c = LoadStudyConfig(file);
+  EXPECT_EQ(c.name, "s1");
+  EXPECT_EQ(c.seed, 1u);
+  EXPECT_EQ(c.threads, 0);
+  EXPECT_EQ(c.output, "results/s1");
+  EXPECT_EQ(c.checkpoint_every, 1);
+  ASSERT_NE(c.problem, nullptr);
+  EXPECT_EQ(c.problem->Dimension(), 4);
+  const Budget b = c.OptimizerBudget();
+  EXPECT_EQ(b.max_evaluations, 50);
+  ASSERT_TRUE(b.target.has_value());
+  EXPECT_EQ(*b.target, MinimizedObjective(c.problem->sense(), 0.5));
+  EXPECT_NE(c.MakeConfiguredOptimizer(), nullptr);
+}
+
+TEST_F(StudyConfigTest, OverridesReplaceTheFileAndOnlySeedChangesTheFingerprint) {
+  const std::string file = Write(
+      "study: s2\nseed: 5\nthreads: 1\nproblem: {type: sphere, dimension: 2}\n"
+      "optimizer: {name: ga, params: {population: 12}}\nbudget: {max_generations: 3}\n");
+  const StudyConfig plain = LoadStudyConfig(file);
+  StudyOverrides o;
+  o.threads = 3;
+  o.output = "elsewhere";
+  const StudyConfig moved = LoadStudyConfig(file, o);
+  EXPECT_EQ(moved.threads, 3);
+  EXPECT_EQ(moved.output, "elsewhere");
+  EXPECT_EQ(moved.Fingerprint(), plain.Fingerprint());
+  o.seed = 6;
+  const StudyConfig reseeded = LoadStudyConfig(file, o);
+  EXPECT_EQ(reseeded.seed, 6u);
+  EXPECT_NE(reseeded.Fingerprint(), plain.Fingerprint());
+  // The resolved config is itself a valid study file that loads to the same study.
+  YAML::Emitter e;
+  e << plain.Resolved();
+  const StudyConfig again = LoadStudyConfig(Write(e.c_str()));
+  EXPECT_EQ(again.Fingerprint(), plain.Fingerprint());
+  EXPECT_EQ(again.optimizer_params, plain.optimizer_params);
+}
+
+TEST_F(StudyConfigTest, BadValuesThrowConfigErrorWithThePath) {
+  const std::string base = "study: s3\nproblem: {type: sphere, dimension: 2}\n"
+                           "optimizer: {name: random}\n";
+  auto message = [&](const std::string& extra) {
+    try {
+      LoadStudyConfig(Write(base + extra));
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string file = tmp_ / "study.yaml";
+  EXPECT_EQ(message("budget: {max_evaluations: 10}\ncheckpoint_every: 0\n"),
+            file + ": checkpoint_every: must be >= 1");
+  EXPECT_EQ(message("budget: {max_evaluations: -1}\n"),
+            file + ": budget.max_evaluations: must be >= 0");
+  EXPECT_EQ(message("budget: {max_evaluations: 10}\nthreads: -2\n"),
+            file + ": threads: must be 0 (all cores) .. 1024");
+  EXPECT_EQ(message("budget: {max_evaluations: 10}\noptimizer_: 1\n"),
+            file + ": optimizer_: unknown key (did you mean 'optimizer'?)");
+  EXPECT_EQ(message("budget: {max_evaluations: 10, max_wall_seconds: soon}\n"),
+            file + ": budget.max_wall_seconds: expected a number, got 'soon'");
+}
+
+TEST(StudyThreadsTest, ZeroMeansAllCores) {
+  EXPECT_GE(ResolveThreads(0), 1);
+  EXPECT_EQ(ResolveThreads(3), 3);
+}
+
+}  // namespace
+}  // namespace walkopt
