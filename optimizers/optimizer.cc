@@ -23,6 +23,14 @@ Vector Bounds::Clamp(Vector x) const {
   return x;
 }
 
+std::vector<Vector> BatchObjective::EvaluateResidualsBatch(const std::vector<Vector>& xs) {
+  const std::vector<double> fs = EvaluateBatch(xs);
+  std::vector<Vector> residuals;
+  residuals.reserve(fs.size());
+  for (double f : fs) residuals.push_back({std::sqrt(std::max(f, 0.0))});
+  return residuals;
+}
+
 std::string ToString(StopReason reason) {
   switch (reason) {
     case StopReason::kNone: return "running";

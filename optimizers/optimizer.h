@@ -17,6 +17,14 @@ class BatchObjective {
  public:
   virtual ~BatchObjective() = default;
   virtual std::vector<double> EvaluateBatch(const std::vector<Vector>& xs) = 0;
+
+  // Least-squares view, used by ceres:lsq only: for each x a residual vector r(x) of
+  // NumResiduals() entries with objective(x) == sum_i r_i(x)^2. The default is the single
+  // residual sqrt(max(f, 0)) from EvaluateBatch, which is faithful only for objectives >= 0
+  // (ceres:lsq's objective_lower_bound parameter shifts other objectives instead). The study
+  // overrides both to hand the problem's own residuals to Ceres.
+  virtual int NumResiduals() const { return 1; }
+  virtual std::vector<Vector> EvaluateResidualsBatch(const std::vector<Vector>& xs);
 };
 
 // Called after each generation; returning false stops the run (kStoppedByCaller).

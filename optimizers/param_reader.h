@@ -1,0 +1,47 @@
+#ifndef WALKOPT_OPTIMIZERS_PARAM_READER_H_
+#define WALKOPT_OPTIMIZERS_PARAM_READER_H_
+
+#include <cstdint>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace walkopt {
+
+// Reads an optimizer's JSON parameter object with type and range checks. Every problem throws
+// OptimizerConfigError naming the key, so the study can point at the offending YAML line.
+// Call Finish() last: it rejects keys that no getter asked for.
+class ParamReader {
+ public:
+  ParamReader(std::string optimizer, const nlohmann::json& params);
+
+  // Inclusive ranges.
+  int64_t Int(const std::string& key, int64_t fallback, int64_t min, int64_t max);
+  double Double(const std::string& key, double fallback, double min, double max);
+  // Range (above, max]: for quantities that must exceed a value, e.g. be strictly positive.
+  double DoubleAbove(const std::string& key, double fallback, double above, double max);
+  double PositiveDouble(const std::string& key, double fallback, double max) {
+    return DoubleAbove(key, fallback, 0.0, max);
+  }
+  std::optional<double> OptionalDouble(const std::string& key);
+  bool Bool(const std::string& key, bool fallback);
+  std::string Choice(const std::string& key, const std::string& fallback,
+                     const std::vector<std::string>& choices);
+  void Finish() const;
+
+ private:
+  const nlohmann::json* Find(const std::string& key);
+  [[noreturn]] void Fail(const std::string& key, const std::string& what,
+                         const nlohmann::json& value) const;
+
+  std::string optimizer_;
+  nlohmann::json params_;
+  std::set<std::string> known_;
+};
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_OPTIMIZERS_PARAM_READER_H_

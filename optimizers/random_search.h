@@ -1,0 +1,45 @@
+#ifndef WALKOPT_OPTIMIZERS_RANDOM_SEARCH_H_
+#define WALKOPT_OPTIMIZERS_RANDOM_SEARCH_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "optimizers/best_point.h"
+#include "optimizers/optimizer.h"
+#include "optimizers/rng.h"
+
+namespace walkopt {
+
+struct RandomSearchOptions {
+  int batch_size = 10;  // candidates per Ask (evaluated in parallel by the study)
+  static RandomSearchOptions FromJson(const nlohmann::json& params);
+};
+
+// Baseline: independent points uniform in the bounds. Anything smarter should beat it.
+class RandomSearch : public Optimizer {
+ public:
+  explicit RandomSearch(RandomSearchOptions options = {}) : options_(options) {}
+
+  std::string Name() const override { return "random"; }
+  void Initialize(const Bounds& bounds, uint64_t seed) override;
+  std::vector<Vector> Ask(int64_t max_count) override;
+  void Tell(const std::vector<Vector>& xs, const std::vector<double>& objectives) override;
+  Vector BestX() const override { return best_.x; }
+  double BestObjective() const override { return best_.f; }
+  nlohmann::json SaveState() const override;
+  void LoadState(const nlohmann::json& state) override;
+
+ private:
+  RandomSearchOptions options_;
+  Bounds bounds_;
+  Rng rng_;
+  bool initialized_ = false;
+  BestPoint best_;
+};
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_OPTIMIZERS_RANDOM_SEARCH_H_
