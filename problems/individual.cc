@@ -29,6 +29,23 @@ std::vector<std::string> GeneNames() {
   return names;
 }
 
+bool Contains(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// A walking individual (problem type walking, or any gait gene name) must list exactly the
+// gait genes; other individuals (a test function's best: x0, x1, ...) are taken as given.
+bool IsWalking(const std::map<std::string, double>& genes, const YAML::Node& problem) {
+  if (problem.IsMap() && problem["type"] && problem["type"].IsScalar()) {
+    return problem["type"].Scalar() == "walking";
+  }
+  const std::vector<std::string> known = GeneNames();
+  for (const auto& [name, value] : genes) {
+    if (Contains(known, name)) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 Individual LoadIndividual(const std::string& file) {
@@ -38,42 +55,48 @@ Individual LoadIndividual(const std::string& file) {
   ind.name = root.GetString("name", std::filesystem::path(file).stem().string());
   ind.source = root.GetString("source", "");
   if (root.Has("fitness")) ind.fitness = root.GetDouble("fitness", 0);
+  if (root.Has("problem")) {
+    const YAML::Node problem = root.node()["problem"];
+    if (!problem.IsMap()) root.Fail("problem", "expected a mapping of problem settings");
+    ind.problem = YAML::Clone(problem);
+  }
 
   if (!root.Has("genes")) root.Fail("genes", "required mapping of gene name to value is missing");
   const ConfigReader genes = root.Child("genes");
-  const std::vector<std::string> known = GeneNames();
-  for (const auto& key : genes.Keys()) {
-    if (std::find(known.begin(), known.end(), key) == known.end()) {
+  for (const auto& key : genes.Keys()) ind.genes[key] = genes.RequireDouble(key);
+  if (ind.genes.empty()) root.Fail("genes", "no genes");
+
+  if (IsWalking(ind.genes, ind.problem)) {
+    const std::vector<std::string> known = GeneNames();
+    for (const auto& key : genes.Keys()) {
+      if (Contains(known, key)) continue;
       const std::string suggestion = SuggestKey(key, known);
       genes.Fail(
           key, "unknown gene" +
                    (suggestion.empty() ? std::string() : " (did you mean '" + suggestion + "'?)"));
     }
-    ind.genes[key] = genes.RequireDouble(key);
-  }
-  // Every gene, free and fixed, so a replay never depends on today's defaults.
-  for (const auto& name : known) {
-    if (!ind.genes.count(name)) genes.Fail(name, "gene is missing (files list every gene)");
-  }
-
-  if (root.Has("problem")) {
-    const YAML::Node problem = root.node()["problem"];
-    if (!problem.IsMap()) root.Fail("problem", "expected a mapping of walking problem settings");
-    ind.problem = YAML::Clone(problem);
+    // Every gene, free and fixed, so a replay never depends on today's defaults.
+    for (const auto& name : known) {
+      if (!ind.genes.count(name)) genes.Fail(name, "gene is missing (files list every gene)");
+    }
   }
   root.CheckNoUnknownKeys();
   return ind;
 }
 
 void SaveIndividual(const Individual& individual, const std::string& file) {
-  const std::vector<std::string> known = GeneNames();
+  if (individual.genes.empty()) throw std::invalid_argument(file + ": no genes");
   for (const auto& [name, value] : individual.genes) {
-    // Refused here because LoadIndividual would refuse the file.
-    if (std::find(known.begin(), known.end(), name) == known.end()) {
-      throw std::invalid_argument(file + ": unknown gene '" + name + "'");
-    }
     if (!std::isfinite(value)) {
       throw std::invalid_argument(file + ": gene '" + name + "' is not finite");
+    }
+  }
+  const bool walking = IsWalking(individual.genes, individual.problem);
+  const std::vector<std::string> known = walking ? GeneNames() : std::vector<std::string>();
+  // Refused here because LoadIndividual would refuse the file.
+  for (const auto& [name, value] : individual.genes) {
+    if (walking && !Contains(known, name)) {
+      throw std::invalid_argument(file + ": unknown gene '" + name + "'");
     }
   }
   for (const auto& name : known) {
@@ -92,10 +115,15 @@ void SaveIndividual(const Individual& individual, const std::string& file) {
   if (individual.fitness) {
     out << YAML::Key << "fitness" << YAML::Value << ShortestRepr(*individual.fitness);
   }
-  // Genes in the genome's order (the paper's), not the map's alphabetical one.
+  // Gait genes in the genome's (the paper's) order; other genes in the map's order.
   out << YAML::Key << "genes" << YAML::Value << YAML::BeginMap;
   for (const auto& name : known) {
     out << YAML::Key << name << YAML::Value << ShortestRepr(individual.genes.at(name));
+  }
+  if (!walking) {
+    for (const auto& [name, value] : individual.genes) {
+      out << YAML::Key << name << YAML::Value << ShortestRepr(value);
+    }
   }
   out << YAML::EndMap;
   if (individual.problem.IsDefined() && !individual.problem.IsNull()) {

@@ -115,6 +115,25 @@ TEST_F(IndividualTest, SaveRefusesWhatLoadWouldRefuse) {
                std::runtime_error);
 }
 
+TEST_F(IndividualTest, TestFunctionIndividualsKeepTheirVariableNames) {
+  // A study's best.yaml for a test function: genes x0, x1, ..., no gait genes.
+  Individual ind;
+  ind.name = "sphere_best";
+  ind.genes = {{"x0", 0.5}, {"x1", -2}, {"x10", 1e-9}};
+  const std::string file = (dir_ / "sphere.yaml").string();
+  SaveIndividual(ind, file);
+  Individual back = LoadIndividual(file);
+  EXPECT_EQ(back.genes, ind.genes);
+  ind.problem = YAML::Load("{type: sphere, dimension: 11}");
+  SaveIndividual(ind, file);
+  back = LoadIndividual(file);
+  EXPECT_EQ(back.genes, ind.genes);
+  EXPECT_EQ(back.problem["dimension"].as<int>(), 11);
+  // Declared walking, the same genes are refused.
+  ind.problem = YAML::Load("{type: walking}");
+  EXPECT_THROW(SaveIndividual(ind, file), std::invalid_argument);
+}
+
 TEST_F(IndividualTest, NameDefaultsToFileStem) {
   const Individual ind = LoadIndividual(Write(kGenesYaml));
   EXPECT_EQ(ind.name, "ind");
@@ -130,9 +149,12 @@ TEST_F(IndividualTest, LoadErrorsNameFileAndKey) {
   EXPECT_EQ(ErrorOf(std::string(kGenesYaml) + "fitness: high\n"),
             "FILE: fitness: expected a number, got 'high'");
   EXPECT_EQ(ErrorOf(std::string(kGenesYaml) + "problem: walking\n"),
-            "FILE: problem: expected a mapping of walking problem settings");
+            "FILE: problem: expected a mapping of problem settings");
   EXPECT_EQ(ErrorOf("genes: {T: fast}\n"), "FILE: genes.T: expected a number, got 'fast'");
-  EXPECT_EQ(ErrorOf("genes: {Tx: 1}\n"), "FILE: genes.Tx: unknown gene (did you mean 'T'?)");
+  EXPECT_EQ(ErrorOf("genes: {T: 1, Tx: 1}\n"), "FILE: genes.Tx: unknown gene (did you mean 'T'?)");
+  EXPECT_EQ(ErrorOf("problem: {type: walking}\ngenes: {speed: 1}\n"),
+            "FILE: genes.speed: unknown gene");
+  EXPECT_EQ(ErrorOf("genes: {}\n"), "FILE: genes: no genes");
   EXPECT_EQ(ErrorOf("genes: {T: 295}\n"), "FILE: genes.A: gene is missing (files list every gene)");
   EXPECT_EQ(ErrorOf("genes: {T: 295\n"), "FILE: line 2: end of map flow not found");
   const std::string missing = (dir_ / "missing.yaml").string();
