@@ -22,6 +22,7 @@ struct BenchArgs {
   std::string threads = "0";
   bool no_plot = false;
   bool quiet = false;
+  bool dry_run = false;
 };
 
 struct PlotArgs {
@@ -54,6 +55,13 @@ int RunBenchCommand(const BenchArgs& args) {
   const int threads = ParseThreads(args.threads);
   const BenchConfig config = LoadBenchConfig(args.config);
   const std::string out = args.out.empty() ? "results/bench/" + config.name : args.out;
+  if (args.dry_run) {  // validated; say what would run
+    std::cout << config.file << ": " << config.optimizers.size() << " optimizers x "
+              << config.problems.size() << " problems x " << config.seeds.size() << " seeds = "
+              << config.optimizers.size() * config.problems.size() * config.seeds.size()
+              << " runs of " << config.max_evaluations << " evaluations into " << out << "/\n";
+    return 0;
+  }
   if (!args.no_plot) GnuplotTerminal(100, 100);  // fail before hours of runs, not after
   const auto start = std::chrono::steady_clock::now();
   const std::vector<BenchRun> runs = RunBench(config, threads, args.quiet ? nullptr : &std::cerr);
@@ -90,16 +98,19 @@ void RegisterAnalysisCommands(CLI::App& app, int& exit_code) {
   CLI::App* bench = app.add_subcommand(
       "bench", "Compare optimizers over problems and seeds (runs.csv, table.md, ECDF plots)");
   auto b = std::make_shared<BenchArgs>();
+  bench->option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   bench->add_option("config", b->config, "Bench YAML file")->required();
   bench->add_option("--out", b->out, "Output folder (default results/bench/<bench>)");
   bench->add_option("--threads", b->threads, "Threads, 0 = all cores (default 0)");
   bench->add_flag("--no-plot", b->no_plot, "Skip the ECDF figures (no gnuplot needed)");
   bench->add_flag("--quiet", b->quiet, "No per-run progress lines");
+  bench->add_flag("--dry-run", b->dry_run, "Validate the config, print the plan, run nothing");
   bench->callback([b, &exit_code] { exit_code = RunBenchCommand(*b); });
 
   CLI::App* plot = app.add_subcommand(
       "plot", "Draw the paper's Figures 11-14 (PNG via gnuplot) from a results folder");
   auto p = std::make_shared<PlotArgs>();
+  plot->option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   plot->add_option("results", p->options.results_dir, "Results folder of a study")->required();
   plot->add_option("--out", p->options.out_dir, "Output folder (default <results>/plots)");
   plot->add_option("--trace", p->options.trace,

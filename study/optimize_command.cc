@@ -156,6 +156,8 @@ void RegisterOptimizeCommand(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "optimize", "Run one optimizer on one test function, without a study file");
   auto args = std::make_shared<OptimizeArgs>();
+  // A repeated flag takes its last value, as in most tools (and scripts that append flags).
+  cmd->option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   cmd->add_flag("--list", args->list, "List the optimizers and exit");
   cmd->add_option("--problem", args->problem, "Test function: " + Join(TestProblemNames()));
   cmd->add_option("--dim", args->dim, "Dimension (default 10)");

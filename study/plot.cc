@@ -202,7 +202,7 @@ std::string PlotEcdf(const std::vector<EcdfSeries>& series, int64_t max_evaluati
   gp << terminal << "\nset output " << GnuplotString(stem + ".png") << "\n"
      << "set title " << GnuplotString(title) << "\n"
      << "set logscale x\nset xrange [1:" << std::max<int64_t>(max_evaluations, 2) << "]\n"
-     << "set yrange [0:1.02]\nset grid\nset key outside right top\n"
+     << "set yrange [-0.02:1.02]\nset grid\nset key outside right top\n"
      << "set xlabel 'evaluations'\nset ylabel 'fraction of runs that reached the target'\n"
      << "plot";
   for (size_t i = 0; i < series.size(); ++i) {
@@ -318,8 +318,15 @@ void LoadTrajectories(const fs::path& dir, const fs::path& out_dir, FigureData& 
     }
     data.long_runs.push_back({entry.path().stem().string(), 0, ReadXy(entry.path())});
   }
-  std::sort(data.long_runs.begin(), data.long_runs.end(),
-            [](const Line& a, const Line& b) { return a.label < b.label; });
+  // Natural order: long_run_2 before long_run_10.
+  auto natural = [](const std::string& s) {
+    const size_t digits = s.find_last_not_of("0123456789") + 1;
+    return std::make_pair(s.substr(0, digits),
+                          digits < s.size() ? std::stoull(s.substr(digits)) : 0ull);
+  };
+  std::sort(data.long_runs.begin(), data.long_runs.end(), [&](const Line& a, const Line& b) {
+    return natural(a.label) < natural(b.label);
+  });
 }
 
 Trace LoadTrace(const std::string& flag, const std::string& file, const std::string& label,
@@ -418,6 +425,14 @@ std::string PlotLines(const fs::path& out, const std::string& stem, const std::s
     gp << "set palette defined (0 '#9ecae1', 1 '#08306b')\nset cblabel 'generation'\n"
        << "set cbrange [" << (lo < hi ? lo : lo - 1) << ":" << (lo < hi ? hi : hi + 1) << "]\n";
   }
+  std::ostringstream ends;  // where each run stopped (a fall, or the distance limit)
+  for (const Line& line : lines) {
+    if (!line.xy.empty()) {
+      ends << FormatDouble(line.xy.back().first) << " " << FormatDouble(line.xy.back().second);
+    }
+    ends << "\n\n\n";
+  }
+  if (!by_generation) WriteFileAtomic(out / (stem + "_ends.dat"), ends.str());
   gp << "plot";
   for (size_t i = 0; i < lines.size(); ++i) {
     gp << (i ? ", \\\n     " : " ") << GnuplotString(stem + ".dat") << " index " << i
@@ -426,7 +441,9 @@ std::string PlotLines(const fs::path& out, const std::string& stem, const std::s
       gp << "lc palette cb " << FormatDouble(lines[i].key) << " notitle";
     } else {
       gp << "lc " << (i % 8) + 1 << " dt " << (i / 8) + 1 << " title "
-         << GnuplotString(lines[i].label);
+         << GnuplotString(lines[i].label) << ", \\\n     "
+         << GnuplotString(stem + "_ends.dat") << " index " << i << " using 1:2 with points pt 7 "
+         << "ps 1 lc " << (i % 8) + 1 << " notitle";
     }
   }
   gp << "\n";
@@ -451,7 +468,7 @@ std::string PlotJoints(const fs::path& out, const FigureData& d) {
      << "\nset output 'fig14_joints.png'\nset grid\n"
      << "set multiplot layout " << rows << "," << cols
      << " title 'Joint commands of the best individual'\n"
-     << "set xlabel 't (s)'\nset ylabel 'angle (rad)'\nset key top right\n";
+     << "set xlabel 't (s)'\nset ylabel 'angle (rad)'\nset key top right opaque\n";
   for (size_t j = 0; j < n; ++j) {
     gp << "set title " << GnuplotString(d.joints[j]) << "\nplot";
     for (size_t i = 0; i < d.traces.size(); ++i) {

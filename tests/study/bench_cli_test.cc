@@ -96,7 +96,9 @@ TEST_F(BenchCliTest, SmokeBenchWritesRunsTablesAndEcdf) {
     EXPECT_EQ(row[runs.Column("evaluations")], "400");  // no stop at target by default
     // The run is a success exactly when its final best is at the target.
     EXPECT_EQ(!ett.empty(), best <= targets.at(row[runs.Column("problem")]));
-    if (!ett.empty()) EXPECT_LE(std::stoll(ett), 400);
+    if (!ett.empty()) {
+      EXPECT_LE(std::stoll(ett), 400);
+    }
   }
 
   const CsvTable table = ReadCsv((out / "table.csv").string());
@@ -128,7 +130,9 @@ TEST_F(BenchCliTest, RunsAreDeterministicWhateverTheThreadCount) {
   const int wall = ra.Column("wall_s");
   for (size_t r = 0; r < ra.rows.size(); ++r) {
     for (size_t c = 0; c < ra.header.size(); ++c) {
-      if (static_cast<int>(c) != wall) EXPECT_EQ(ra.rows[r][c], rb.rows[r][c]) << r << "," << c;
+      if (static_cast<int>(c) != wall) {
+        EXPECT_EQ(ra.rows[r][c], rb.rows[r][c]) << r << "," << c;
+      }
     }
   }
   EXPECT_FALSE(fs::exists(dir_ / "a/ecdf.png"));

@@ -46,12 +46,11 @@ bool IsPng(const fs::path& file, int min_width = 300) {
   if (bytes.size() < 5000 || bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) return false;
   if (bytes.compare(12, 4, "IHDR") != 0) return false;
   auto be32 = [&](size_t at) {
-    return (static_cast<unsigned char>(bytes[at]) << 24) |
-           (static_cast<unsigned char>(bytes[at + 1]) << 16) |
-           (static_cast<unsigned char>(bytes[at + 2]) << 8) |
-           static_cast<unsigned char>(bytes[at + 3]);
+    uint32_t v = 0;
+    for (size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+    return v;
   };
-  return static_cast<int>(be32(16)) >= min_width && be32(20) >= 200u;
+  return be32(16) >= static_cast<unsigned>(min_width) && be32(20) >= 200u;
 }
 
 class PlotCliTest : public ::testing::Test {
