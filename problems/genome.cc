@@ -94,9 +94,10 @@ GenomeSpec GenomeSpec::PaperDefault() {
       Fixed("th", 0.0, "hip pitch phase (cycles)"),
       Fixed("Os", 1.57, "shoulder pitch neutral angle (rad): arms down"),
       // Paper Table 1 prints 0.5 ("opposing phase to the leg"); the authors' code used 0.
-      // Their V-REP NAO has Aldebaran's joint signs, as the URDF does (HipPitch and
-      // ShoulderPitch positive = backward). A < 0 while Dp, Dn >= 0, so phase 0 already swings
-      // each arm against its same-side leg; 0.5 would swing it with that leg.
+      // Their V-REP NAO must use Aldebaran's joint signs, as the URDF does (Os = 1.57 is arms
+      // down, knee Oj >= 0 is flexion; HipPitch and ShoulderPitch positive = backward).
+      // A < 0 while Dp, Dn >= 0, so phase 0 already swings each arm against its same-side
+      // leg; 0.5 would swing it with that leg.
       Fixed("ts", 0.0,
             "shoulder pitch phase (cycles); the authors' code used 0 (paper Table 1 prints 0.5): "
             "with A < 0 and Dp, Dn >= 0, phase 0 puts each arm in anti-phase with its "
