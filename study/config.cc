@@ -154,7 +154,49 @@ YAML::Node JsonToYaml(const nlohmann::json& json) {
   if (json.is_boolean()) return YAML::Node(json.get<bool>());
   if (json.is_number_integer()) return YAML::Node(json.get<int64_t>());
   if (json.is_number()) return YAML::Node(json.get<double>());
-  return YAML::Node(json.get<std::string>());
+  YAML::Node text(json.get<std::string>());
+  text.SetTag("!");  // EmitYaml quotes it, so "150" stays a string when read back
+  return text;
+}
+
+namespace {
+
+void EmitNode(YAML::Emitter& out, const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map:
+      out << YAML::BeginMap;
+      for (const auto& kv : node) {
+        out << YAML::Key;
+        EmitNode(out, kv.first);
+        out << YAML::Value;
+        EmitNode(out, kv.second);
+      }
+      out << YAML::EndMap;
+      break;
+    case YAML::NodeType::Sequence:
+      out << YAML::BeginSeq;
+      for (const auto& item : node) EmitNode(out, item);
+      out << YAML::EndSeq;
+      break;
+    case YAML::NodeType::Scalar:
+      if (node.Tag() == "!") {
+        out << YAML::DoubleQuoted << node.Scalar();
+      } else {
+        out << node.Scalar();
+      }
+      break;
+    default:
+      out << YAML::Null;
+  }
+}
+
+}  // namespace
+
+std::string EmitYaml(const YAML::Node& node) {
+  // yaml-cpp's own emitter drops the quotes of quoted scalars, turning '150' into a number.
+  YAML::Emitter out;
+  EmitNode(out, node);
+  return std::string(out.c_str()) + "\n";
 }
 
 int ResolveThreads(int configured) {
@@ -238,9 +280,7 @@ std::string StudyConfig::Fingerprint() const {
   YAML::Node node = Resolved();
   node.remove("threads");  // results are identical for any thread count
   node.remove("output");
-  YAML::Emitter emitter;
-  emitter << node;
-  return emitter.c_str();
+  return EmitYaml(node);
 }
 
 std::string StudyConfig::DescribeBudget() const {

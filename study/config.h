@@ -62,6 +62,8 @@ StudyConfig LoadStudyConfig(const std::string& file, const StudyOverrides& overr
 // by their look; quoted scalars stay strings.
 nlohmann::json YamlToJson(const YAML::Node& node);
 YAML::Node JsonToYaml(const nlohmann::json& json);
+// YAML text that reads back to the same values: quoted scalars stay quoted.
+std::string EmitYaml(const YAML::Node& node);
 
 // Threads actually used for `configured` (0 = all cores).
 int ResolveThreads(int configured);

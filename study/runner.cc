@@ -21,12 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-std::string Emit(const YAML::Node& node) {
-  YAML::Emitter out;
-  out << node;
-  return std::string(out.c_str()) + "\n";
-}
-
 class StudyRunner : public Observer {
  public:
   StudyRunner(const StudyConfig& config, const RunOptions& options)
@@ -96,7 +90,7 @@ class StudyRunner : public Observer {
 
   void Setup(const std::optional<Checkpoint>& checkpoint) {
     fs::create_directories(dir_);
-    WriteFileAtomic(dir_ / "config.yaml", Emit(config_.Resolved()));
+    WriteFileAtomic(dir_ / "config.yaml", EmitYaml(config_.Resolved()));
     walking_ = dynamic_cast<const WalkingProblem*>(config_.problem.get()) != nullptr;
     if (walking_) {
       fs::create_directories(dir_ / "trajectories");

@@ -6,7 +6,7 @@
 namespace walkopt {
 namespace {
 
-RunRecord Run(double duration, double dx, double score, bool fell = false,
+RunRecord MakeRun(double duration, double dx, double score, bool fell = false,
               double distance = -1) {
   RunRecord r;
   r.duration_s = duration;
@@ -50,7 +50,7 @@ TEST(StudyCheckTest, PublishedTableHoldsThePapersFigures) {
 TEST(StudyCheckTest, ShortNumbersAreMarkedShort) {
   ReplayResult main;
   // A gait that falls after 4 s having walked 1 m: short on everything.
-  main.runs = {Run(4, 1, 30, true), Run(4, 1, 30, true), Run(4, 1, 30, true)};
+  main.runs = {MakeRun(4, 1, 30, true), MakeRun(4, 1, 30, true), MakeRun(4, 1, 30, true)};
   const auto rows = MainRows("flat", main);
   ASSERT_EQ(rows.size(), 4u);
   for (const auto& r : rows) EXPECT_EQ(r.verdict, Verdict::kShort) << r.published.quantity;
@@ -60,11 +60,11 @@ TEST(StudyCheckTest, ShortNumbersAreMarkedShort) {
 
 TEST(StudyCheckTest, PaperLikeNumbersMatchAndBetterOnesBeat) {
   ReplayResult main;
-  main.runs = {Run(15, 8.1, 260), Run(15, 8.0, 258), Run(15, 8.2, 262)};
+  main.runs = {MakeRun(15, 8.1, 260), MakeRun(15, 8.0, 258), MakeRun(15, 8.2, 262)};
   const auto flat = MainRows("flat", main);
   for (const auto& r : flat) EXPECT_EQ(r.verdict, Verdict::kMatches) << r.published.quantity;
   ReplayResult ramp;
-  ramp.runs = {Run(15, 6, 150), Run(15, 6, 150), Run(15, 6, 150)};
+  ramp.runs = {MakeRun(15, 6, 150), MakeRun(15, 6, 150), MakeRun(15, 6, 150)};
   const auto rows = MainRows("ramp", ramp);
   EXPECT_EQ(rows.size(), 3u);  // the ramp score is not published
   EXPECT_EQ(Row(rows, "dx_mean").verdict, Verdict::kBeats);
@@ -73,9 +73,9 @@ TEST(StudyCheckTest, PaperLikeNumbersMatchAndBetterOnesBeat) {
 
 TEST(StudyCheckTest, LongAndTransferRowsCountRuns) {
   ReplayResult long_test;
-  for (int i = 0; i < 8; ++i) long_test.runs.push_back(Run(100, 55, 0, true, 55));
-  long_test.runs.push_back(Run(100, 30, 0, true, 30));
-  RunRecord capped = Run(370, 200, 0, false, 200);
+  for (int i = 0; i < 8; ++i) long_test.runs.push_back(MakeRun(100, 55, 0, true, 55));
+  long_test.runs.push_back(MakeRun(100, 30, 0, true, 30));
+  RunRecord capped = MakeRun(370, 200, 0, false, 200);
   capped.end_reason = "max_distance";
   long_test.runs.push_back(capped);
   const auto rows = LongRows(long_test);
@@ -85,13 +85,13 @@ TEST(StudyCheckTest, LongAndTransferRowsCountRuns) {
   EXPECT_EQ(Row(rows, "reached_200m").verdict, Verdict::kMatches);
 
   ReplayResult fewer;
-  fewer.runs.assign(10, Run(60, 20, 0, true, 20));
+  fewer.runs.assign(10, MakeRun(60, 20, 0, true, 20));
   EXPECT_EQ(Row(LongRows(fewer), "past_50m").verdict, Verdict::kShort);
 
   ReplayResult transfer;
-  transfer.runs = {Run(3, 0.6, 10, true), Run(3, 0.6, 10, true), Run(3, 0.6, 10, true)};
+  transfer.runs = {MakeRun(3, 0.6, 10, true), MakeRun(3, 0.6, 10, true), MakeRun(3, 0.6, 10, true)};
   EXPECT_EQ(TransferRows(transfer)[0].verdict, Verdict::kMatches);  // falls, as in the paper
-  transfer.runs = {Run(15, 4, 100), Run(15, 4, 100), Run(15, 4, 100)};
+  transfer.runs = {MakeRun(15, 4, 100), MakeRun(15, 4, 100), MakeRun(15, 4, 100)};
   EXPECT_EQ(TransferRows(transfer)[0].verdict, Verdict::kBeats);
   EXPECT_EQ(TransferRows(transfer)[0].measured_text, "0/3");
 }
@@ -100,7 +100,7 @@ TEST(StudyCheckTest, MarkdownHasOneRowPerFigure) {
   CheckReport report;
   report.individual = "x_best";
   report.terrain = "flat";
-  report.main.runs = {Run(4, 1, 30, true)};
+  report.main.runs = {MakeRun(4, 1, 30, true)};
   report.rows = MainRows("flat", report.main);
   const std::string md = CheckMarkdown(report);
   EXPECT_NE(md.find("| flat | distance along x per run | 1.000 | 8.100 | m | **short** |"),

@@ -32,7 +32,7 @@ TEST(StudyYamlToJsonTest, ScalarsTakeTheirNaturalTypes) {
   EXPECT_EQ(j["nested"]["a"], 1);
   EXPECT_TRUE(j["nul"].is_null());
   // And back: the resolved config keeps the parameters' values.
-  EXPECT_EQ(YamlToJson(JsonToYaml(j)), j);
+  EXPECT_EQ(YamlToJson(YAML::Load(EmitYaml(JsonToYaml(j)))), j);
 }
 
 class StudyConfigTest : public ::testing::Test {
@@ -81,9 +81,7 @@ TEST_F(StudyConfigTest, OverridesReplaceTheFileAndOnlySeedChangesTheFingerprint)
   EXPECT_EQ(reseeded.seed, 6u);
   EXPECT_NE(reseeded.Fingerprint(), plain.Fingerprint());
   // The resolved config is itself a valid study file that loads to the same study.
-  YAML::Emitter e;
-  e << plain.Resolved();
-  const StudyConfig again = LoadStudyConfig(Write(e.c_str()));
+  const StudyConfig again = LoadStudyConfig(Write(EmitYaml(plain.Resolved())));
   EXPECT_EQ(again.Fingerprint(), plain.Fingerprint());
   EXPECT_EQ(again.optimizer_params, plain.optimizer_params);
 }

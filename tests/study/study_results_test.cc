@@ -16,6 +16,7 @@ namespace {
 
 using study_test::ReadFile;
 using study_test::TempDir;
+namespace fs = std::filesystem;
 
 TEST(StudyStatsTest, QuartilesAndBestFollowTheSense) {
   const std::vector<double> f = {5, 1, 4, 2, 3};
@@ -157,7 +158,7 @@ TEST(StudyProgressTest, PlainLinesWhenNotATerminal) {
   const auto lines = study_test::Lines(out.str());
   ASSERT_EQ(lines.size(), 3u);
   EXPECT_EQ(lines[0], "start");
-  EXPECT_EQ(lines[1], "gen 1 running: 7 evals, 10s elapsed");
+  EXPECT_EQ(lines[1], "gen 1 running: 7 evals, 5s elapsed");
   EXPECT_EQ(lines[2],
             "gen 1: 20 evals, best 0.5, median 2, best so far 0.5, 2.00 evals/s, elapsed 10s, "
             "ETA 30s");

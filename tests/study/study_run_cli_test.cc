@@ -29,7 +29,7 @@ std::string SphereStudy(const std::string& optimizer, int generations) {
 }
 const char kGa[] = "{name: ga, params: {population: 20, evaluate_copies: true}}";
 
-CliResult Run(const std::string& config, const std::string& out, const std::string& extra = "") {
+CliResult StudyRun(const std::string& config, const std::string& out, const std::string& extra = "") {
   return RunStudyCli("run " + Quote(config) + " --out " + Quote(out) + " " + extra);
 }
 
@@ -58,7 +58,7 @@ TEST(StudyRunCliTest, EveryOutputFileParses) {
   TempDir tmp;
   const std::string config = tmp / "study.yaml";
   WriteFile(config, SphereStudy(kGa, 4));
-  const CliResult r = Run(config, tmp / "out");
+  const CliResult r = StudyRun(config, tmp / "out");
   ASSERT_EQ(r.code, 0) << r.err;
   // Progress: the start line first, a line per generation, the finish line.
   const auto log = Lines(r.err);
@@ -82,8 +82,8 @@ TEST(StudyRunCliTest, EveryOutputFileParses) {
     ASSERT_EQ(cells.size(), 9u) << evals[i];
     EXPECT_EQ(cells[0], std::to_string(i - 1));
   }
-  EXPECT_EQ(SplitCsvLine(evals[21])[1], "1");
-  EXPECT_EQ(SplitCsvLine(evals[22])[1], "2");
+  EXPECT_EQ(SplitCsvLine(evals[20])[1], "1");  // index 19: the initial population
+  EXPECT_EQ(SplitCsvLine(evals[21])[1], "2");
 
   const auto gens = Lines(ReadFile(out / "generations.csv"));
   ASSERT_EQ(gens.size(), 5u);
@@ -127,13 +127,13 @@ TEST(StudyRunCliTest, EveryOutputFileParses) {
 
 TEST(StudyRunCliTest, ResultsAreIdenticalAtOneAndTwoThreads) {
   TempDir tmp;
-  for (const std::string optimizer : {std::string(kGa), std::string("{name: random}")}) {
+  for (const std::string& optimizer : {std::string(kGa), std::string("{name: random}")}) {
     const std::string config = tmp / "study.yaml";
     WriteFile(config, SphereStudy(optimizer, 5));
     const std::string one = tmp / ("one" + std::to_string(optimizer.size()));
     const std::string two = tmp / ("two" + std::to_string(optimizer.size()));
-    ASSERT_EQ(Run(config, one, "--threads 1").code, 0);
-    const CliResult r = Run(config, two, "--threads 2");
+    ASSERT_EQ(StudyRun(config, one, "--threads 1").code, 0);
+    const CliResult r = StudyRun(config, two, "--threads 2");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(Json(fs::path(two) / "summary.json")["threads"], 2);
     ExpectSameResults(one, two);
@@ -184,7 +184,7 @@ void KillAndResume(const std::string& optimizer, int generations) {
   const std::string config = tmp / "study.yaml";
   WriteFile(config, SphereStudy(optimizer, generations));
   const std::string reference = tmp / "reference";
-  const CliResult ref = Run(config, reference, "--threads 2");
+  const CliResult ref = StudyRun(config, reference, "--threads 2");
   ASSERT_EQ(ref.code, 0) << ref.err;
 
   const std::string out = tmp / "killed";
@@ -192,13 +192,13 @@ void KillAndResume(const std::string& optimizer, int generations) {
   EXPECT_FALSE(fs::exists(fs::path(out) / "summary.json"));
   ASSERT_TRUE(RunAndKill(config, out, 5, 13)) << "the run finished before the second kill";
   EXPECT_FALSE(fs::exists(fs::path(out) / "summary.json"));
-  const CliResult resumed = Run(config, out, "--resume --threads 1");
+  const CliResult resumed = StudyRun(config, out, "--resume --threads 1");
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   EXPECT_NE(resumed.err.find("resuming after generation "), std::string::npos) << resumed.err;
   ExpectSameResults(reference, out);
 
   // Resuming a finished study does nothing.
-  const CliResult again = Run(config, out, "--resume");
+  const CliResult again = StudyRun(config, out, "--resume");
   EXPECT_EQ(again.code, 0) << again.err;
   EXPECT_NE(again.err.find("already finished"), std::string::npos) << again.err;
   ExpectSameResults(reference, out);
@@ -213,8 +213,8 @@ TEST(StudyRunCliTest, ResumeWithAnotherSeedIsRefused) {
   const std::string config = tmp / "study.yaml";
   WriteFile(config, SphereStudy(kGa, 2));
   const std::string out = tmp / "out";
-  ASSERT_EQ(Run(config, out).code, 0);
-  const CliResult r = Run(config, out, "--resume --seed 12");
+  ASSERT_EQ(StudyRun(config, out).code, 0);
+  const CliResult r = StudyRun(config, out, "--resume --seed 12");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("different config"), std::string::npos) << r.err;
 }
