@@ -17,8 +17,10 @@ struct CeresOptions {
   enum class Method { kLeastSquares, kLbfgs };
   Method method = Method::kLeastSquares;
   // Finite-difference step as a fraction of each coordinate's range. The default suits smooth
-  // objectives; on a simulation use >= 1e-2 (see docs/optimizers.md: a step below the noise
-  // scale measures noise, not slope).
+  // objectives. On the walking simulation the score jumps when a small gene change moves a
+  // contact event, so a central difference with h below that scale returns jump / h: pure
+  // noise that grows as h shrinks. Use >= 1e-2 there, average several runs per point, or
+  // prefer ranking methods (docs/optimizers.md, "Finite differences on a noisy ...").
   double step = 1e-6;
   bool random_start = false;  // false: start at the centre of the bounds
   int max_iterations = 1000;

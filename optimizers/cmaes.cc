@@ -45,7 +45,7 @@ void Cmaes::Initialize(const Bounds& bounds, uint64_t seed) {
   const int n = bounds.Dimension();
   default_lambda_ = options_.popsize > 0 ? options_.popsize : CmaesRun::DefaultLambda(n);
   large_lambda_ = default_lambda_;
-  restarts_done_ = 0;
+  restarts_done_ = large_restarts_ = 0;
   small_regime_ = false;
   evaluations_large_ = evaluations_small_ = 0;
   best_ = BestPoint();
@@ -175,27 +175,26 @@ void Cmaes::FinishGeneration() {
   sum_f_.clear();
   told_ = asked_ = 0;
 
-  CmaesTolerances tol = options_.tolerances;
-  const std::string why = run_.Termination(tol);
+  const std::string why = run_.Termination(options_.tolerances);
   if (why.empty()) return;
-  if (options_.restarts != CmaesOptions::Restarts::kNone &&
-      restarts_done_ < options_.max_restarts) {
-    Restart();
-    return;
-  }
+  if (options_.restarts != CmaesOptions::Restarts::kNone && Restart()) return;
   stop_ = StopReason::kConverged;
   stop_message_ = "cmaes: " + why + " (run " + std::to_string(restarts_done_ + 1) +
                   ", popsize " + std::to_string(run_.lambda()) + ")";
 }
 
-void Cmaes::Restart() {
+bool Cmaes::Restart() {
   (small_regime_ ? evaluations_small_ : evaluations_large_) += run_evaluations_;
+  // BIPOP (Hansen 2009): a small-population run with smaller sigma whenever the small regime
+  // has used fewer evaluations than the large one (not before the first large restart);
+  // otherwise the next IPOP-style run. Only large restarts count against max_restarts, so the
+  // cheap small runs interleave until their evaluations catch up.
+  const bool small = options_.restarts == CmaesOptions::Restarts::kBipop &&
+                     large_restarts_ > 0 && evaluations_small_ < evaluations_large_;
+  if (!small && large_restarts_ >= options_.max_restarts) return false;
   ++restarts_done_;
   const Eigen::VectorXd mean = RandomMean();
-  // BIPOP (Hansen 2009): a small-population run with smaller sigma whenever the small regime
-  // has used fewer evaluations than the large one; otherwise the next IPOP-style run.
-  if (options_.restarts == CmaesOptions::Restarts::kBipop && restarts_done_ > 1 &&
-      evaluations_small_ < evaluations_large_) {
+  if (small) {
     const double u = rng_.Uniform();
     const double ratio = 0.5 * large_lambda_ / default_lambda_;
     const int lambda = std::max(
@@ -203,11 +202,13 @@ void Cmaes::Restart() {
     const double sigma = options_.sigma0 * std::pow(10.0, -2.0 * rng_.Uniform());
     small_regime_ = true;
     StartRun(lambda, sigma, mean);
-    return;
+    return true;
   }
+  ++large_restarts_;
   large_lambda_ = static_cast<int>(std::lround(large_lambda_ * options_.popsize_factor));
   small_regime_ = false;
   StartRun(large_lambda_, options_.sigma0, mean);
+  return true;
 }
 
 nlohmann::json Cmaes::SaveState() const {
@@ -222,6 +223,7 @@ nlohmann::json Cmaes::SaveState() const {
           {"default_lambda", default_lambda_},
           {"large_lambda", large_lambda_},
           {"restarts_done", restarts_done_},
+          {"large_restarts", large_restarts_},
           {"small_regime", small_regime_},
           {"evaluations_large", evaluations_large_},
           {"evaluations_small", evaluations_small_},
@@ -245,6 +247,7 @@ void Cmaes::LoadState(const nlohmann::json& state) {
   default_lambda_ = state.at("default_lambda").get<int>();
   large_lambda_ = state.at("large_lambda").get<int>();
   restarts_done_ = state.at("restarts_done").get<int>();
+  large_restarts_ = state.at("large_restarts").get<int>();
   small_regime_ = state.at("small_regime").get<bool>();
   evaluations_large_ = state.at("evaluations_large").get<int64_t>();
   evaluations_small_ = state.at("evaluations_small").get<int64_t>();

@@ -29,7 +29,7 @@ struct CmaesOptions {
   double sigma0 = 0.3;  // initial step size relative to each coordinate's range
   bool random_initial_mean = false;  // false: centre of the bounds
   Restarts restarts = Restarts::kNone;
-  int max_restarts = 9;  // every restart counts, small and large BIPOP regimes alike
+  int max_restarts = 9;  // IPOP restarts; for BIPOP the large-regime ones (small ones interleave)
   double popsize_factor = 2.0;  // IPOP / BIPOP large-regime growth
   int reevaluations = 1;  // k > 1: each candidate asked k times, its fitness the mean
   BoundHandling bound_handling = BoundHandling::kPenalty;
@@ -64,6 +64,7 @@ class Cmaes : public Optimizer {
   // For tests and logs.
   const CmaesRun& run() const { return run_; }
   int restarts_done() const { return restarts_done_; }
+  int large_restarts() const { return large_restarts_; }
   bool small_regime() const { return small_regime_; }
   int64_t evaluations_large_regime() const { return evaluations_large_; }
   int64_t evaluations_small_regime() const { return evaluations_small_; }
@@ -72,7 +73,7 @@ class Cmaes : public Optimizer {
   void StartRun(int lambda, double sigma, const Eigen::VectorXd& mean);
   void DrawGeneration();
   void FinishGeneration();
-  void Restart();
+  bool Restart();  // false when no restart is left
   Eigen::VectorXd RandomMean();
   Vector ToReal(const Eigen::VectorXd& u) const;
 
@@ -83,7 +84,8 @@ class Cmaes : public Optimizer {
   CmaesRun run_;
   int default_lambda_ = 0;
   int large_lambda_ = 0;  // popsize of the current (or last) large-regime run
-  int restarts_done_ = 0;
+  int restarts_done_ = 0;   // all restarts
+  int large_restarts_ = 0;  // restarts into the large (IPOP) regime
   bool small_regime_ = false;
   int64_t evaluations_large_ = 0;
   int64_t evaluations_small_ = 0;

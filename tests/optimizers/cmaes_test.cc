@@ -127,7 +127,7 @@ TEST(CmaesTest, IpopDoublesThePopulationAtEachRestart) {
 TEST(CmaesTest, BipopAlternatesLargeAndSmallRegimes) {
   CmaesOptions o;
   o.restarts = CmaesOptions::Restarts::kBipop;
-  o.max_restarts = 8;
+  o.max_restarts = 3;  // large-regime restarts; small ones interleave freely
   o.tolerances.tolfun = 1e-3;
   Cmaes cmaes(o);
   cmaes.Initialize(Box(4, -5, 5), 9);
@@ -146,7 +146,9 @@ TEST(CmaesTest, BipopAlternatesLargeAndSmallRegimes) {
     }
   }
   EXPECT_TRUE(saw_small);
-  EXPECT_GT(max_lambda, 16);
+  EXPECT_EQ(max_lambda, 8 << 3);
+  EXPECT_EQ(cmaes.large_restarts(), 3);
+  EXPECT_GT(cmaes.restarts_done(), 3);
   EXPECT_GT(cmaes.evaluations_small_regime(), 0);
   EXPECT_GT(cmaes.evaluations_large_regime(), cmaes.evaluations_small_regime() / 2);
 }
