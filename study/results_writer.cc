@@ -209,15 +209,17 @@ std::vector<std::string> GenerationsCsvHeader() {
           "q3",         "min",         "max",  "best_so_far", "elapsed_s"};
 }
 
+std::string GenerationsCsvRow(const GenerationStats& s) {
+  return Join({std::to_string(s.generation), std::to_string(s.evaluations), FormatDouble(s.best),
+               FormatDouble(s.mean), FormatDouble(s.median), FormatDouble(s.q1),
+               FormatDouble(s.q3), FormatDouble(s.min), FormatDouble(s.max),
+               FormatDouble(s.best_so_far), FormatDouble(s.elapsed_s)}) +
+         "\n";
+}
+
 std::string GenerationsCsv(const std::vector<GenerationStats>& stats) {
   std::string out = Join(GenerationsCsvHeader()) + "\n";
-  for (const auto& s : stats) {
-    out += Join({std::to_string(s.generation), std::to_string(s.evaluations),
-                 FormatDouble(s.best), FormatDouble(s.mean), FormatDouble(s.median),
-                 FormatDouble(s.q1), FormatDouble(s.q3), FormatDouble(s.min), FormatDouble(s.max),
-                 FormatDouble(s.best_so_far), FormatDouble(s.elapsed_s)}) +
-           "\n";
-  }
+  for (const auto& s : stats) out += GenerationsCsvRow(s);
   return out;
 }
 

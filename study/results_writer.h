@@ -70,7 +70,9 @@ class EvaluationsCsv {
   uint64_t bytes_ = 0;
 };
 
+// generations.csv: header and rows; a row alone for appending.
 std::string GenerationsCsv(const std::vector<GenerationStats>& stats);
+std::string GenerationsCsvRow(const GenerationStats& stats);
 std::vector<std::string> GenerationsCsvHeader();
 
 // Full gene map of a point: every gene (free and fixed) for walking problems, x0.. otherwise.

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -117,6 +118,11 @@ class StudyRunner : public Observer {
       csv_.Create(dir_ / "evaluations.csv");
       state_.evaluations_csv_bytes = csv_.bytes();
     }
+    // Rebuilt from the checkpoint (dropping rows of generations it does not hold), then
+    // appended to: rewriting it every generation would be quadratic for NLopt's many
+    // iterations.
+    WriteFileAtomic(dir_ / "generations.csv", GenerationsCsv(state_.stats));
+    generations_csv_.open(dir_ / "generations.csv", std::ios::binary | std::ios::app);
 
     std::ostringstream start;
     start << "study " << config_.name << ": " << config_.optimizer_name << " on "
@@ -197,7 +203,8 @@ class StudyRunner : public Observer {
     state_.generations = generation;
     state_.elapsed_s = elapsed;
     state_.evaluations_csv_bytes = csv_.bytes();
-    WriteFileAtomic(dir_ / "generations.csv", GenerationsCsv(state_.stats));
+    generations_csv_ << GenerationsCsvRow(stats);
+    generations_csv_.flush();
     if (walking_ && gen_best) {
       // One extra episode per generation: the best's first run again, for its torso path.
       WriteTrajectory(dir_ / "trajectories" / ("gen_" + std::to_string(generation) + ".csv"),
@@ -234,7 +241,6 @@ class StudyRunner : public Observer {
                                 state_.best)
                             .dump(2) +
                         "\n");
-    WriteFileAtomic(dir_ / "generations.csv", GenerationsCsv(state_.stats));
     SaveState(true, &result);
     std::ostringstream done;
     done << "study " << config_.name << ": " << ToString(result.stop_reason);
@@ -254,6 +260,7 @@ class StudyRunner : public Observer {
   std::ostream& log_;
   ProgressReporter progress_;
   EvaluationsCsv csv_;
+  std::ofstream generations_csv_;
   RunOptions options_;
   bool walking_ = false;
   std::unique_ptr<Problem> trajectory_problem_;

@@ -19,13 +19,18 @@ extern char** environ;
 namespace walkopt::study_test {
 namespace {
 
-std::string SphereStudy(const std::string& optimizer, int generations) {
+std::string Study(const std::string& optimizer, const std::string& budget,
+                  const std::string& problem = "sphere") {
   return "study: run_test\n"
          "seed: 11\n"
          "threads: 1\n"
-         "problem: {type: sphere, dimension: 5, noise_stddev: 0.01}\n"
+         "problem: {type: " + problem + ", dimension: 5, noise_stddev: 0.01}\n"
          "optimizer: " + optimizer + "\n"
-         "budget: {max_generations: " + std::to_string(generations) + "}\n";
+         "budget: " + budget + "\n";
+}
+
+std::string SphereStudy(const std::string& optimizer, int generations) {
+  return Study(optimizer, "{max_generations: " + std::to_string(generations) + "}");
 }
 const char kGa[] = "{name: ga, params: {population: 20, evaluate_copies: true}}";
 
@@ -179,10 +184,10 @@ bool RunAndKill(const std::string& config, const std::string& out, size_t rows, 
   return WIFSIGNALED(status);
 }
 
-void KillAndResume(const std::string& optimizer, int generations) {
+void KillAndResume(const std::string& study) {
   TempDir tmp;
   const std::string config = tmp / "study.yaml";
-  WriteFile(config, SphereStudy(optimizer, generations));
+  WriteFile(config, study);
   const std::string reference = tmp / "reference";
   const CliResult ref = StudyRun(config, reference, "--threads 2");
   ASSERT_EQ(ref.code, 0) << ref.err;
@@ -205,7 +210,13 @@ void KillAndResume(const std::string& optimizer, int generations) {
 }
 
 TEST(StudyRunCliTest, KilledAndResumedAskTellRunEqualsUninterruptedRun) {
-  KillAndResume(kGa, 14);
+  KillAndResume(SphereStudy(kGa, 14));
+}
+
+// NLopt owns its loop: the resumed run re-runs from the start and is served the recorded
+// evaluations from evaluations.csv.
+TEST(StudyRunCliTest, KilledAndResumedLoopOwningRunEqualsUninterruptedRun) {
+  KillAndResume(Study("{name: 'nlopt:LN_BOBYQA'}", "{max_evaluations: 160}", "rosenbrock"));
 }
 
 TEST(StudyRunCliTest, ResumeWithAnotherSeedIsRefused) {
