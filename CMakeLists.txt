@@ -13,7 +13,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Optimized CACHE STRING "Build type" FORCE)
 endif()
-set(CMAKE_CXX_FLAGS_OPTIMIZED "-O2 -g1" CACHE STRING "walkopt optimised flags (no NDEBUG)")
+# A normal variable: CMake pre-creates an empty cache entry for a custom build type.
+set(CMAKE_CXX_FLAGS_OPTIMIZED "-O2 -g1")
 string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
 string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
 

@@ -20,11 +20,19 @@ struct ServoSettings {
 };
 
 struct ContactSettings {
-  double stiffness = 2.0e4;           // N/m per contact sphere (linear spring)
-  double damping = 30.0;              // N s/m per contact sphere
-  double mu_static = 1.0;             // Coulomb friction coefficient (regularised)
+  // Soft enough for stable 2 ms steps: the robot sinks ~1.3 mm standing on its 8 spheres.
+  double stiffness = 5.0e3;           // N/m per contact sphere (linear spring)
+  double damping = 10.0;              // N s/m per contact sphere
+  double mu_static = 1.0;             // Coulomb friction coefficients
   double mu_dynamic = 0.8;
-  double transition_velocity = 0.05;  // m/s: slip speed at which friction saturates
+  // "anchor": a tangential spring to the point where the sphere touched down, capped at
+  // Coulomb's limit, the anchor sliding when the cap is hit (needs the walkopt stepper).
+  // "regularized": force proportional to slip speed below transition_velocity; its
+  // equivalent damping on the light foot makes explicit steps above ~0.3 ms unstable.
+  std::string friction_model = "anchor";
+  double tangential_stiffness = 5.0e3;  // N/m per sphere (anchor model)
+  double tangential_damping = 5.0;      // N s/m per sphere (anchor model)
+  double transition_velocity = 0.05;    // m/s (regularized model)
   double sphere_radius = 0.005;       // m, sole contact spheres
   int spheres_per_sole_side = 2;      // 2 -> 4 corner spheres per sole, 3 -> 9 (grid)
 };
@@ -57,8 +65,11 @@ struct NoiseSettings {
 };
 
 struct IntegratorSettings {
-  std::string method = "semi_explicit_euler2";  // see env/README in docs/environment.md
-  double step = 0.001;                          // s, fixed step
+  // "semi_implicit_euler": walkopt's own fixed-step loop (one realization per step, anchor
+  // friction updated after each step). Others are Simbody's integrators at a fixed step:
+  // semi_explicit_euler, semi_explicit_euler2, explicit_euler, rk2, rk3, rkm.
+  std::string method = "semi_implicit_euler";
+  double step = 0.002;  // s (measured stable for stance and gait; see docs/environment.md)
 };
 
 struct EnvConfig {

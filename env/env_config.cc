@@ -1,0 +1,186 @@
+#include "env/env_config.h"
+
+#include <algorithm>
+
+namespace walkopt {
+namespace {
+
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(),
+                                                suffix) == 0;
+}
+
+// Joint-side stall torque and no-load speed of the NAO's motors, derived from the NAO6
+// datasheet (motor figure x gear ratio, shared/nao facts sheet section 4.1), and servo gains
+// chosen so the stall torque is reached at ~0.1 rad of error (documented in
+// docs/environment.md).
+ServoSettings DefaultServo(const std::string& joint) {
+  if (EndsWith(joint, "HipPitch") || EndsWith(joint, "KneePitch") ||
+      EndsWith(joint, "AnklePitch")) {
+    return {80.0, 0.15, 8.505, 6.963};  // motor type 5 x 130.85
+  }
+  if (EndsWith(joint, "HipRoll") || EndsWith(joint, "AnkleRoll") ||
+      EndsWith(joint, "HipYawPitch")) {
+    return {120.0, 0.15, 13.085, 4.526};  // motor type 1 x 201.3
+  }
+  if (EndsWith(joint, "ShoulderPitch")) return {30.0, 0.05, 3.366, 7.944};  // type 4 x 150.27
+  if (EndsWith(joint, "WristYaw")) return {5.0, 0.01, 0.476, 17.381};       // type 2 x 50.61
+  if (joint == "HeadYaw" || EndsWith(joint, "ElbowYaw")) {
+    return {20.0, 0.03, 2.149, 7.457};  // type 3 x 150.27
+  }
+  return {20.0, 0.03, 2.477, 6.469};  // type 3 x 173.22: HeadPitch, ShoulderRoll, ElbowRoll
+}
+
+void ParseServo(const ConfigReader& r, ServoSettings& s) {
+  s.kp = r.GetDouble("kp", s.kp);
+  s.kd = r.GetDouble("kd", s.kd);
+  s.max_torque = r.GetDouble("max_torque", s.max_torque);
+  s.no_load_speed = r.GetDouble("no_load_speed", s.no_load_speed);
+  if (s.kp < 0) r.Fail("kp", "must be >= 0");
+  if (s.kd < 0) r.Fail("kd", "must be >= 0");
+  if (s.max_torque <= 0) r.Fail("max_torque", "must be > 0");
+  if (s.no_load_speed <= 0) r.Fail("no_load_speed", "must be > 0");
+  r.CheckNoUnknownKeys();
+}
+
+void ParseEnvKeys(const ConfigReader& r, EnvConfig& c) {
+  c.urdf = r.GetString("urdf", c.urdf);
+  c.actuated = r.GetStringList("actuated", c.actuated);
+  if (r.Has("initial_pose")) {
+    ConfigReader pose = r.Child("initial_pose");
+    c.initial_pose.clear();
+    for (const auto& key : pose.Keys()) c.initial_pose[key] = pose.GetDouble(key, 0);
+  }
+  if (r.Has("servo")) {
+    ConfigReader servo = r.Child("servo");
+    for (const auto& joint : servo.Keys()) {
+      ServoSettings s = c.ServoFor(joint);
+      ParseServo(servo.Child(joint), s);
+      c.servo[joint] = s;
+    }
+  }
+  c.servo_kp_scale = r.GetDouble("servo_kp_scale", c.servo_kp_scale);
+  if (c.servo_kp_scale <= 0) r.Fail("servo_kp_scale", "must be > 0");
+  c.gravity = r.GetDouble("gravity", c.gravity);
+  if (r.Has("contact")) {
+    ConfigReader k = r.Child("contact");
+    ContactSettings& s = c.contact;
+    s.stiffness = k.GetDouble("stiffness", s.stiffness);
+    s.damping = k.GetDouble("damping", s.damping);
+    s.mu_static = k.GetDouble("mu_static", s.mu_static);
+    s.mu_dynamic = k.GetDouble("mu_dynamic", s.mu_dynamic);
+    s.transition_velocity = k.GetDouble("transition_velocity", s.transition_velocity);
+    s.friction_model = k.GetString("friction_model", s.friction_model);
+    s.tangential_stiffness = k.GetDouble("tangential_stiffness", s.tangential_stiffness);
+    s.tangential_damping = k.GetDouble("tangential_damping", s.tangential_damping);
+    if (s.friction_model != "anchor" && s.friction_model != "regularized") {
+      k.Fail("friction_model", "must be anchor or regularized");
+    }
+    if (s.tangential_stiffness <= 0) k.Fail("tangential_stiffness", "must be > 0");
+    if (s.tangential_damping < 0) k.Fail("tangential_damping", "must be >= 0");
+    if (s.stiffness <= 0) k.Fail("stiffness", "must be > 0");
+    if (s.damping < 0) k.Fail("damping", "must be >= 0");
+    if (s.mu_static < 0) k.Fail("mu_static", "must be >= 0");
+    if (s.mu_dynamic < 0 || s.mu_dynamic > s.mu_static) {
+      k.Fail("mu_dynamic", "must be in [0, mu_static]");
+    }
+    if (s.transition_velocity <= 0) k.Fail("transition_velocity", "must be > 0");
+    k.CheckNoUnknownKeys();
+  }
+  if (r.Has("integrator")) {
+    ConfigReader k = r.Child("integrator");
+    c.integrator.method = k.GetString("method", c.integrator.method);
+    c.integrator.step = k.GetDouble("step", c.integrator.step);
+    const std::vector<std::string> methods = {"semi_implicit_euler",  "semi_explicit_euler",
+                                              "semi_explicit_euler2", "explicit_euler",
+                                              "rk2",                  "rk3",
+                                              "rkm"};
+    if (std::find(methods.begin(), methods.end(), c.integrator.method) == methods.end()) {
+      const std::string s = SuggestKey(c.integrator.method, methods);
+      k.Fail("method", "unknown integrator '" + c.integrator.method + "'" +
+                           (s.empty() ? "" : " (did you mean '" + s + "'?)"));
+    }
+    if (c.integrator.step <= 0 || c.integrator.step > 0.01) {
+      k.Fail("step", "must be in (0, 0.01] s");
+    }
+    k.CheckNoUnknownKeys();
+  }
+}
+
+void ParseTerrain(const ConfigReader& k, TerrainSettings& t) {
+  t.type = k.GetString("type", t.type);
+  if (t.type != "flat" && t.type != "ramp") k.Fail("type", "must be flat or ramp");
+  t.ramp_angle_deg = k.GetDouble("ramp_angle_deg", t.ramp_angle_deg);
+  t.ramp_start_x = k.GetDouble("ramp_start_x", t.ramp_start_x);
+  if (t.ramp_angle_deg < -30 || t.ramp_angle_deg > 30) {
+    k.Fail("ramp_angle_deg", "must be within [-30, 30]");
+  }
+  if (t.ramp_start_x < 0.2) k.Fail("ramp_start_x", "must be >= 0.2 m (the feet start at 0)");
+  k.CheckNoUnknownKeys();
+}
+
+void ParseEpisode(const ConfigReader& k, EpisodeSettings& e) {
+  e.control_tick = k.GetDouble("control_tick", e.control_tick);
+  e.time_limit = k.GetDouble("time_limit", e.time_limit);
+  e.fall_drop = k.GetDouble("fall_drop", e.fall_drop);
+  e.ramp_max_drift = k.GetDouble("ramp_max_drift", e.ramp_max_drift);
+  e.ramp_backwards = k.GetDouble("ramp_backwards", e.ramp_backwards);
+  e.max_distance = k.GetDouble("max_distance", e.max_distance);
+  e.settle_time = k.GetDouble("settle_time", e.settle_time);
+  if (e.control_tick < 0.001 || e.control_tick > 0.2) {
+    k.Fail("control_tick", "must be in [0.001, 0.2] s");
+  }
+  if (e.fall_drop <= 0) k.Fail("fall_drop", "must be > 0");
+  if (e.settle_time < 0) k.Fail("settle_time", "must be >= 0");
+  if (e.max_distance < 0) k.Fail("max_distance", "must be >= 0");
+  k.CheckNoUnknownKeys();
+}
+
+void ParseNoise(const ConfigReader& k, NoiseSettings& n) {
+  n.initial_joint_stddev = k.GetDouble("initial_joint_stddev", n.initial_joint_stddev);
+  n.target_stddev = k.GetDouble("target_stddev", n.target_stddev);
+  n.friction_rel_stddev = k.GetDouble("friction_rel_stddev", n.friction_rel_stddev);
+  n.push_stddev = k.GetDouble("push_stddev", n.push_stddev);
+  for (const char* key :
+       {"initial_joint_stddev", "target_stddev", "friction_rel_stddev", "push_stddev"}) {
+    if (k.GetDouble(key, 0) < 0) k.Fail(key, "must be >= 0");
+  }
+  k.CheckNoUnknownKeys();
+}
+
+}  // namespace
+
+std::string EnvConfig::ResolvedUrdf() const {
+  if (!urdf.empty()) return urdf;
+  return std::string(WALKOPT_SOURCE_DIR) + "/env/models/nao_h25.urdf";
+}
+
+ServoSettings EnvConfig::ServoFor(const std::string& joint) const {
+  auto it = servo.find(joint);
+  ServoSettings s = it != servo.end() ? it->second : DefaultServo(joint);
+  if (it == servo.end()) s.kp *= servo_kp_scale;
+  return s;
+}
+
+EnvConfig ParseEnvConfig(const ConfigReader& env) {
+  EnvConfig c;
+  ParseEnvKeys(env, c);
+  if (env.Has("terrain")) ParseTerrain(env.Child("terrain"), c.terrain);
+  if (env.Has("episode")) ParseEpisode(env.Child("episode"), c.episode);
+  if (env.Has("noise")) ParseNoise(env.Child("noise"), c.noise);
+  env.CheckNoUnknownKeys();
+  return c;
+}
+
+EnvConfig ParseEnvConfigSections(const ConfigReader& problem) {
+  EnvConfig c;
+  ConfigReader env = problem.Child("env");
+  ParseEnvKeys(env, c);
+  env.CheckNoUnknownKeys();
+  ParseTerrain(problem.Child("terrain"), c.terrain);
+  ParseEpisode(problem.Child("episode"), c.episode);
+  ParseNoise(problem.Child("noise"), c.noise);
+  return c;
+}
+
+}  // namespace walkopt

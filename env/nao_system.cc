@@ -1,0 +1,352 @@
+#include "env/nao_system.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "env/config_reader.h"
+
+namespace walkopt {
+
+using SimTK::Inertia;
+using SimTK::Mat33;
+using SimTK::MobilizedBody;
+using SimTK::MobilizedBodyIndex;
+using SimTK::Rotation;
+using SimTK::Transform;
+using SimTK::Vec3;
+
+namespace {
+
+Vec3 ToVec3(const Vec3d& v) { return Vec3(v[0], v[1], v[2]); }
+
+Rotation FromRpy(const Vec3d& rpy) {
+  // URDF: fixed-axis roll about x, then pitch about y, then yaw about z.
+  return Rotation(rpy[2], SimTK::ZAxis) * Rotation(rpy[1], SimTK::YAxis) *
+         Rotation(rpy[0], SimTK::XAxis);
+}
+
+// Rotation whose z axis is the joint axis: Simbody's Pin turns about its frames' z axes.
+Rotation AxisFrame(const Vec3d& axis) {
+  return Rotation(SimTK::UnitVec3(ToVec3(axis)), SimTK::ZAxis);
+}
+
+Mat33 Skew2(const Vec3& c) {
+  // c.c I - c c^T: the parallel-axis term per unit mass.
+  Mat33 m = (~c * c) * Mat33(1) - c * ~c;
+  return m;
+}
+
+bool IsCoupledPartner(const std::string& joint, const std::vector<std::string>& actuated) {
+  return joint == "RHipYawPitch" &&
+         std::find(actuated.begin(), actuated.end(), "LHipYawPitch") != actuated.end();
+}
+
+}  // namespace
+
+struct NaoSystem::BodyBuild {
+  std::string name;
+  int parent = -1;
+  const UrdfJoint* joint = nullptr;
+  Transform X_parent_joint;  // joint origin frame in the parent body's frame
+  double mass = 0;
+  Vec3 first_moment{0};
+  Mat33 inertia_origin{0};  // about the body origin, body axes
+  std::vector<ContactSphere> spheres;
+};
+
+SphereContactForce::SphereContactForce(const SimTK::SimbodyMatterSubsystem& matter,
+                                       const Terrain& terrain,
+                                       std::vector<ContactSphere> spheres,
+                                       ContactSettings settings)
+    : matter_(matter), terrain_(terrain), spheres_(std::move(spheres)), settings_(settings) {
+  ResetAnchors();
+}
+
+void SphereContactForce::ResetAnchors() {
+  anchors_.assign(spheres_.size(), Vec3(0));
+  anchored_.assign(spheres_.size(), 0);
+}
+
+void SphereContactForce::UpdateAnchors(const SimTK::State& state) {
+  const double mu_s = settings_.mu_static * friction_scale_;
+  const double mu_d = settings_.mu_dynamic * friction_scale_;
+  for (size_t i = 0; i < spheres_.size(); ++i) {
+    const ContactSphere& s = spheres_[i];
+    const Vec3 p = matter_.getMobilizedBody(s.body).getBodyTransform(state) * s.station;
+    std::array<double, 3> n3;
+    const double pen = terrain_.Penetration({p[0], p[1], p[2]}, s.radius, n3);
+    if (pen <= 0) {
+      anchored_[i] = 0;
+      continue;
+    }
+    const Vec3 n(n3[0], n3[1], n3[2]);
+    const Vec3 contact = p - s.radius * n;
+    if (!anchored_[i]) {
+      anchors_[i] = contact;
+      anchored_[i] = 1;
+      continue;
+    }
+    Vec3 d = contact - anchors_[i];
+    d -= (~d * n) * n;
+    const double stretch = d.norm();
+    const double fn = settings_.stiffness * pen;
+    if (settings_.tangential_stiffness * stretch > mu_s * fn && stretch > 0) {
+      // Sliding: the anchor follows so the spring holds the dynamic friction force.
+      anchors_[i] = contact - (mu_d * fn / settings_.tangential_stiffness / stretch) * d;
+    }
+  }
+}
+
+void SphereContactForce::calcForce(const SimTK::State& state,
+                                   SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                                   SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
+  foot_force_[0] = foot_force_[1] = 0;
+  const double k = settings_.stiffness;
+  const double c = settings_.damping;
+  const double mu_s = settings_.mu_static * friction_scale_;
+  const double mu_d = settings_.mu_dynamic * friction_scale_;
+  const double vt_ref = settings_.transition_velocity;
+  for (const ContactSphere& s : spheres_) {
+    const MobilizedBody& body = matter_.getMobilizedBody(s.body);
+    const Transform& X_GB = body.getBodyTransform(state);
+    const Vec3 p = X_GB * s.station;
+    std::array<double, 3> n3;
+    const double pen = terrain_.Penetration({p[0], p[1], p[2]}, s.radius, n3);
+    if (pen <= 0) continue;
+    const Vec3 n(n3[0], n3[1], n3[2]);
+    const Vec3 v = body.findStationVelocityInGround(state, s.station);
+    const double vn = ~v * n;
+    const double fn = k * pen - c * vn;  // damper only while penetrating; never pulls
+    if (fn <= 0) continue;
+    const Vec3 vt = v - vn * n;
+    const double speed = vt.norm();
+    Vec3 force = fn * n;
+    const size_t i = &s - spheres_.data();
+    if (anchored_[i]) {
+      Vec3 d = (p - s.radius * n) - anchors_[i];
+      d -= (~d * n) * n;
+      Vec3 ft = -settings_.tangential_stiffness * d - settings_.tangential_damping * vt;
+      const double limit = mu_s * fn;
+      const double mag = ft.norm();
+      if (mag > limit) ft *= limit / mag;
+      force += ft;
+    } else if (!uses_anchors() && speed > 1e-12) {
+      // Regularised Coulomb: linear below vt_ref (no stick-slip discontinuity), static
+      // coefficient at vt_ref decaying towards the dynamic one when sliding faster.
+      const double mu = speed < vt_ref
+                            ? mu_s * speed / vt_ref
+                            : mu_d + (mu_s - mu_d) * std::exp(-(speed - vt_ref) / vt_ref);
+      force -= (mu * fn / speed) * vt;
+    }
+    // Force acts at the contact point on the sphere's surface.
+    const Vec3 contact_station = s.station + ~X_GB.R() * (-s.radius * n);
+    body.applyForceToBodyPoint(state, contact_station, force, body_forces);
+    if (s.foot >= 0) foot_force_[s.foot] += force[2];
+  }
+}
+
+ServoForce::ServoForce(const SimTK::SimbodyMatterSubsystem& matter, std::vector<Joint> joints)
+    : matter_(matter),
+      joints_(std::move(joints)),
+      targets_(joints_.size(), 0.0),
+      torques_(joints_.size(), 0.0) {}
+
+void ServoForce::calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>&,
+                           SimTK::Vector_<Vec3>&, SimTK::Vector& mobility_forces) const {
+  for (size_t i = 0; i < joints_.size(); ++i) {
+    const MobilizedBody& body = matter_.getMobilizedBody(joints_[i].body);
+    const ServoSettings& s = joints_[i].servo;
+    const double q = body.getOneQ(state, SimTK::MobilizerQIndex(0));
+    const double u = body.getOneU(state, SimTK::MobilizerUIndex(0));
+    double tau = s.kp * (targets_[i] - q) - s.kd * u;
+    if (step_ > 0) {
+      tau = (s.kp * (targets_[i] - q) - (s.kp * step_ + s.kd) * u) /
+            (1.0 + (s.kp * step_ + s.kd) * step_ / inertia_[i]);
+    }
+    // Driving along the motion: the motor's torque-speed line. Braking: full torque.
+    const double limit = tau * u > 0
+                             ? s.max_torque * std::max(0.0, 1.0 - std::abs(u) / s.no_load_speed)
+                             : s.max_torque;
+    tau = std::clamp(tau, -limit, limit);
+    torques_[i] = tau;
+    body.applyOneMobilityForce(state, SimTK::MobilizerUIndex(0), tau, mobility_forces);
+  }
+}
+
+void PushForce::calcForce(const SimTK::State& state,
+                          SimTK::Vector_<SimTK::SpatialVec>& body_forces, SimTK::Vector_<Vec3>&,
+                          SimTK::Vector&) const {
+  if (state.getTime() > until_) return;
+  matter_.getMobilizedBody(torso_).applyBodyForce(
+      state, SimTK::SpatialVec(Vec3(0), force_), body_forces);
+}
+
+NaoSystem::NaoSystem(const UrdfModel& urdf, const EnvConfig& config)
+    : matter_(system_), forces_(system_), terrain_(config.terrain), config_(config) {
+  SimTK::Force::Gravity(forces_, matter_, -SimTK::ZAxis, config.gravity);
+  for (const auto& name : config.actuated) {
+    const UrdfJoint* j = urdf.FindJoint(name);
+    if (!j || j->type == "fixed") {
+      throw ConfigError(urdf.file + ": robot.joint[" + name +
+                        "]: actuated joint is not a movable joint of the URDF");
+    }
+    if (name == "RHipYawPitch") {
+      throw ConfigError(urdf.file + ": robot.joint[RHipYawPitch]: coupled to LHipYawPitch "
+                        "(one motor); actuate LHipYawPitch instead");
+    }
+  }
+  total_mass_ = urdf.TotalMass();
+
+  std::vector<BodyBuild> bodies(1);
+  bodies[0].name = urdf.RootLink();
+  AddSubtree(urdf, bodies[0].name, 0, Transform(), bodies);
+
+  std::vector<ContactSphere> spheres;
+  std::vector<MobilizedBodyIndex> index(bodies.size());
+  std::map<std::string, MobilizedBodyIndex> joint_body;
+  for (size_t b = 0; b < bodies.size(); ++b) {
+    const BodyBuild& bb = bodies[b];
+    const Vec3 com = bb.mass > 0 ? bb.first_moment / bb.mass : Vec3(0);
+    SimTK::Body::Rigid body(SimTK::MassProperties(bb.mass, com, Inertia(bb.inertia_origin)));
+    if (b == 0) {
+      MobilizedBody::Free torso(matter_.Ground(), Transform(), body, Transform());
+      index[b] = torso.getMobilizedBodyIndex();
+    } else {
+      const Rotation R = AxisFrame(bb.joint->axis);
+      MobilizedBody::Pin pin(matter_.updMobilizedBody(index[bb.parent]),
+                             Transform(bb.X_parent_joint.R() * R, bb.X_parent_joint.p()), body,
+                             Transform(R, Vec3(0)));
+      index[b] = pin.getMobilizedBodyIndex();
+      joint_body[bb.joint->name] = index[b];
+      // Joint limits as stiff one-sided springs; targets are also clamped to the limits.
+      SimTK::Force::MobilityLinearStop(forces_, pin, SimTK::MobilizerQIndex(0), 200.0, 1.0,
+                                       bb.joint->lower, bb.joint->upper);
+    }
+    body_names_.push_back(bb.name);
+    for (ContactSphere s : bb.spheres) {
+      s.body = index[b];
+      spheres.push_back(s);
+    }
+  }
+  torso_index_ = index[0];
+
+  std::vector<ServoForce::Joint> servo_joints;
+  for (const auto& name : config.actuated) {
+    const UrdfJoint* j = urdf.FindJoint(name);
+    actuated_.push_back(name);
+    actuated_bodies_.push_back(joint_body.at(name));
+    lower_.push_back(j->lower);
+    upper_.push_back(j->upper);
+    auto it = config.initial_pose.find(name);
+    initial_.push_back(std::clamp(it == config.initial_pose.end() ? 0.0 : it->second, j->lower,
+                                  j->upper));
+    servo_joints.push_back({joint_body.at(name), config.ServoFor(name)});
+  }
+  if (joint_body.count("RHipYawPitch")) {
+    // One motor drives both HipYawPitch joints: q_R = q_L.
+    SimTK::Vector coefficients(3);
+    coefficients[0] = 1;
+    coefficients[1] = -1;
+    coefficients[2] = 0;
+    std::vector<MobilizedBodyIndex> coupled = {joint_body.at("RHipYawPitch"),
+                                               joint_body.at("LHipYawPitch")};
+    std::vector<SimTK::MobilizerQIndex> qs = {SimTK::MobilizerQIndex(0),
+                                              SimTK::MobilizerQIndex(0)};
+    SimTK::Constraint::CoordinateCoupler(matter_, new SimTK::Function::Linear(coefficients),
+                                         coupled, qs);
+  }
+
+  contact_ = new SphereContactForce(matter_, terrain_, spheres, config.contact);
+  SimTK::Force::Custom(forces_, contact_);
+  servos_ = new ServoForce(matter_, servo_joints);
+  SimTK::Force::Custom(forces_, servos_);
+  push_ = new PushForce(matter_, torso_index_);
+  SimTK::Force::Custom(forces_, push_);
+  system_.realizeTopology();
+
+  // Torso origin above the soles with every joint at zero (straight legs).
+  SimTK::State s = system_.getDefaultState();
+  system_.realize(s, SimTK::Stage::Position);
+  double lowest = 1e9;
+  for (const auto& c : spheres) {
+    if (c.foot < 0) continue;
+    const Vec3 p = matter_.getMobilizedBody(c.body).findStationLocationInGround(s, c.station);
+    lowest = std::min(lowest, p[2] - c.radius);
+  }
+  zero_pose_height_ = -lowest;
+}
+
+void NaoSystem::AddSubtree(const UrdfModel& urdf, const std::string& link_name, int body,
+                           const Transform& X_body_link, std::vector<BodyBuild>& bodies) const {
+  const UrdfLink* link = urdf.FindLink(link_name);
+  {
+    BodyBuild& bb = bodies[body];
+    const Rotation& R = X_body_link.R();
+    const Vec3 com = X_body_link * ToVec3(link->com);
+    const auto& ic = link->inertia_com;
+    // URDF stores the tensor elements (products with their minus sign included).
+    const Mat33 I_link(ic[0], ic[3], ic[4], ic[3], ic[1], ic[5], ic[4], ic[5], ic[2]);
+    bb.mass += link->mass;
+    bb.first_moment += link->mass * com;
+    bb.inertia_origin += R * I_link * ~R + link->mass * Skew2(com);
+    for (const UrdfSphere& s : link->spheres) {
+      int foot = -1;
+      if (link_name == "l_ankle") foot = 0;
+      if (link_name == "r_ankle") foot = 1;
+      bb.spheres.push_back({MobilizedBodyIndex(), X_body_link * ToVec3(s.center), s.radius,
+                            foot});
+    }
+  }
+  for (const UrdfJoint* j : urdf.ChildJoints(link_name)) {
+    const Transform X_link_joint(FromRpy(j->origin_rpy), ToVec3(j->origin_xyz));
+    const Transform X_body_joint = X_body_link * X_link_joint;
+    const bool movable = j->type != "fixed";
+    const bool actuated =
+        movable && (std::find(config_.actuated.begin(), config_.actuated.end(), j->name) !=
+                        config_.actuated.end() ||
+                    IsCoupledPartner(j->name, config_.actuated));
+    if (actuated) {
+      BodyBuild child;
+      child.name = j->child;
+      child.parent = body;
+      child.joint = j;
+      child.X_parent_joint = X_body_joint;
+      bodies.push_back(child);
+      const int child_index = static_cast<int>(bodies.size()) - 1;
+      AddSubtree(urdf, j->child, child_index, Transform(), bodies);
+    } else {
+      double angle = 0;
+      if (movable) {
+        auto it = config_.initial_pose.find(j->name);
+        if (it != config_.initial_pose.end()) angle = std::clamp(it->second, j->lower, j->upper);
+      }
+      const Rotation R_axis = AxisFrame(j->axis);
+      const Transform X_locked(R_axis * Rotation(angle, SimTK::ZAxis) * ~R_axis, Vec3(0));
+      AddSubtree(urdf, j->child, body, X_body_joint * X_locked, bodies);
+    }
+  }
+}
+
+const MobilizedBody& NaoSystem::torso() const { return matter_.getMobilizedBody(torso_index_); }
+
+void NaoSystem::Pose(SimTK::State& state, const std::vector<double>& angles) const {
+  for (size_t i = 0; i < actuated_bodies_.size(); ++i) {
+    const MobilizedBody& b = matter_.getMobilizedBody(actuated_bodies_[i]);
+    b.setOneQ(state, SimTK::MobilizerQIndex(0), angles[i]);
+    b.setOneU(state, SimTK::MobilizerUIndex(0), 0.0);
+  }
+  torso().setQToFitTransform(state, Transform(Vec3(0, 0, 1.0)));
+  torso().setUToFitVelocity(state, SimTK::SpatialVec(Vec3(0), Vec3(0)));
+  system_.realize(state, SimTK::Stage::Position);
+  double lowest = 1e9;
+  for (const auto& c : contact_->spheres()) {
+    if (c.foot < 0) continue;
+    const Vec3 p = matter_.getMobilizedBody(c.body).findStationLocationInGround(state, c.station);
+    lowest = std::min(lowest, p[2] - c.radius - terrain_.HeightAt(p[0]));
+  }
+  torso().setQToFitTransform(state, Transform(Vec3(0, 0, 1.0 - lowest)));
+  system_.realize(state, SimTK::Stage::Position);
+}
+
+}  // namespace walkopt

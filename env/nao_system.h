@@ -1,0 +1,172 @@
+#ifndef WALKOPT_ENV_NAO_SYSTEM_H_
+#define WALKOPT_ENV_NAO_SYSTEM_H_
+
+// Internal to env/: includes Simbody (C++17 only). The public API is env/walking_env.h.
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "SimTKsimbody.h"
+#include "env/env_config.h"
+#include "env/terrain.h"
+#include "env/urdf_model.h"
+
+namespace walkopt {
+
+struct ContactSphere {
+  SimTK::MobilizedBodyIndex body;
+  SimTK::Vec3 station;  // sphere centre in the body frame
+  double radius;
+  int foot;  // 0 left sole, 1 right sole, -1 other body part
+};
+
+// Spring-damper sphere-vs-terrain contact with regularised Coulomb friction. Cheaper than the
+// CompliantContactSubsystem (no contact tracker, no broad phase: 20 spheres against one
+// analytic surface) and deterministic.
+class SphereContactForce : public SimTK::Force::Custom::Implementation {
+ public:
+  SphereContactForce(const SimTK::SimbodyMatterSubsystem& matter, const Terrain& terrain,
+                     std::vector<ContactSphere> spheres, ContactSettings settings);
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector_<SimTK::Vec3>& particle_forces,
+                 SimTK::Vector& mobility_forces) const override;
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+  void set_friction_scale(double s) { friction_scale_ = s; }
+  // Anchor friction model: forget every anchor (new episode), and move the anchors after a
+  // completed step (sliding where the spring exceeded Coulomb's limit). `state` must be
+  // realized to Position.
+  void ResetAnchors();
+  void UpdateAnchors(const SimTK::State& state);
+  bool uses_anchors() const { return settings_.friction_model == "anchor"; }
+  // Vertical force on each sole from the last force evaluation (N).
+  double foot_force(int foot) const { return foot_force_[foot]; }
+  const std::vector<ContactSphere>& spheres() const { return spheres_; }
+
+ private:
+  const SimTK::SimbodyMatterSubsystem& matter_;
+  const Terrain& terrain_;
+  std::vector<ContactSphere> spheres_;
+  ContactSettings settings_;
+  double friction_scale_ = 1.0;
+  std::vector<SimTK::Vec3> anchors_;  // ground points, one per sphere
+  std::vector<char> anchored_;
+  mutable double foot_force_[2] = {0, 0};
+};
+
+// PD position servos, limited by a DC motor's torque-speed line: in the direction of motion
+// the available torque falls linearly from max_torque at rest to zero at no_load_speed.
+// Targets are plain members, set between integrator steps (held for a control tick).
+class ServoForce : public SimTK::Force::Custom::Implementation {
+ public:
+  struct Joint {
+    SimTK::MobilizedBodyIndex body;
+    ServoSettings servo;
+  };
+  ServoForce(const SimTK::SimbodyMatterSubsystem& matter, std::vector<Joint> joints);
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector_<SimTK::Vec3>& particle_forces,
+                 SimTK::Vector& mobility_forces) const override;
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+  void set_targets(const std::vector<double>& targets) { targets_ = targets; }
+  // Implicit ("stable PD", Tan, Liu & Turk 2011) evaluation for a fixed step h: the PD law is
+  // applied to the end-of-step state, using each joint's diagonal mass-matrix entry. It keeps
+  // stiff servos on the light feet stable at millisecond steps; h = 0 gives the plain PD law.
+  void set_implicit(double h, const std::vector<double>& joint_inertia) {
+    step_ = h;
+    inertia_ = joint_inertia;
+  }
+  const std::vector<double>& targets() const { return targets_; }
+  const std::vector<double>& last_torques() const { return torques_; }
+
+ private:
+  const SimTK::SimbodyMatterSubsystem& matter_;
+  std::vector<Joint> joints_;
+  std::vector<double> targets_;
+  double step_ = 0;
+  std::vector<double> inertia_;
+  mutable std::vector<double> torques_;
+};
+
+// A constant force on the torso for a while (tests' pushes, noise pushes).
+class PushForce : public SimTK::Force::Custom::Implementation {
+ public:
+  PushForce(const SimTK::SimbodyMatterSubsystem& matter, SimTK::MobilizedBodyIndex torso)
+      : matter_(matter), torso_(torso) {}
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector_<SimTK::Vec3>& particle_forces,
+                 SimTK::Vector& mobility_forces) const override;
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+  void set(const SimTK::Vec3& force, double until) {
+    force_ = force;
+    until_ = until;
+  }
+
+ private:
+  const SimTK::SimbodyMatterSubsystem& matter_;
+  SimTK::MobilizedBodyIndex torso_;
+  SimTK::Vec3 force_{0};
+  double until_ = -1;
+};
+
+// The NAO as a Simbody MultibodySystem, built once from the URDF and the configuration:
+// free torso, one Pin per actuated joint (coupled HipYawPitch if actuated), every other joint
+// locked at its initial angle and its link merged into the parent body.
+class NaoSystem {
+ public:
+  NaoSystem(const UrdfModel& urdf, const EnvConfig& config);
+
+  SimTK::MultibodySystem& system() { return system_; }
+  const SimTK::MultibodySystem& system() const { return system_; }
+  const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
+  const Terrain& terrain() const { return terrain_; }
+  SphereContactForce& contact() { return *contact_; }
+  const SphereContactForce& contact() const { return *contact_; }
+  ServoForce& servos() { return *servos_; }
+  const ServoForce& servos() const { return *servos_; }
+  PushForce& push() { return *push_; }
+  const SimTK::MobilizedBody& torso() const;
+
+  const std::vector<std::string>& actuated() const { return actuated_; }
+  const std::vector<double>& lower() const { return lower_; }
+  const std::vector<double>& upper() const { return upper_; }
+  const std::vector<double>& initial_angles() const { return initial_; }
+  SimTK::MobilizedBodyIndex actuated_body(int i) const { return actuated_bodies_[i]; }
+  const std::vector<std::string>& body_names() const { return body_names_; }
+  int body_count() const { return static_cast<int>(body_names_.size()); }
+  double total_mass() const { return total_mass_; }
+  double zero_pose_torso_height() const { return zero_pose_height_; }
+
+  // Sets the actuated joints to `angles`, zero velocities, and places the torso upright at
+  // x = y = 0 so that the lowest sole point touches the ground.
+  void Pose(SimTK::State& state, const std::vector<double>& angles) const;
+
+ private:
+  struct BodyBuild;
+  void AddSubtree(const UrdfModel& urdf, const std::string& link, int body,
+                  const SimTK::Transform& X_body_link, std::vector<BodyBuild>& bodies) const;
+
+  SimTK::MultibodySystem system_;
+  SimTK::SimbodyMatterSubsystem matter_;
+  SimTK::GeneralForceSubsystem forces_;
+  Terrain terrain_;
+  SphereContactForce* contact_ = nullptr;
+  ServoForce* servos_ = nullptr;
+  PushForce* push_ = nullptr;
+  SimTK::MobilizedBodyIndex torso_index_;
+  std::vector<std::string> actuated_;
+  std::vector<SimTK::MobilizedBodyIndex> actuated_bodies_;
+  std::vector<double> lower_, upper_, initial_;
+  std::vector<std::string> body_names_;
+  std::vector<SimTK::MobilizedBodyIndex> sole_bodies_;
+  double total_mass_ = 0;
+  double zero_pose_height_ = 0;
+  const EnvConfig& config_;
+};
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_ENV_NAO_SYSTEM_H_

@@ -1,0 +1,134 @@
+#include "problems/walking_problem.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+#include "env/urdf_model.h"
+#include "env/walking_env.h"
+#include "problems/sinusoid_gait.h"
+
+namespace walkopt {
+
+WalkingProblem::WalkingProblem(EnvConfig env, GenomeSpec genome, int runs, YAML::Node settings)
+    : env_(std::move(env)), genome_(std::move(genome)), runs_(runs), settings_(settings) {}
+
+WalkingProblem::~WalkingProblem() = default;
+
+std::unique_ptr<WalkingProblem> WalkingProblem::FromConfig(const ConfigReader& problem) {
+  problem.Allow("type");
+  const int64_t runs = problem.GetInt("runs", 3);
+  if (runs < 1 || runs > 1000) problem.Fail("runs", "must be in [1, 1000]");
+  EnvConfig env = ParseEnvConfigSections(problem);
+  GenomeSpec genome = problem.Has("genome") ? GenomeSpec::FromConfig(problem, "genome")
+                                            : GenomeSpec::PaperDefault();
+  problem.CheckNoUnknownKeys();
+  // Check the robot now, naming the config key, rather than in a worker thread later.
+  const UrdfModel urdf = LoadUrdf(env.ResolvedUrdf());
+  std::vector<std::string> movable;
+  for (const auto& j : urdf.joints) {
+    if (j.type != "fixed") movable.push_back(j.name);
+  }
+  const ConfigReader env_node = problem.Child("env");
+  for (size_t i = 0; i < env.actuated.size(); ++i) {
+    const std::string& name = env.actuated[i];
+    if (std::find(movable.begin(), movable.end(), name) == movable.end()) {
+      const std::string hint = SuggestKey(name, movable);
+      env_node.Fail("actuated[" + std::to_string(i) + "]",
+                    "no movable joint '" + name + "' in " + urdf.file +
+                        (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+    }
+  }
+  for (const auto& [name, angle] : env.initial_pose) {
+    (void)angle;
+    if (std::find(movable.begin(), movable.end(), name) == movable.end()) {
+      env_node.Child("initial_pose").Fail(name, "no movable joint of that name in " + urdf.file);
+    }
+  }
+  YAML::Node settings = YAML::Clone(problem.node());
+  settings["type"] = "walking";
+  return std::make_unique<WalkingProblem>(std::move(env), std::move(genome),
+                                          static_cast<int>(runs), settings);
+}
+
+int WalkingProblem::Dimension() const { return genome_.FreeCount(); }
+std::vector<double> WalkingProblem::Lower() const { return genome_.FreeLower(); }
+std::vector<double> WalkingProblem::Upper() const { return genome_.FreeUpper(); }
+std::vector<std::string> WalkingProblem::VariableNames() const { return genome_.FreeNames(); }
+
+std::unique_ptr<Problem> WalkingProblem::Clone() const {
+  // The environment is not copied: each clone builds its own Simbody system on first use.
+  return std::make_unique<WalkingProblem>(env_, genome_, runs_, YAML::Clone(settings_));
+}
+
+uint64_t WalkingProblem::RunSeed(uint64_t seed, int run) {
+  uint64_t z = seed + 0x9E3779B97F4A7C15ULL * static_cast<uint64_t>(run + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+WalkingEnv* WalkingProblem::env() { return walking_env_.get(); }
+
+RunRecord WalkingProblem::RunEpisode(const std::map<std::string, double>& genes, uint64_t seed,
+                                     const TraceFn& trace) {
+  if (!walking_env_) walking_env_ = std::make_unique<WalkingEnv>(env_);
+  WalkingEnv& env = *walking_env_;
+  const double tick = env_.episode.control_tick;
+  SinusoidGait gait(genes, tick);
+  const std::vector<std::string>& gait_joints = SinusoidGait::JointNames();
+  const std::vector<std::string>& actuated = env.ActuatedJoints();
+  // Gait output index of every actuated joint (-1: not driven by the gait, held).
+  std::vector<int> source(actuated.size(), -1);
+  for (size_t a = 0; a < actuated.size(); ++a) {
+    auto it = std::find(gait_joints.begin(), gait_joints.end(), actuated[a]);
+    if (it != gait_joints.end()) source[a] = static_cast<int>(it - gait_joints.begin());
+  }
+  env.Reset(seed);
+  std::vector<double> action = env.JointAngles();
+  while (!env.done()) {
+    const double t = env.time();
+    const std::vector<double> targets = gait.NextTargets();
+    if (trace) trace(t, gait_joints, targets);
+    for (size_t a = 0; a < actuated.size(); ++a) {
+      if (source[a] >= 0) action[a] = targets[source[a]];
+    }
+    env.Step(action);
+  }
+  RunRecord r;
+  r.seed = seed;
+  r.duration_s = env.time();
+  r.dx = env.dx();
+  r.dy = env.dy();
+  r.distance = std::hypot(r.dx, r.dy);
+  r.vx = r.duration_s > 0 ? r.dx / r.duration_s : 0.0;
+  r.fell = env.info().fell;
+  r.blew_up = env.info().blew_up;
+  r.end_reason = env.info().end_reason;
+  r.score = env.Score();
+  return r;
+}
+
+EvaluationRecord WalkingProblem::DoEvaluate(const std::vector<double>& x, uint64_t seed) {
+  EvaluationRecord record;
+  try {
+    const std::map<std::string, double> genes = genome_.Expand(x);
+    double sum = 0;
+    for (int r = 0; r < runs_; ++r) {
+      record.runs.push_back(RunEpisode(genes, RunSeed(seed, r)));
+      sum += record.runs.back().score;
+    }
+    record.fitness = sum / runs_;
+    // Residuals for least-squares optimizers: shortfall of each run's score from a
+    // generous ceiling (a 0.8 m/s, 15 s walk scores ~376), so minimising their squares
+    // maximises the scores.
+    for (const RunRecord& run : record.runs) record.residuals.push_back(400.0 - run.score);
+  } catch (const std::exception& e) {
+    record = EvaluationRecord();
+    record.fitness = WorstFitness();
+    record.error = e.what();
+  }
+  return record;
+}
+
+}  // namespace walkopt

@@ -1,0 +1,193 @@
+#include "env/walking_env.h"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+namespace walkopt {
+namespace {
+
+int Index(const WalkingEnv& env, const std::string& joint) {
+  const auto& names = env.ActuatedJoints();
+  return static_cast<int>(std::find(names.begin(), names.end(), joint) - names.begin());
+}
+
+TEST(WalkingEnvTest, ModelFactsMatchTheNaoSheet) {
+  WalkingEnv env(EnvConfig{});
+  ModelFacts f = env.Facts();
+  EXPECT_NEAR(f.total_mass_kg, 5.305, 0.001 * 5.305);
+  EXPECT_NEAR(f.zero_pose_torso_height_m, 0.333, 0.002);
+  EXPECT_EQ(f.urdf_links, 27);  // 25 bodies + 2 massless sole frames
+  // Torso (with head, pelvis), 2 arms, 2 x 5 leg bodies once locked joints are merged.
+  EXPECT_EQ(f.simulated_bodies, 13);
+  EXPECT_EQ(f.degrees_of_freedom, 6 + 12);
+  EXPECT_GT(f.stand_torso_height_m, 0.32);
+  EXPECT_LT(f.stand_torso_height_m, 0.34);
+}
+
+TEST(WalkingEnvTest, StandsStillInTheInitialPoseFor15Seconds) {
+  WalkingEnv env(EnvConfig{});
+  env.Reset(1);
+  const auto start = env.TorsoPosition();
+  const std::vector<double> hold = env.JointAngles();
+  while (!env.done()) env.Step(hold);
+  const auto end = env.TorsoPosition();
+  EXPECT_FALSE(env.info().fell);
+  EXPECT_EQ(env.info().end_reason, "time_limit");
+  EXPECT_EQ(env.ticks(), 600);
+  EXPECT_LT(std::hypot(end[0] - start[0], end[1] - start[1], end[2] - start[2]), 0.01);
+}
+
+TEST(WalkingEnvTest, ObservationLayoutAndWeightOnTheFeet) {
+  WalkingEnv env(EnvConfig{});
+  std::vector<double> obs = env.Reset(3);
+  const int n = static_cast<int>(env.ActuatedJoints().size());
+  ASSERT_EQ(static_cast<int>(obs.size()), env.ObservationSize());
+  ASSERT_EQ(env.ObservationSize(), 13 + 2 * n + 2);
+  const double qnorm = std::sqrt(obs[3] * obs[3] + obs[4] * obs[4] + obs[5] * obs[5] +
+                                 obs[6] * obs[6]);
+  EXPECT_NEAR(qnorm, 1.0, 1e-9);
+  EXPECT_NEAR(obs[2], env.TorsoPosition()[2], 1e-12);
+  const double feet = obs[13 + 2 * n] + obs[14 + 2 * n];
+  EXPECT_NEAR(feet, 5.305 * 9.81, 2.0);  // standing still: the soles carry the weight
+  EXPECT_NEAR(obs[13 + 2 * n], obs[14 + 2 * n], 5.0);
+}
+
+TEST(WalkingEnvTest, APushedRobotFallsAndTheFallIsDetected) {
+  WalkingEnv env(EnvConfig{});
+  env.Reset(1);
+  const std::vector<double> hold = env.JointAngles();
+  env.ApplyTorsoPush({40.0, 0.0, 0.0}, 0.2);
+  int ticks = 0;
+  while (!env.done() && ticks++ < 200) env.Step(hold);
+  EXPECT_TRUE(env.info().fell);
+  EXPECT_EQ(env.info().end_reason, "fall");
+  EXPECT_LT(env.time(), 5.0);
+  // A fallen robot rests on the ground, it does not sink through it.
+  EXPECT_GT(env.TorsoPosition()[2], 0.02);
+}
+
+TEST(WalkingEnvTest, ServoReachesAStepTargetWithinItsTorqueLimit) {
+  EnvConfig config;
+  WalkingEnv env(config);
+  env.Reset(1);
+  std::vector<double> action = env.JointAngles();
+  const int i = Index(env, "LShoulderPitch");
+  action[i] = 0.8;  // arm forward from 1.57 (down)
+  const double limit = config.ServoFor("LShoulderPitch").max_torque;
+  double peak = 0;
+  for (int k = 0; k < 40; ++k) {  // 1 s
+    env.Step(action);
+    peak = std::max(peak, std::abs(env.JointTorques()[i]));
+  }
+  EXPECT_NEAR(env.JointAngles()[i], 0.8, 0.03);
+  EXPECT_LE(peak, limit + 1e-9);
+  EXPECT_GT(peak, 0.5 * limit);  // a step of 0.77 rad saturates the servo at first
+}
+
+TEST(WalkingEnvTest, JointLimitsHoldWhenCommandedFarBeyondThem) {
+  WalkingEnv env(EnvConfig{});
+  env.Reset(1);
+  const int n = static_cast<int>(env.ActuatedJoints().size());
+  for (double sign : {1.0, -1.0}) {
+    std::vector<double> action(n, sign * 10.0);
+    for (int k = 0; k < 40 && !env.done(); ++k) {
+      env.Step(action);
+      const auto q = env.JointAngles();
+      for (int j = 0; j < n; ++j) {
+        EXPECT_GE(q[j], env.LowerLimits()[j] - 0.03) << env.ActuatedJoints()[j];
+        EXPECT_LE(q[j], env.UpperLimits()[j] + 0.03) << env.ActuatedJoints()[j];
+      }
+    }
+    env.Reset(1);
+  }
+}
+
+std::vector<TorsoSample> SwayEpisode(WalkingEnv& env, uint64_t seed, int ticks) {
+  env.Reset(seed);
+  std::vector<double> action = env.JointAngles();
+  const int hip = Index(env, "LHipRoll");
+  for (int k = 0; k < ticks && !env.done(); ++k) {
+    action[hip] = 0.1 * std::sin(0.2 * k);
+    env.Step(action);
+  }
+  return env.torso_trajectory();
+}
+
+TEST(WalkingEnvTest, ResetGivesABitIdenticalSecondEpisode) {
+  WalkingEnv env(EnvConfig{});
+  const auto first = SwayEpisode(env, 5, 120);
+  const auto second = SwayEpisode(env, 5, 120);
+  ASSERT_EQ(first.size(), second.size());
+  for (size_t k = 0; k < first.size(); ++k) {
+    EXPECT_EQ(first[k].x, second[k].x);
+    EXPECT_EQ(first[k].y, second[k].y);
+    EXPECT_EQ(first[k].z, second[k].z);
+  }
+}
+
+TEST(WalkingEnvTest, NoiseIsSeededAndOffMeansIdenticalSeeds) {
+  EnvConfig noisy;
+  noisy.noise.target_stddev = 0.01;
+  noisy.noise.initial_joint_stddev = 0.01;
+  noisy.noise.friction_rel_stddev = 0.05;
+  WalkingEnv env(noisy);
+  const auto a = SwayEpisode(env, 1, 80);
+  const auto b = SwayEpisode(env, 1, 80);
+  const auto c = SwayEpisode(env, 2, 80);
+  EXPECT_EQ(a.back().x, b.back().x);
+  EXPECT_NE(a.back().x, c.back().x);
+  WalkingEnv quiet(EnvConfig{});
+  EXPECT_EQ(SwayEpisode(quiet, 1, 80).back().x, SwayEpisode(quiet, 2, 80).back().x);
+}
+
+TEST(WalkingEnvTest, RewardsSumToTheScore) {
+  WalkingEnv env(EnvConfig{});
+  env.Reset(1);
+  std::vector<double> action = env.JointAngles();
+  double sum = 0;
+  for (int k = 0; k < 100 && !env.done(); ++k) sum += env.Step(action).reward;
+  EXPECT_NEAR(1.0 + sum, env.Score(), 1e-9);
+  EXPECT_NEAR(env.Score(), PaperScore(env.ticks(), env.dx(), env.dy()), 1e-12);
+}
+
+TEST(WalkingEnvTest, PaperScoreFormula) {
+  EXPECT_DOUBLE_EQ(PaperScore(0, 0, 0), 1.0);
+  EXPECT_DOUBLE_EQ(PaperScore(600, 0, 0), 16.0);
+  // 8.1 m straight ahead in 15 s: 1 + 15 + 81 + 162 = 259, the paper's ~260.
+  EXPECT_DOUBLE_EQ(PaperScore(600, 8.1, 0), 259.0);
+  EXPECT_DOUBLE_EQ(PaperScore(300, -3, 4), 1 + 7.5 + 50);  // backwards earns no x bonus
+}
+
+TEST(WalkingEnvTest, RandomActionsWithinLimitsGiveNoNan) {
+  WalkingEnv env(EnvConfig{});
+  std::mt19937_64 rng(7);
+  int ticks = 0;
+  while (ticks < 1000) {
+    env.Reset(ticks);
+    while (!env.done() && ticks < 1000) {
+      std::vector<double> action(env.ActuatedJoints().size());
+      for (size_t j = 0; j < action.size(); ++j) {
+        std::uniform_real_distribution<double> u(env.LowerLimits()[j], env.UpperLimits()[j]);
+        action[j] = u(rng);
+      }
+      const StepResult r = env.Step(action);
+      ++ticks;
+      EXPECT_FALSE(r.info.blew_up);
+      for (double v : r.observation) ASSERT_TRUE(std::isfinite(v));
+    }
+  }
+}
+
+TEST(WalkingEnvTest, BadTargetsAreHeldNotPropagated) {
+  WalkingEnv env(EnvConfig{});
+  env.Reset(1);
+  std::vector<double> action(env.ActuatedJoints().size(), std::nan(""));
+  const StepResult r = env.Step(action);
+  EXPECT_FALSE(r.info.blew_up);
+  for (double v : r.observation) EXPECT_TRUE(std::isfinite(v));
+}
+
+}  // namespace
+}  // namespace walkopt
