@@ -132,8 +132,15 @@ BenchProblem ReadProblem(const ConfigReader& entry) {
 TracedRun RunTraced(const Problem& problem, Optimizer& optimizer, uint64_t seed,
                     const Budget& budget, int threads) {
   optimizer.Initialize(Bounds{problem.Lower(), problem.Upper()}, seed);
-  ParallelEvaluator evaluator(problem, threads);
-  ProblemObjective objective(evaluator, seed);
+  std::unique_ptr<ParallelEvaluator> evaluator;
+  {
+    // Bench runs share one prototype; cloning it (YAML settings included) is kept serial as
+    // it is not known to be thread-safe.
+    static std::mutex clone_mutex;
+    std::lock_guard<std::mutex> lock(clone_mutex);
+    evaluator = std::make_unique<ParallelEvaluator>(problem, threads);
+  }
+  ProblemObjective objective(*evaluator, seed);
   TracedRun run;
   // Every evaluation is seen here, in order, so evaluations-to-target is exact whether the
   // optimizer asks batches or owns its loop (an Observer only sees whole generations).

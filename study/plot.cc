@@ -176,6 +176,13 @@ void RunGnuplot(const std::string& script_path) {
   }
 }
 
+std::string SeriesStyle(size_t i) {
+  // Ten distinct colours (matplotlib's tab10), then the same colours dashed.
+  static const char* kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+                                   "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+  return std::string("lc rgb '") + kColours[i % 10] + "' dt " + std::to_string(i / 10 + 1);
+}
+
 std::string GnuplotString(const std::string& text) {
   std::string out = "'";
   for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
@@ -206,9 +213,8 @@ std::string PlotEcdf(const std::vector<EcdfSeries>& series, int64_t max_evaluati
      << "set xlabel 'evaluations'\nset ylabel 'fraction of runs that reached the target'\n"
      << "plot";
   for (size_t i = 0; i < series.size(); ++i) {
-    // 8 colours, then the same colours dashed.
     gp << (i ? ", \\\n     " : " ") << GnuplotString(stem + ".dat") << " index " << i
-       << " using 1:2 with steps lw 2 lc " << (i % 8) + 1 << " dt " << (i / 8) + 1
+       << " using 1:2 with steps lw 2 " << SeriesStyle(i)
        << " title " << GnuplotString(series[i].label);
   }
   if (series.empty()) gp << " 0 notitle";
@@ -440,10 +446,10 @@ std::string PlotLines(const fs::path& out, const std::string& stem, const std::s
     if (by_generation) {
       gp << "lc palette cb " << FormatDouble(lines[i].key) << " notitle";
     } else {
-      gp << "lc " << (i % 8) + 1 << " dt " << (i / 8) + 1 << " title "
+      gp << SeriesStyle(i) << " title "
          << GnuplotString(lines[i].label) << ", \\\n     "
          << GnuplotString(stem + "_ends.dat") << " index " << i << " using 1:2 with points pt 7 "
-         << "ps 1 lc " << (i % 8) + 1 << " notitle";
+         << "ps 1 " << SeriesStyle(i) << " notitle";
     }
   }
   gp << "\n";

@@ -34,6 +34,8 @@ std::string CsvField(const std::string& text);  // quoted when it holds ',', '"'
 std::string GnuplotTerminal(int width, int height);
 // Runs gnuplot on a script; throws std::runtime_error with gnuplot's own message on failure.
 void RunGnuplot(const std::string& script_path);
+// Line colour and dash of the i-th series of a figure.
+std::string SeriesStyle(size_t i);
 // A single-quoted gnuplot string literal.
 std::string GnuplotString(const std::string& text);
 
