@@ -150,6 +150,7 @@ CheckReport RunCheck(const std::string& results_dir, const CheckOptions& options
   main.time_limit = 15.0;
   main.max_distance = 0;
   main.threads = options.threads;
+  main.seed = DefaultReplaySeed(results_dir);
   report.main = Replay(best, main);
   report.terrain = report.main.terrain;
   report.rows = MainRows(report.terrain, report.main);

@@ -44,8 +44,9 @@ void WriteTrace(const std::string& file, const std::vector<std::string>& names,
 }
 
 void WriteRecord(const std::string& file, WalkingEnv& env) {
+  // Copied first: Facts() may reset the env, which clears the trajectory.
+  const std::vector<BodyPoses> traj = env.body_trajectory();
   const std::vector<std::string> bodies = env.Facts().body_names;
-  const auto& traj = env.body_trajectory();
   const size_t n = traj.empty() ? bodies.size() : traj.front().poses.size();
   std::string out = "t";
   for (size_t b = 0; b < n; ++b) {
@@ -98,6 +99,18 @@ Individual LoadReplayIndividual(const std::string& path) {
   }
   if (!fs::exists(path)) throw ConfigError(path + ": no such file or folder");
   return LoadIndividual(path);
+}
+
+uint64_t DefaultReplaySeed(const std::string& path) {
+  const fs::path summary = fs::path(path) / "summary.json";
+  if (!fs::is_directory(path) || !fs::exists(summary)) return 0;
+  try {
+    std::ifstream in(summary);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    return j.at("best").at("seed").get<uint64_t>();
+  } catch (const std::exception&) {
+    return 0;  // an unreadable summary only loses the exact repeat
+  }
 }
 
 std::unique_ptr<WalkingProblem> ReplayProblem(const Individual& individual,

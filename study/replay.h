@@ -38,6 +38,9 @@ struct ReplayResult {
 
 // An individual file, or a results folder (its best.yaml). Throws ConfigError.
 Individual LoadReplayIndividual(const std::string& path);
+// A results folder's best evaluation seed (summary.json), so a replay with the study's
+// settings repeats the recorded runs exactly, noise included; 0 for an individual file.
+uint64_t DefaultReplaySeed(const std::string& path);
 // The walking problem the individual records, with the option overrides applied.
 std::unique_ptr<WalkingProblem> ReplayProblem(const Individual& individual,
                                               const ReplayOptions& options);

@@ -68,7 +68,7 @@ struct ReplayFlags {
   std::string input;
   std::optional<int> runs;
   std::optional<std::string> terrain;
-  uint64_t seed = 0;
+  std::optional<uint64_t> seed;
   std::string trace, record;
   bool no_time_limit = false;
   std::optional<double> max_distance;
@@ -83,7 +83,9 @@ void RegisterReplay(CLI::App& app, int& exit_code) {
       ->required();
   replay->add_option("--runs", f->runs, "Episodes (default: the individual's runs)");
   replay->add_option("--terrain", f->terrain, "flat or ramp (default: the individual's)");
-  replay->add_option("--seed", f->seed, "Seed; run r uses RunSeed(seed, r)");
+  replay->add_option("--seed", f->seed,
+                     "Seed; run r uses RunSeed(seed, r) (default: a results folder's best "
+                     "evaluation seed, else 0)");
   replay->add_option("--trace", f->trace, "Write the gait's joint targets per tick (first run)");
   replay->add_option("--record", f->record, "Write every body's pose per tick (first run)");
   replay->add_flag("--no-time-limit", f->no_time_limit, "Walk until a fall (or --max-distance)");
@@ -95,7 +97,7 @@ void RegisterReplay(CLI::App& app, int& exit_code) {
     ReplayOptions options;
     options.runs = f->runs;
     options.terrain = f->terrain;
-    options.seed = f->seed;
+    options.seed = f->seed ? *f->seed : DefaultReplaySeed(f->input);
     options.trace_file = f->trace;
     options.record_file = f->record;
     if (f->no_time_limit) options.time_limit = 0;

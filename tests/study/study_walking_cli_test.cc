@@ -1,0 +1,152 @@
+// The walking-specific commands through the real binary, on short episodes: a tiny walking
+// study, replay (table, JSON, trace, record) and check.
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "problems/individual.h"
+#include "problems/sinusoid_gait.h"
+#include "tests/study/study_test_util.h"
+
+namespace walkopt::study_test {
+namespace {
+
+const char kTable4[] = "configs/individuals/paper_table4_flat.yaml";
+
+nlohmann::json Json(const std::string& text) { return nlohmann::json::parse(text); }
+
+TEST(StudyReplayCliTest, JsonTableTraceAndRecord) {
+  TempDir tmp;
+  const std::string trace = tmp / "trace.csv", record = tmp / "record.csv";
+  const CliResult r = RunStudyCli("replay " + Quote(SourcePath(kTable4)) +
+                                  " --runs 2 --json --trace " + Quote(trace) + " --record " +
+                                  Quote(record));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = Json(r.out);
+  ASSERT_EQ(j["runs"].size(), 2u);
+  EXPECT_EQ(j["terrain"], "flat");
+  EXPECT_EQ(j["time_limit"], 15.0);
+  double sum = 0;
+  for (const auto& run : j["runs"]) {
+    for (const char* key : {"duration_s", "dx", "dy", "vx", "fell", "score"}) {
+      EXPECT_TRUE(run.contains(key)) << key;
+    }
+    EXPECT_GT(run["duration_s"].get<double>(), 0);
+    EXPECT_LE(run["duration_s"].get<double>(), 15.0 + 1e-9);
+    sum += run["score"].get<double>();
+  }
+  EXPECT_DOUBLE_EQ(j["fitness"].get<double>(), sum / 2);
+
+  // Trace: time, then the gait's joints by URDF name, one row per tick of the first run.
+  const auto lines = Lines(ReadFile(trace));
+  ASSERT_GE(lines.size(), 2u);
+  std::string header = "time";
+  for (const auto& name : SinusoidGait::JointNames()) header += "," + name;
+  EXPECT_EQ(lines[0], header);
+  const double ticks = j["runs"][0]["duration_s"].get<double>() / 0.025;
+  EXPECT_GE(static_cast<double>(lines.size() - 1), std::floor(ticks + 1e-6));
+  EXPECT_LE(static_cast<double>(lines.size() - 1), std::floor(ticks + 1e-6) + 1);
+  // First tick: every joint at its neutral angle (the ramp-in factor is 0): the Table 4 genes.
+  const auto first = SplitCsvLine(lines[1]);
+  ASSERT_EQ(first.size(), SinusoidGait::JointNames().size() + 1);
+  EXPECT_EQ(std::stod(first[0]), 0.0);
+  EXPECT_DOUBLE_EQ(std::stod(first[2]), -0.211);          // LHipPitch = Oc
+  EXPECT_DOUBLE_EQ(std::stod(first[3]), 0.622);           // LKneePitch = Oj
+  EXPECT_NEAR(std::stod(first[4]), -(0.622 - 0.211), 1e-12);  // ankle keeps the foot level
+  EXPECT_DOUBLE_EQ(std::stod(first[11]), 1.57);           // LShoulderPitch, arms down
+
+  // Record: t and 7 pose values per body, one row per recorded tick.
+  const auto rec = Lines(ReadFile(record));
+  ASSERT_GE(rec.size(), 2u);
+  const size_t columns = SplitCsvLine(rec[0]).size();
+  EXPECT_EQ((columns - 1) % 7, 0u);
+  EXPECT_GT(columns, 7u * 5);
+  EXPECT_EQ(SplitCsvLine(rec[0])[1], "torso_x");
+  for (size_t i = 1; i < rec.size(); ++i) ASSERT_EQ(SplitCsvLine(rec[i]).size(), columns) << i;
+  EXPECT_GE(rec.size(), lines.size() - 1);  // the initial pose plus every tick
+}
+
+TEST(StudyReplayCliTest, TableAndFlagOverrides) {
+  const CliResult r = RunStudyCli("replay " + Quote(SourcePath(kTable4)) +
+                                  " --runs 1 --terrain ramp --no-time-limit --max-distance 3");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto lines = Lines(r.out);
+  ASSERT_GE(lines.size(), 5u) << r.out;
+  EXPECT_EQ(lines[0], "paper_table4_flat on ramp, no time limit, up to 3 m");
+  EXPECT_EQ(lines[2], "Run      T (s)    dx (m)    dy (m)   Vx (m/s)   fell     score");
+  EXPECT_EQ(lines[3].rfind("1 ", 0), 0u);
+  EXPECT_EQ(lines[4].rfind("AVG", 0), 0u);
+
+  const CliResult bad = RunStudyCli("replay " + Quote(SourcePath(kTable4)) + " --terrain moon");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.err, "study: --terrain: expected flat or ramp, got 'moon'\n");
+  const CliResult missing = RunStudyCli("replay /nonexistent/ind.yaml");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_EQ(Lines(missing.err).size(), 1u);
+}
+
+// A two-individual walking study of 1 s episodes: its files, a replay that repeats the
+// recorded best exactly, and the paper check.
+TEST(StudyWalkingRunCliTest, TinyStudyReplayAndCheck) {
+  TempDir tmp;
+  const std::string config = tmp / "walk.yaml";
+  WriteFile(config,
+            "study: tiny_walk\nseed: 5\nthreads: 2\n"
+            "problem:\n  type: walking\n  runs: 2\n  episode: {time_limit: 1.0}\n"
+            "  noise: {target_stddev: 0.01}\n"
+            "optimizer: {name: random, params: {batch_size: 3}}\n"
+            "budget: {max_evaluations: 6}\n");
+  const std::string out = tmp / "out";
+  const CliResult r = RunStudyCli("run " + Quote(config) + " --out " + Quote(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const fs::path dir(out);
+
+  const auto evals = Lines(ReadFile(dir / "evaluations.csv"));
+  ASSERT_EQ(evals.size(), 7u);
+  const auto header = SplitCsvLine(evals[0]);
+  ASSERT_EQ(header.size(), 3u + 10 + 2 * 5 + 1);
+  EXPECT_EQ(header[3], "T");
+  EXPECT_EQ(header[13], "run1_duration");
+  EXPECT_EQ(header[17], "run1_fell");
+  EXPECT_EQ(header[22], "run2_fell");
+  EXPECT_EQ(header.back(), "fitness");
+  for (size_t i = 1; i < evals.size(); ++i) EXPECT_EQ(SplitCsvLine(evals[i]).size(), header.size());
+
+  const nlohmann::json summary = Json(ReadFile(dir / "summary.json"));
+  EXPECT_EQ(summary["evaluations"], 6);
+  ASSERT_EQ(summary["best"]["runs"].size(), 2u);
+  EXPECT_EQ(summary["best"]["genome"].size(), 16u);  // free and fixed genes
+  EXPECT_TRUE(fs::exists(dir / "trajectories/gen_1.csv"));
+  EXPECT_TRUE(fs::exists(dir / "trajectories/gen_2.csv"));
+  const auto traj = Lines(ReadFile(dir / "trajectories/gen_1.csv"));
+  EXPECT_EQ(traj[0], "t,x,y,z");
+  EXPECT_GE(traj.size(), 2u);
+
+  const Individual best = LoadIndividual((dir / "best.yaml").string());
+  EXPECT_EQ(best.genes.size(), 16u);
+  ASSERT_TRUE(best.problem.IsMap());
+  EXPECT_EQ(best.problem["runs"].as<int>(), 2);
+
+  // Replaying the folder uses the best's own seed and settings: the same runs, noise included.
+  const CliResult replay = RunStudyCli("replay " + Quote(out) + " --json");
+  ASSERT_EQ(replay.code, 0) << replay.err;
+  const nlohmann::json j = Json(replay.out);
+  EXPECT_EQ(j["fitness"].get<double>(), summary["best"]["fitness"].get<double>());
+  EXPECT_EQ(j["runs"], summary["best"]["runs"]);
+
+  const CliResult check = RunStudyCli("check " + Quote(out) + " --long-runs 1 --json");
+  ASSERT_EQ(check.code, 0) << check.err;
+  const nlohmann::json c = Json(check.out);
+  EXPECT_EQ(c["terrain"], "flat");
+  EXPECT_EQ(c["main"]["runs"].size(), 3u);
+  EXPECT_EQ(c["main"]["time_limit"], 15.0);
+  EXPECT_EQ(c["long"]["runs"].size(), 1u);
+  EXPECT_EQ(c["transfer"]["terrain"], "ramp");
+  EXPECT_EQ(c["rows"].size(), 4u + 2 + 1);
+  EXPECT_TRUE(fs::exists(dir / "check.md"));
+  EXPECT_EQ(Json(ReadFile(dir / "check.json")), c);
+}
+
+}  // namespace
+}  // namespace walkopt::study_test
