@@ -74,6 +74,11 @@ struct CallbackContext {
   LoopEvaluator* evaluator;
   const Bounds* bounds;
   nlopt_opt opt;
+  // NLopt 2.7.1's translated Fortran DIRECT (GN_ORIG_DIRECT*) reads past an array and may
+  // crash when forced to stop during its very first evaluation (e.g. a target met at the
+  // centre). For it the stop waits for the next call, which then evaluates nothing.
+  bool defer_first_stop = false;
+  int64_t calls = 0;
 };
 
 // Never throws (C frames above); every way to stop goes through nlopt_force_stop.
@@ -85,6 +90,7 @@ double Callback(unsigned n, const double* x, double* /*grad*/, void* data) noexc
   const double best = ctx->evaluator->best().f;
   const double idle_value = std::isfinite(best) ? best : 0.0;
   try {
+    ++ctx->calls;
     if (ctx->evaluator->stopped()) {
       nlopt_force_stop(ctx->opt);
       return idle_value;
@@ -103,7 +109,8 @@ double Callback(unsigned n, const double* x, double* /*grad*/, void* data) noexc
     // Bounded NLopt algorithms stay inside; the clamp guards against rounding at the ends.
     const Vector point = ctx->bounds->Clamp(Vector(x, x + n));
     const std::vector<double> fs = ctx->evaluator->Evaluate({point});
-    if (ctx->evaluator->stopped()) nlopt_force_stop(ctx->opt);
+    const bool defer = ctx->defer_first_stop && ctx->calls == 1;
+    if (ctx->evaluator->stopped() && !defer) nlopt_force_stop(ctx->opt);
     return fs.empty() ? idle_value : fs[0];
   } catch (...) {
     ctx->evaluator->Stop(StopReason::kFailure, "nlopt callback: unexpected exception");
@@ -212,7 +219,13 @@ OptimizeResult NloptOptimizer::Minimize(BatchObjective& objective, const Budget&
   if (budget.max_wall_seconds > 0) {
     Check(nlopt_set_maxtime(opt.get(), budget.max_wall_seconds), "set_maxtime");
   }
-  if (budget.target) Check(nlopt_set_stopval(opt.get(), *budget.target), "set_stopval");
+  // GN_ORIG_DIRECT* (see CallbackContext) stops on the target through the evaluator alone,
+  // so its first-evaluation stop can be deferred.
+  const bool orig_direct = options_.algorithm.rfind("GN_ORIG_DIRECT", 0) == 0;
+  ctx.defer_first_stop = orig_direct;
+  if (budget.target && !orig_direct) {
+    Check(nlopt_set_stopval(opt.get(), *budget.target), "set_stopval");
+  }
   if (options_.population > 0) {
     Check(nlopt_set_population(opt.get(), static_cast<unsigned>(options_.population)),
           "set_population");

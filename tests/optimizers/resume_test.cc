@@ -2,6 +2,7 @@
 // be bit-identical to an uninterrupted one (same points asked, same best).
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <string>
 
 #include "optimizers/registry.h"
@@ -15,6 +16,8 @@ struct ResumeCase {
   std::string name;
   nlohmann::json params;
 };
+
+void PrintTo(const ResumeCase& c, std::ostream* os) { *os << c.label; }
 
 class ResumeTest : public ::testing::TestWithParam<ResumeCase> {};
 
