@@ -170,7 +170,18 @@ void ServoForce::calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::Spat
                              : s.max_torque;
     tau = std::clamp(tau, -limit, limit);
     torques_[i] = tau;
-    body.applyOneMobilityForce(state, SimTK::MobilizerUIndex(0), tau, mobility_forces);
+    // Mechanical stop: 50x the servo's stiffness, near-critical damping.
+    const Joint& j = joints_[i];
+    const double over = q < j.lower ? j.lower - q : (q > j.upper ? j.upper - q : 0.0);
+    double stop = 0;
+    if (over != 0) {
+      const double k = 50.0 * std::max(s.kp, 10.0);
+      const double c = 2.0 * s.kd + 0.05 * std::sqrt(k);
+      stop = k * over - c * u;
+      if (step_ > 0) stop = (k * over - (k * step_ + c) * u) / (1.0 + (k * step_ + c) * step_ /
+                                                                        inertia_[i]);
+    }
+    body.applyOneMobilityForce(state, SimTK::MobilizerUIndex(0), tau + stop, mobility_forces);
   }
 }
 
@@ -219,9 +230,6 @@ NaoSystem::NaoSystem(const UrdfModel& urdf, const EnvConfig& config)
                              Transform(R, Vec3(0)));
       index[b] = pin.getMobilizedBodyIndex();
       joint_body[bb.joint->name] = index[b];
-      // Joint limits as stiff one-sided springs; targets are also clamped to the limits.
-      SimTK::Force::MobilityLinearStop(forces_, pin, SimTK::MobilizerQIndex(0), 200.0, 1.0,
-                                       bb.joint->lower, bb.joint->upper);
     }
     body_names_.push_back(bb.name);
     for (ContactSphere s : bb.spheres) {
@@ -241,7 +249,7 @@ NaoSystem::NaoSystem(const UrdfModel& urdf, const EnvConfig& config)
     auto it = config.initial_pose.find(name);
     initial_.push_back(std::clamp(it == config.initial_pose.end() ? 0.0 : it->second, j->lower,
                                   j->upper));
-    servo_joints.push_back({joint_body.at(name), config.ServoFor(name)});
+    servo_joints.push_back({joint_body.at(name), config.ServoFor(name), j->lower, j->upper});
   }
   if (joint_body.count("RHipYawPitch")) {
     // One motor drives both HipYawPitch joints: q_R = q_L.

@@ -58,12 +58,15 @@ class SphereContactForce : public SimTK::Force::Custom::Implementation {
 
 // PD position servos, limited by a DC motor's torque-speed line: in the direction of motion
 // the available torque falls linearly from max_torque at rest to zero at no_load_speed.
+// Also the joints' mechanical stops: a stiff spring-damper beyond each limit, evaluated
+// implicitly like the servo so it stays stable on the light feet at 2 ms steps.
 // Targets are plain members, set between integrator steps (held for a control tick).
 class ServoForce : public SimTK::Force::Custom::Implementation {
  public:
   struct Joint {
     SimTK::MobilizedBodyIndex body;
     ServoSettings servo;
+    double lower, upper;  // joint stops
   };
   ServoForce(const SimTK::SimbodyMatterSubsystem& matter, std::vector<Joint> joints);
   void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,

@@ -191,28 +191,33 @@ class WalkingEnv::Impl {
     if (own_stepper_) {
       state_ = state;
       nao_.system().realize(state_, SimTK::Stage::Position);
-      if (!joint_inertia_.size()) {
-        // Effective inertia of each joint with every other joint free, 1 / (M^-1)_ii, in the
-        // initial pose, for the implicit servo law. (M_ii, the inertia with the others
-        // locked, overestimates it and leaves the feet under-damped.)
-        SimTK::Matrix m_inv;
-        nao_.matter().calcMInv(state_, m_inv);
-        for (int i = 0; i < n_; ++i) {
-          const auto& b = nao_.matter().getMobilizedBody(nao_.actuated_body(i));
-          const int u = b.getFirstUIndex(state_);
-          joint_inertia_.push_back(1.0 / m_inv(u, u));
-        }
-        nao_.servos().set_implicit(config_.integrator.step, joint_inertia_);
-      }
+      UpdateJointInertias();
       nao_.contact().UpdateAnchors(state_);
     } else {
       integ_->initialize(state);
     }
   }
 
+  // Effective inertia of each joint with every other joint free, 1 / (M^-1)_ii, for the
+  // implicit servo and stop law. (M_ii, the inertia with the others locked, overestimates it
+  // and leaves the feet under-damped.) It changes with the pose, so it is refreshed every
+  // control tick; an 18 x 18 inverse per 25 ms costs little.
+  void UpdateJointInertias() {
+    nao_.system().realize(state_, SimTK::Stage::Position);
+    nao_.matter().calcMInv(state_, m_inv_);
+    joint_inertia_.resize(n_);
+    for (int i = 0; i < n_; ++i) {
+      const auto& b = nao_.matter().getMobilizedBody(nao_.actuated_body(i));
+      const int u = b.getFirstUIndex(state_);
+      joint_inertia_[i] = 1.0 / m_inv_(u, u);
+    }
+    nao_.servos().set_implicit(config_.integrator.step, joint_inertia_);
+  }
+
   // Targets live outside the State: Simbody's integrators must drop cached dynamics.
   void TargetsChanged() {
     if (own_stepper_) {
+      UpdateJointInertias();
       state_.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
     } else {
       integ_->reinitialize(SimTK::Stage::Dynamics, false);
@@ -352,6 +357,7 @@ class WalkingEnv::Impl {
   bool has_constraints_ = false;
   int quat_ = -1;  // index of the torso quaternion in Q
   std::vector<double> joint_inertia_;
+  SimTK::Matrix m_inv_;
   std::unique_ptr<NoiseSource> noise_;
   int n_ = 0;
   StepResult::Info info_;
