@@ -2,7 +2,6 @@
 #define WALKOPT_OPTIMIZERS_BEST_POINT_H_
 
 #include <limits>
-
 #include <nlohmann/json.hpp>
 
 #include "optimizers/state_json.h"

@@ -1,8 +1,8 @@
 // ceres:lbfgs, see ceres_optimizer.h.
+#include <ceres/ceres.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <ceres/ceres.h>
 
 #include "optimizers/ceres_optimizer.h"
 #include "optimizers/ceres_stop_callback.h"

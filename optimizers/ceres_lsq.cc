@@ -1,10 +1,10 @@
 // ceres:lsq, see ceres_optimizer.h.
+#include <ceres/ceres.h>
+#include <ceres/dynamic_numeric_diff_cost_function.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-
-#include <ceres/ceres.h>
-#include <ceres/dynamic_numeric_diff_cost_function.h>
 
 #include "optimizers/ceres_optimizer.h"
 #include "optimizers/ceres_stop_callback.h"
@@ -34,8 +34,8 @@ class ResidualFunctor {
     }
     x = bounds_.Clamp(std::move(x));
     Vector r;
-    const std::vector<double> fs = evaluator_.EvaluateWith(
-        {x}, [&](const std::vector<Vector>& batch) -> std::vector<double> {
+    const std::vector<double> fs =
+        evaluator_.EvaluateWith({x}, [&](const std::vector<Vector>& batch) -> std::vector<double> {
           if (lower_bound_) {
             const double f = objective_.EvaluateBatch(batch).at(0);
             r = {std::sqrt(std::max(f - *lower_bound_, 0.0))};
@@ -43,10 +43,9 @@ class ResidualFunctor {
           }
           const std::vector<Vector> rs = objective_.EvaluateResidualsBatch(batch);
           if (rs.size() != 1 || static_cast<int>(rs[0].size()) != num_residuals_) {
-            throw std::runtime_error("EvaluateResidualsBatch returned " +
-                                     std::to_string(rs.empty() ? 0 : rs[0].size()) +
-                                     " residuals, NumResiduals() says " +
-                                     std::to_string(num_residuals_));
+            throw std::runtime_error(
+                "EvaluateResidualsBatch returned " + std::to_string(rs.empty() ? 0 : rs[0].size()) +
+                " residuals, NumResiduals() says " + std::to_string(num_residuals_));
           }
           r = rs[0];
           double sum = 0;
@@ -71,8 +70,8 @@ class ResidualFunctor {
 
 }  // namespace
 
-StopReason CeresOptimizer::SolveLeastSquares(BatchObjective& objective,
-                                             LoopEvaluator& evaluator, std::string& message) {
+StopReason CeresOptimizer::SolveLeastSquares(BatchObjective& objective, LoopEvaluator& evaluator,
+                                             std::string& message) {
   const int n = bounds_.Dimension();
   const int m = options_.objective_lower_bound ? 1 : objective.NumResiduals();
   if (m < 1) throw std::invalid_argument("ceres:lsq: NumResiduals() must be >= 1");

@@ -27,8 +27,7 @@ OptimizeResult CeresOptimizer::Minimize(BatchObjective& objective, const Budget&
   RequireInitialized();
   const int64_t n = bounds_.Dimension();
   LoopEvaluator evaluator(objective, budget, observer,
-                          options_.observer_interval > 0 ? options_.observer_interval
-                                                         : 2 * n + 1);
+                          options_.observer_interval > 0 ? options_.observer_interval : 2 * n + 1);
   std::string message;
   const StopReason verdict = options_.method == CeresOptions::Method::kLbfgs
                                  ? SolveLbfgs(evaluator, message)

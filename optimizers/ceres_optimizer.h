@@ -2,10 +2,9 @@
 #define WALKOPT_OPTIMIZERS_CERES_OPTIMIZER_H_
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "optimizers/loop_owning_optimizer.h"
 

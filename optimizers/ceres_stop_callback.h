@@ -1,9 +1,9 @@
 #ifndef WALKOPT_OPTIMIZERS_CERES_STOP_CALLBACK_H_
 #define WALKOPT_OPTIMIZERS_CERES_STOP_CALLBACK_H_
 
-#include <string>
-
 #include <ceres/ceres.h>
+
+#include <string>
 
 #include "optimizers/loop_evaluator.h"
 
@@ -30,13 +30,15 @@ inline StopReason CeresVerdict(ceres::TerminationType type, const std::string& c
                                const LoopEvaluator& evaluator, std::string& message) {
   message = "ceres: " + ceres_message;
   switch (type) {
-    case ceres::CONVERGENCE: return StopReason::kConverged;
-    case ceres::NO_CONVERGENCE: return StopReason::kMaxGenerations;
+    case ceres::CONVERGENCE:
+      return StopReason::kConverged;
+    case ceres::NO_CONVERGENCE:
+      return StopReason::kMaxGenerations;
     case ceres::FAILURE:
-      return evaluator.evaluations() > 0 && evaluator.best().f < HUGE_VAL
-                 ? StopReason::kConverged
-                 : StopReason::kFailure;
-    default: return StopReason::kFailure;  // USER_*: only our callback, which set a reason
+      return evaluator.evaluations() > 0 && evaluator.best().f < HUGE_VAL ? StopReason::kConverged
+                                                                          : StopReason::kFailure;
+    default:
+      return StopReason::kFailure;  // USER_*: only our callback, which set a reason
   }
 }
 

@@ -129,8 +129,8 @@ void Cmaes::Tell(const std::vector<Vector>& xs, const std::vector<double>& objec
   }
   for (size_t k = 0; k < xs.size(); ++k) {
     const size_t c = (told_ + k) / options_.reevaluations;
-    const double f = std::isnan(objectives[k]) ? std::numeric_limits<double>::infinity()
-                                               : objectives[k];
+    const double f =
+        std::isnan(objectives[k]) ? std::numeric_limits<double>::infinity() : objectives[k];
     sum_f_[c] += f;
     best_.Offer(eval_x_[c], f);
   }
@@ -179,8 +179,8 @@ void Cmaes::FinishGeneration() {
   if (why.empty()) return;
   if (options_.restarts != CmaesOptions::Restarts::kNone && Restart()) return;
   stop_ = StopReason::kConverged;
-  stop_message_ = "cmaes: " + why + " (run " + std::to_string(restarts_done_ + 1) +
-                  ", popsize " + std::to_string(run_.lambda()) + ")";
+  stop_message_ = "cmaes: " + why + " (run " + std::to_string(restarts_done_ + 1) + ", popsize " +
+                  std::to_string(run_.lambda()) + ")";
 }
 
 bool Cmaes::Restart() {
@@ -189,16 +189,16 @@ bool Cmaes::Restart() {
   // has used fewer evaluations than the large one (not before the first large restart);
   // otherwise the next IPOP-style run. Only large restarts count against max_restarts, so the
   // cheap small runs interleave until their evaluations catch up.
-  const bool small = options_.restarts == CmaesOptions::Restarts::kBipop &&
-                     large_restarts_ > 0 && evaluations_small_ < evaluations_large_;
+  const bool small = options_.restarts == CmaesOptions::Restarts::kBipop && large_restarts_ > 0 &&
+                     evaluations_small_ < evaluations_large_;
   if (!small && large_restarts_ >= options_.max_restarts) return false;
   ++restarts_done_;
   const Eigen::VectorXd mean = RandomMean();
   if (small) {
     const double u = rng_.Uniform();
     const double ratio = 0.5 * large_lambda_ / default_lambda_;
-    const int lambda = std::max(
-        2, static_cast<int>(std::floor(default_lambda_ * std::pow(ratio, u * u))));
+    const int lambda =
+        std::max(2, static_cast<int>(std::floor(default_lambda_ * std::pow(ratio, u * u))));
     const double sigma = options_.sigma0 * std::pow(10.0, -2.0 * rng_.Uniform());
     small_regime_ = true;
     StartRun(lambda, sigma, mean);

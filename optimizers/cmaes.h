@@ -1,12 +1,11 @@
 #ifndef WALKOPT_OPTIMIZERS_CMAES_H_
 #define WALKOPT_OPTIMIZERS_CMAES_H_
 
+#include <Eigen/Dense>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
-#include <nlohmann/json.hpp>
 
 #include "optimizers/best_point.h"
 #include "optimizers/cmaes_run.h"
@@ -25,13 +24,13 @@ struct CmaesOptions {
   // kNone: evaluate candidates wherever they fall (only for unbounded test problems).
   enum class BoundHandling { kPenalty, kMirror, kNone };
 
-  int popsize = 0;      // lambda; 0 = 4 + floor(3 ln n)
-  double sigma0 = 0.3;  // initial step size relative to each coordinate's range
+  int popsize = 0;                   // lambda; 0 = 4 + floor(3 ln n)
+  double sigma0 = 0.3;               // initial step size relative to each coordinate's range
   bool random_initial_mean = false;  // false: centre of the bounds
   Restarts restarts = Restarts::kNone;
   int max_restarts = 9;  // IPOP restarts; for BIPOP the large-regime ones (small ones interleave)
   double popsize_factor = 2.0;  // IPOP / BIPOP large-regime growth
-  int reevaluations = 1;  // k > 1: each candidate asked k times, its fitness the mean
+  int reevaluations = 1;        // k > 1: each candidate asked k times, its fitness the mean
   BoundHandling bound_handling = BoundHandling::kPenalty;
   CmaesTolerances tolerances;  // tolx is relative to each coordinate's range
 
@@ -83,7 +82,7 @@ class Cmaes : public Optimizer {
   bool initialized_ = false;
   CmaesRun run_;
   int default_lambda_ = 0;
-  int large_lambda_ = 0;  // popsize of the current (or last) large-regime run
+  int large_lambda_ = 0;    // popsize of the current (or last) large-regime run
   int restarts_done_ = 0;   // all restarts
   int large_restarts_ = 0;  // restarts into the large (IPOP) regime
   bool small_regime_ = false;

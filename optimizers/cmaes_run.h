@@ -1,12 +1,11 @@
 #ifndef WALKOPT_OPTIMIZERS_CMAES_RUN_H_
 #define WALKOPT_OPTIMIZERS_CMAES_RUN_H_
 
+#include <Eigen/Dense>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
-#include <nlohmann/json.hpp>
 
 #include "optimizers/rng.h"
 

@@ -22,8 +22,7 @@ GaOptions GaOptions::FromJson(const nlohmann::json& params) {
   GaOptions o;
   o.population = static_cast<int>(r.Int("population", o.population, 2, 1000000));
   o.replacement = r.PositiveDouble("replacement", o.replacement, 1.0);
-  o.crossover_probability =
-      r.Double("crossover_probability", o.crossover_probability, 0.0, 1.0);
+  o.crossover_probability = r.Double("crossover_probability", o.crossover_probability, 0.0, 1.0);
   o.blx_alpha = r.Double("blx_alpha", o.blx_alpha, 0.0, 10.0);
   const std::string bh = r.Choice("bound_handling", "none", {"none", "clip", "reflect"});
   o.bound_handling = bh == "clip"      ? BoundHandling::kClip
@@ -38,8 +37,7 @@ GaOptions GaOptions::FromJson(const nlohmann::json& params) {
   o.selection = sel == "tournament" ? Selection::kTournament : Selection::kRoulette;
   o.tournament_size = static_cast<int>(r.Int("tournament_size", o.tournament_size, 1, 1000000));
   o.elitism = static_cast<int>(r.Int("elitism", o.elitism, 0, o.population - 1));
-  o.convergence_threshold =
-      r.Double("convergence_threshold", o.convergence_threshold, 0.0, 1e300);
+  o.convergence_threshold = r.Double("convergence_threshold", o.convergence_threshold, 0.0, 1e300);
   o.convergence_generations =
       static_cast<int>(r.Int("convergence_generations", o.convergence_generations, 1, 1000000));
   o.evaluate_copies = r.Bool("evaluate_copies", o.evaluate_copies);
@@ -96,8 +94,8 @@ void SteadyStateGa::Tell(const std::vector<Vector>& xs, const std::vector<double
   }
   for (size_t k = 0; k < xs.size(); ++k) {
     const int c = to_evaluate_[told_ + k];
-    const double f = std::isnan(objectives[k]) ? std::numeric_limits<double>::infinity()
-                                               : objectives[k];
+    const double f =
+        std::isnan(objectives[k]) ? std::numeric_limits<double>::infinity() : objectives[k];
     children_f_[c] = f;
     best_.Offer(children_[c], f);
   }
@@ -195,9 +193,14 @@ size_t SteadyStateGa::SelectParent(const Vector& scaled) {
 Vector SteadyStateGa::Cross(const Vector& mom, const Vector& dad) {
   Vector child = BlxCrossover(mom, dad, options_.blx_alpha, rng_);
   switch (options_.bound_handling) {
-    case GaOptions::BoundHandling::kNone: break;
-    case GaOptions::BoundHandling::kClip: child = bounds_.Clamp(std::move(child)); break;
-    case GaOptions::BoundHandling::kReflect: child = ReflectIntoBounds(child, bounds_); break;
+    case GaOptions::BoundHandling::kNone:
+      break;
+    case GaOptions::BoundHandling::kClip:
+      child = bounds_.Clamp(std::move(child));
+      break;
+    case GaOptions::BoundHandling::kReflect:
+      child = ReflectIntoBounds(child, bounds_);
+      break;
   }
   return child;
 }
@@ -216,8 +219,8 @@ void SteadyStateGa::BeginOffspringGeneration() {
   to_evaluate_.clear();
   // A child keeps its parent's objective only if it is an unmutated copy.
   auto add_child = [&](Vector x, double inherited) {
-    const int mutated = GaussianMutation(x, bounds_, options_.mutation_probability,
-                                         mutation_stddev_, rng_);
+    const int mutated =
+        GaussianMutation(x, bounds_, options_.mutation_probability, mutation_stddev_, rng_);
     const bool fresh = std::isnan(inherited) || mutated > 0 || options_.evaluate_copies;
     children_.push_back(std::move(x));
     children_f_.push_back(fresh ? std::numeric_limits<double>::infinity() : inherited);

@@ -2,10 +2,9 @@
 #define WALKOPT_OPTIMIZERS_GA_H_
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "optimizers/best_point.h"
 #include "optimizers/optimizer.h"

@@ -64,8 +64,8 @@ Vector LinearScaling(const Vector& raw_fitness, double multiplier) {
   if (finite == 0) return scaled;
   const double shift = lo < 0 ? -lo : 0.0;
   const double avg = sum / finite + shift;
-  const LinearScalingCoefficients k = LinearScalingPrescale(hi + shift, avg, lo + shift,
-                                                            multiplier);
+  const LinearScalingCoefficients k =
+      LinearScalingPrescale(hi + shift, avg, lo + shift, multiplier);
   for (size_t i = 0; i < raw_fitness.size(); ++i) {
     if (!std::isfinite(raw_fitness[i])) continue;
     scaled[i] = std::max(0.0, k.a * (raw_fitness[i] + shift) + k.b);

@@ -7,8 +7,8 @@
 
 namespace walkopt {
 
-LoopEvaluator::LoopEvaluator(BatchObjective& objective, const Budget& budget,
-                             Observer* observer, int64_t interval)
+LoopEvaluator::LoopEvaluator(BatchObjective& objective, const Budget& budget, Observer* observer,
+                             int64_t interval)
     : objective_(objective),
       budget_(budget),
       observer_(observer),
@@ -31,9 +31,8 @@ void LoopEvaluator::Stop(StopReason reason, std::string message) {
 }
 
 std::vector<double> LoopEvaluator::Evaluate(const std::vector<Vector>& xs) {
-  return EvaluateWith(xs, [this](const std::vector<Vector>& batch) {
-    return objective_.EvaluateBatch(batch);
-  });
+  return EvaluateWith(
+      xs, [this](const std::vector<Vector>& batch) { return objective_.EvaluateBatch(batch); });
 }
 
 std::vector<double> LoopEvaluator::EvaluateWith(const std::vector<Vector>& xs,
@@ -106,10 +105,10 @@ void LoopEvaluator::CheckLimits() {
   }
 }
 
-OptimizeResult LoopEvaluator::Finish(const std::string& name, uint64_t seed,
-                                     StopReason fallback, const std::string& message) {
-  const bool quiet_tail = reason_ == StopReason::kFailure ||
-                          reason_ == StopReason::kStoppedByCaller;
+OptimizeResult LoopEvaluator::Finish(const std::string& name, uint64_t seed, StopReason fallback,
+                                     const std::string& message) {
+  const bool quiet_tail =
+      reason_ == StopReason::kFailure || reason_ == StopReason::kStoppedByCaller;
   if (!generation_objectives_.empty() && !quiet_tail) {
     const StopReason before = reason_;
     CompleteGeneration();

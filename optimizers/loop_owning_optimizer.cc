@@ -47,12 +47,8 @@ void LoopOwningOptimizer::Record(const OptimizeResult& result) {
 }
 
 nlohmann::json LoopOwningOptimizer::SaveState() const {
-  return {{"optimizer", Name()},
-          {"bounds", BoundsToJson(bounds_)},
-          {"seed", seed_},
-          {"best", best_.Save()},
-          {"evaluations", evaluations_},
-          {"generations", generations_}};
+  return {{"optimizer", Name()},  {"bounds", BoundsToJson(bounds_)}, {"seed", seed_},
+          {"best", best_.Save()}, {"evaluations", evaluations_},     {"generations", generations_}};
 }
 
 void LoopOwningOptimizer::LoadState(const nlohmann::json& state) {

@@ -175,9 +175,9 @@ NloptOptions NloptOptions::FromJson(const std::string& algorithm, const nlohmann
   }
   o.observer_interval = r.Int("observer_interval", 0, 0, int64_t{1} << 50);
   if (mlsl) {
-    o.local_algorithm = r.Choice("local_algorithm", o.local_algorithm,
-                                 {"LN_BOBYQA", "LN_COBYLA", "LN_NELDERMEAD", "LN_SBPLX",
-                                  "LN_NEWUOA_BOUND", "LN_PRAXIS"});
+    o.local_algorithm = r.Choice(
+        "local_algorithm", o.local_algorithm,
+        {"LN_BOBYQA", "LN_COBYLA", "LN_NELDERMEAD", "LN_SBPLX", "LN_NEWUOA_BOUND", "LN_PRAXIS"});
     o.local_xtol_rel = r.Double("local_xtol_rel", o.local_xtol_rel, 0.0, 1.0);
     o.local_ftol_rel = r.Double("local_ftol_rel", o.local_ftol_rel, 0.0, 1.0);
   }
@@ -212,8 +212,8 @@ OptimizeResult NloptOptimizer::Minimize(BatchObjective& objective, const Budget&
     Check(nlopt_set_initial_step(opt.get(), step.data()), "set_initial_step");
   }
   if (budget.max_evaluations > 0) {
-    Check(nlopt_set_maxeval(opt.get(), static_cast<int>(std::min<int64_t>(
-                                           budget.max_evaluations, INT32_MAX))),
+    Check(nlopt_set_maxeval(opt.get(),
+                            static_cast<int>(std::min<int64_t>(budget.max_evaluations, INT32_MAX))),
           "set_maxeval");
   }
   if (budget.max_wall_seconds > 0) {
@@ -246,16 +246,23 @@ OptimizeResult NloptOptimizer::Minimize(BatchObjective& objective, const Budget&
   StopReason fallback = StopReason::kConverged;
   std::string message = std::string("nlopt: ") + nlopt_result_to_string(r);
   switch (r) {
-    case NLOPT_STOPVAL_REACHED: fallback = StopReason::kTargetReached; break;
-    case NLOPT_MAXEVAL_REACHED: fallback = StopReason::kMaxEvaluations; break;
-    case NLOPT_MAXTIME_REACHED: fallback = StopReason::kMaxWallTime; break;
+    case NLOPT_STOPVAL_REACHED:
+      fallback = StopReason::kTargetReached;
+      break;
+    case NLOPT_MAXEVAL_REACHED:
+      fallback = StopReason::kMaxEvaluations;
+      break;
+    case NLOPT_MAXTIME_REACHED:
+      fallback = StopReason::kMaxWallTime;
+      break;
     case NLOPT_FAILURE:
     case NLOPT_INVALID_ARGS:
     case NLOPT_OUT_OF_MEMORY:
     case NLOPT_FORCED_STOP:  // forced only by the callback, which recorded why
       fallback = StopReason::kFailure;
       break;
-    default: break;  // success, ftol, xtol, roundoff-limited: the algorithm's own end
+    default:
+      break;  // success, ftol, xtol, roundoff-limited: the algorithm's own end
   }
   OptimizeResult result = evaluator.Finish(Name(), seed_, fallback, message);
   Record(result);

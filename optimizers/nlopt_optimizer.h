@@ -2,10 +2,9 @@
 #define WALKOPT_OPTIMIZERS_NLOPT_OPTIMIZER_H_
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "optimizers/loop_owning_optimizer.h"
 
@@ -13,12 +12,12 @@ namespace walkopt {
 
 struct NloptOptions {
   std::string algorithm = "LN_BOBYQA";  // NLopt's name without the "NLOPT_" prefix
-  double initial_step = 0.1;  // local algorithms: first step, relative to each range
-  bool random_start = false;  // false: start at the centre of the bounds
+  double initial_step = 0.1;            // local algorithms: first step, relative to each range
+  bool random_start = false;            // false: start at the centre of the bounds
   double xtol_rel = 1e-10;
-  double ftol_rel = 0;  // 0 = off
-  double ftol_abs = 0;  // 0 = off
-  int population = 0;   // CRS2, ISRES, ESCH, MLSL; 0 = NLopt's default
+  double ftol_rel = 0;            // 0 = off
+  double ftol_abs = 0;            // 0 = off
+  int population = 0;             // CRS2, ISRES, ESCH, MLSL; 0 = NLopt's default
   int64_t observer_interval = 0;  // evaluations per observer "generation"; 0 = dimension + 1
   std::string local_algorithm = "LN_BOBYQA";  // MLSL only
   double local_xtol_rel = 1e-6;               // MLSL only

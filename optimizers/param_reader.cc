@@ -55,20 +55,19 @@ int64_t ParamReader::Int(const std::string& key, int64_t fallback, int64_t min, 
 double ParamReader::Double(const std::string& key, double fallback, double min, double max) {
   const nlohmann::json* v = Find(key);
   if (!v) return fallback;
-  const std::string what = "a number in [" + nlohmann::json(min).dump() + ", " +
-                           nlohmann::json(max).dump() + "]";
+  const std::string what =
+      "a number in [" + nlohmann::json(min).dump() + ", " + nlohmann::json(max).dump() + "]";
   if (!v->is_number()) Fail(key, what, *v);
   const double d = v->get<double>();
   if (!(d >= min && d <= max)) Fail(key, what, *v);
   return d;
 }
 
-double ParamReader::DoubleAbove(const std::string& key, double fallback, double above,
-                                double max) {
+double ParamReader::DoubleAbove(const std::string& key, double fallback, double above, double max) {
   const nlohmann::json* v = Find(key);
   if (!v) return fallback;
-  const std::string what = "a number in (" + nlohmann::json(above).dump() + ", " +
-                           nlohmann::json(max).dump() + "]";
+  const std::string what =
+      "a number in (" + nlohmann::json(above).dump() + ", " + nlohmann::json(max).dump() + "]";
   if (!v->is_number()) Fail(key, what, *v);
   const double d = v->get<double>();
   if (!(d > above && d <= max)) Fail(key, what, *v);

@@ -2,12 +2,11 @@
 #define WALKOPT_OPTIMIZERS_PARAM_READER_H_
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace walkopt {
 

@@ -43,8 +43,8 @@ void RandomSearch::Tell(const std::vector<Vector>& xs, const std::vector<double>
     throw std::logic_error("random: Tell() needs one objective per candidate");
   }
   for (size_t k = 0; k < xs.size(); ++k) {
-    best_.Offer(xs[k], std::isnan(objectives[k]) ? std::numeric_limits<double>::infinity()
-                                                 : objectives[k]);
+    best_.Offer(
+        xs[k], std::isnan(objectives[k]) ? std::numeric_limits<double>::infinity() : objectives[k]);
   }
 }
 

@@ -60,8 +60,7 @@ Bounds BoundsFromJson(const nlohmann::json& value) {
 void CheckStateOwner(const nlohmann::json& state, const std::string& name) {
   const std::string owner = state.value("optimizer", std::string());
   if (owner != name) {
-    throw std::invalid_argument("optimizer state belongs to '" + owner + "', not '" + name +
-                                "'");
+    throw std::invalid_argument("optimizer state belongs to '" + owner + "', not '" + name + "'");
   }
 }
 

@@ -1,10 +1,9 @@
 #ifndef WALKOPT_OPTIMIZERS_STATE_JSON_H_
 #define WALKOPT_OPTIMIZERS_STATE_JSON_H_
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "optimizers/types.h"
 

@@ -34,10 +34,11 @@ TEST(CmaesBenchmark, Rosenbrock10DMedianEvaluationsTo1e8) {
   }
   std::sort(evaluations.begin(), evaluations.end());
   const int64_t median = evaluations[kSeeds / 2];
-  std::printf("CMA-ES 10-D Rosenbrock to 1e-8: median %lld evaluations over %d seeds "
-              "(min %lld, max %lld)\n",
-              static_cast<long long>(median), kSeeds, static_cast<long long>(evaluations.front()),
-              static_cast<long long>(evaluations.back()));
+  std::printf(
+      "CMA-ES 10-D Rosenbrock to 1e-8: median %lld evaluations over %d seeds "
+      "(min %lld, max %lld)\n",
+      static_cast<long long>(median), kSeeds, static_cast<long long>(evaluations.front()),
+      static_cast<long long>(evaluations.back()));
   EXPECT_LT(median, 8000);
 }
 

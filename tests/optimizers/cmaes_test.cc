@@ -15,7 +15,7 @@ namespace {
 using testing::Box;
 
 OptimizeResult Solve(Cmaes& cmaes, BatchObjective& objective, int64_t evaluations,
-                   std::optional<double> target = std::nullopt) {
+                     std::optional<double> target = std::nullopt) {
   Budget budget;
   budget.max_evaluations = evaluations;
   budget.target = target;

@@ -66,9 +66,8 @@ TEST_P(ConformanceTest, ReachesToleranceOnShiftedSphere) {
   Budget budget;
   budget.max_evaluations = c.budget;
   const OptimizeResult r = optimizer->Minimize(objective, budget, nullptr);
-  std::printf("%-32s best %.3e after %lld evaluations (%s)\n", GetParam().c_str(),
-              r.best_objective, static_cast<long long>(r.evaluations),
-              ToString(r.stop_reason).c_str());
+  std::printf("%-32s best %.3e after %lld evaluations (%s)\n", GetParam().c_str(), r.best_objective,
+              static_cast<long long>(r.evaluations), ToString(r.stop_reason).c_str());
   EXPECT_LE(r.best_objective, c.tolerance) << r.message;
   EXPECT_NE(r.stop_reason, StopReason::kFailure) << r.message;
   EXPECT_EQ(r.evaluations, objective.evaluations);
@@ -135,8 +134,7 @@ TEST_P(ConformanceTest, ThrowingObjectiveIsAFailureWithTheMessage) {
   budget.max_evaluations = 1000;
   const OptimizeResult r = optimizer->Minimize(objective, budget, nullptr);
   EXPECT_EQ(r.stop_reason, StopReason::kFailure);
-  EXPECT_NE(r.message.find("objective exploded at evaluation 20"), std::string::npos)
-      << r.message;
+  EXPECT_NE(r.message.find("objective exploded at evaluation 20"), std::string::npos) << r.message;
   EXPECT_EQ(objective.evaluations, 20);
 }
 
@@ -175,8 +173,8 @@ std::string TestName(const ::testing::TestParamInfo<std::string>& info) {
   return s;
 }
 
-INSTANTIATE_TEST_SUITE_P(AllOptimizers, ConformanceTest,
-                         ::testing::ValuesIn(OptimizerNames()), TestName);
+INSTANTIATE_TEST_SUITE_P(AllOptimizers, ConformanceTest, ::testing::ValuesIn(OptimizerNames()),
+                         TestName);
 
 }  // namespace
 }  // namespace walkopt

@@ -46,7 +46,7 @@ TEST(GaBlxTest, ChildGenesFillTheIntervalUniformlyAndIndependently) {
   EXPECT_GT(hi1, 11.998);
   EXPECT_NEAR(sum0 / kDraws, 2.0, 0.01);
   EXPECT_NEAR(sq0 / kDraws, 16.0 / 12.0, 0.01);  // uniform variance w^2 / 12
-  EXPECT_NEAR(cov / kDraws, 0.0, 0.02);           // genes drawn independently
+  EXPECT_NEAR(cov / kDraws, 0.0, 0.02);          // genes drawn independently
 }
 
 TEST(GaBlxTest, TwoChildrenOfTheSameParentsDiffer) {

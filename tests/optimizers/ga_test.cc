@@ -33,8 +33,7 @@ TEST(GaTest, PaperDefaults) {
   EXPECT_EQ(o.selection, GaOptions::Selection::kRoulette);
   EXPECT_EQ(GaOptions::FromJson({}).OffspringCount(), 120);
   EXPECT_EQ(GaOptions::FromJson({{"population", 7}, {"replacement", 0.5}}).OffspringCount(), 4);
-  EXPECT_EQ(GaOptions::FromJson({{"population", 10}, {"replacement", 0.01}}).OffspringCount(),
-            1);
+  EXPECT_EQ(GaOptions::FromJson({{"population", 10}, {"replacement", 0.01}}).OffspringCount(), 1);
 }
 
 TEST(GaTest, FirstAskIsTheWholeInitialPopulationUniformInBounds) {
@@ -138,9 +137,7 @@ int64_t OutsideEvaluations(const nlohmann::json& params) {
   return objective.outside;
 }
 
-TEST(GaTest, PaperDefaultLetsCrossoverLeaveTheBounds) {
-  EXPECT_GT(OutsideEvaluations({}), 100);
-}
+TEST(GaTest, PaperDefaultLetsCrossoverLeaveTheBounds) { EXPECT_GT(OutsideEvaluations({}), 100); }
 
 TEST(GaTest, ClipAndReflectKeepChildrenInside) {
   EXPECT_EQ(OutsideEvaluations({{"bound_handling", "clip"}}), 0);

@@ -14,11 +14,11 @@ bool Has(const std::vector<std::string>& names, const std::string& n) {
 
 TEST(RegistryTest, ListsEveryFamily) {
   const std::vector<std::string> names = OptimizerNames();
-  for (const char* n : {"ga", "cmaes", "random", "nlopt:LN_BOBYQA", "nlopt:LN_COBYLA",
-                        "nlopt:LN_NELDERMEAD", "nlopt:LN_SBPLX", "nlopt:LN_NEWUOA_BOUND",
-                        "nlopt:LN_PRAXIS", "nlopt:GN_DIRECT", "nlopt:GN_DIRECT_L",
-                        "nlopt:GN_DIRECT_L_RAND", "nlopt:GN_CRS2_LM", "nlopt:GN_ISRES",
-                        "nlopt:GN_ESCH", "nlopt:GN_MLSL_LDS", "ceres:lsq", "ceres:lbfgs"}) {
+  for (const char* n :
+       {"ga", "cmaes", "random", "nlopt:LN_BOBYQA", "nlopt:LN_COBYLA", "nlopt:LN_NELDERMEAD",
+        "nlopt:LN_SBPLX", "nlopt:LN_NEWUOA_BOUND", "nlopt:LN_PRAXIS", "nlopt:GN_DIRECT",
+        "nlopt:GN_DIRECT_L", "nlopt:GN_DIRECT_L_RAND", "nlopt:GN_CRS2_LM", "nlopt:GN_ISRES",
+        "nlopt:GN_ESCH", "nlopt:GN_MLSL_LDS", "ceres:lsq", "ceres:lbfgs"}) {
     EXPECT_TRUE(Has(names, n)) << n;
   }
   EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
@@ -108,30 +108,53 @@ TEST(RegistryTest, UnknownNameAndNonObjectParams) {
 }
 
 TEST(RegistryTest, AcceptsEveryDocumentedParameter) {
-  EXPECT_NO_THROW(MakeOptimizer(
-      "ga", {{"population", 150}, {"replacement", 0.8}, {"crossover_probability", 0.9},
-             {"blx_alpha", 0.5}, {"bound_handling", "none"}, {"mutation_probability", 0.05},
-             {"mutation_stddev", 1.0}, {"mutation_stddev_relative", false},
-             {"scaling_multiplier", 1.2}, {"selection", "roulette"}, {"tournament_size", 2},
-             {"elitism", 0}, {"convergence_threshold", 0.01}, {"convergence_generations", 1},
-             {"evaluate_copies", false}}));
-  EXPECT_NO_THROW(MakeOptimizer(
-      "cmaes", {{"popsize", 12}, {"sigma0", 0.3}, {"initial_mean", "random"},
-                {"restarts", "bipop"}, {"max_restarts", 5}, {"popsize_factor", 2.0},
-                {"reevaluations", 3}, {"bound_handling", "mirror"}, {"tolfun", 1e-11},
-                {"tolx", 1e-11}, {"tolupsigma", 1e20}, {"tolconditioncov", 1e14},
-                {"max_generations_per_run", 1000}}));
+  EXPECT_NO_THROW(MakeOptimizer("ga", {{"population", 150},
+                                       {"replacement", 0.8},
+                                       {"crossover_probability", 0.9},
+                                       {"blx_alpha", 0.5},
+                                       {"bound_handling", "none"},
+                                       {"mutation_probability", 0.05},
+                                       {"mutation_stddev", 1.0},
+                                       {"mutation_stddev_relative", false},
+                                       {"scaling_multiplier", 1.2},
+                                       {"selection", "roulette"},
+                                       {"tournament_size", 2},
+                                       {"elitism", 0},
+                                       {"convergence_threshold", 0.01},
+                                       {"convergence_generations", 1},
+                                       {"evaluate_copies", false}}));
+  EXPECT_NO_THROW(MakeOptimizer("cmaes", {{"popsize", 12},
+                                          {"sigma0", 0.3},
+                                          {"initial_mean", "random"},
+                                          {"restarts", "bipop"},
+                                          {"max_restarts", 5},
+                                          {"popsize_factor", 2.0},
+                                          {"reevaluations", 3},
+                                          {"bound_handling", "mirror"},
+                                          {"tolfun", 1e-11},
+                                          {"tolx", 1e-11},
+                                          {"tolupsigma", 1e20},
+                                          {"tolconditioncov", 1e14},
+                                          {"max_generations_per_run", 1000}}));
   EXPECT_NO_THROW(MakeOptimizer("random", {{"batch_size", 32}}));
-  EXPECT_NO_THROW(MakeOptimizer(
-      "nlopt:GN_MLSL_LDS", {{"initial_step", 0.05}, {"initial_x", "random"}, {"xtol_rel", 1e-8},
-                            {"ftol_rel", 1e-9}, {"ftol_abs", 0}, {"population", 4},
-                            {"observer_interval", 50}, {"local_algorithm", "LN_SBPLX"},
-                            {"local_xtol_rel", 1e-5}, {"local_ftol_rel", 1e-7}}));
-  EXPECT_NO_THROW(MakeOptimizer(
-      "ceres:lsq", {{"step", 1e-2}, {"initial_x", "center"}, {"max_iterations", 100},
-                    {"function_tolerance", 1e-8}, {"gradient_tolerance", 1e-10},
-                    {"parameter_tolerance", 1e-8}, {"objective_lower_bound", -300},
-                    {"observer_interval", 11}}));
+  EXPECT_NO_THROW(MakeOptimizer("nlopt:GN_MLSL_LDS", {{"initial_step", 0.05},
+                                                      {"initial_x", "random"},
+                                                      {"xtol_rel", 1e-8},
+                                                      {"ftol_rel", 1e-9},
+                                                      {"ftol_abs", 0},
+                                                      {"population", 4},
+                                                      {"observer_interval", 50},
+                                                      {"local_algorithm", "LN_SBPLX"},
+                                                      {"local_xtol_rel", 1e-5},
+                                                      {"local_ftol_rel", 1e-7}}));
+  EXPECT_NO_THROW(MakeOptimizer("ceres:lsq", {{"step", 1e-2},
+                                              {"initial_x", "center"},
+                                              {"max_iterations", 100},
+                                              {"function_tolerance", 1e-8},
+                                              {"gradient_tolerance", 1e-10},
+                                              {"parameter_tolerance", 1e-8},
+                                              {"objective_lower_bound", -300},
+                                              {"observer_interval", 11}}));
 }
 
 }  // namespace

@@ -68,7 +68,8 @@ INSTANTIATE_TEST_SUITE_P(
     AskTell, ResumeTest,
     ::testing::Values(
         ResumeCase{"ga", "ga", nlohmann::json::object()},
-        ResumeCase{"ga_variants", "ga",
+        ResumeCase{"ga_variants",
+                   "ga",
                    {{"population", 30},
                     {"selection", "tournament"},
                     {"elitism", 3},
@@ -76,7 +77,8 @@ INSTANTIATE_TEST_SUITE_P(
                     {"evaluate_copies", true}}},
         ResumeCase{"cmaes", "cmaes", nlohmann::json::object()},
         // Restarts within the budget (tolfun is loose), re-evaluation and mirrored bounds.
-        ResumeCase{"cmaes_bipop", "cmaes",
+        ResumeCase{"cmaes_bipop",
+                   "cmaes",
                    {{"restarts", "bipop"},
                     {"tolfun", 1e-2},
                     {"reevaluations", 2},

@@ -13,9 +13,7 @@
 
 namespace walkopt::testing {
 
-inline Bounds Box(int n, double lo, double hi) {
-  return Bounds{Vector(n, lo), Vector(n, hi)};
-}
+inline Bounds Box(int n, double lo, double hi) { return Bounds{Vector(n, lo), Vector(n, hi)}; }
 
 // The optimum is off-centre so that starting in the middle of the box is not a free win.
 inline constexpr double kSphereOptimum = 1.234;
@@ -57,8 +55,7 @@ class RecordingObjective : public BatchObjective {
     std::vector<double> out;
     for (const Vector& x : xs) {
       if (throw_after >= 0 && evaluations >= throw_after) {
-        throw std::runtime_error("objective exploded at evaluation " +
-                                 std::to_string(evaluations));
+        throw std::runtime_error("objective exploded at evaluation " + std::to_string(evaluations));
       }
       if (!bounds_.lower.empty() && !bounds_.Contains(x)) ++outside;
       ++evaluations;
@@ -70,7 +67,7 @@ class RecordingObjective : public BatchObjective {
 
   int64_t evaluations = 0;
   int64_t batches = 0;
-  int64_t outside = 0;  // points outside `bounds` (when given)
+  int64_t outside = 0;       // points outside `bounds` (when given)
   int64_t throw_after = -1;  // >= 0: throw at that evaluation
   std::vector<int64_t> batch_sizes;
   std::vector<Vector> points;
