@@ -430,6 +430,7 @@ std::string PlotLines(const fs::path& out, const std::string& stem, const std::s
     const double lo = lines.front().key, hi = lines.back().key;
     gp << "set palette defined (0 '#9ecae1', 1 '#08306b')\nset cblabel 'generation'\n"
        << "set cbrange [" << (lo < hi ? lo : lo - 1) << ":" << (lo < hi ? hi : hi + 1) << "]\n";
+    if (hi - lo <= 20) gp << "set cbtics 1\n";  // whole generations only
   }
   std::ostringstream ends;  // where each run stopped (a fall, or the distance limit)
   for (const Line& line : lines) {
