@@ -12,6 +12,9 @@ problem:
     control_tick: 0.025   # 25 ms: the paper halved V-REP's default 50 ms
     time_limit: 15.0      # 600 ticks
     fall_drop: 0.15       # fall: torso 0.15 m below its highest height so far
+  # The paper's 3 runs of one individual differ (V-REP is not deterministic); a small seeded
+  # perturbation gives our 3 runs the same role. Magnitudes: docs/environment.md.
+  noise: {initial_joint_stddev: 0.01, target_stddev: 0.005, friction_rel_stddev: 0.05}
   # genome: the default is Table 1 with the authors' bounds (GenomeSpec::PaperDefault)
 optimizer:
   name: ga                # GAlib's steady-state GA
@@ -26,8 +29,8 @@ optimizer:
     selection: roulette
     scaling_multiplier: 1.2   # GAlib's default linear scaling
     # "evolved ... until there were no significant improvements between two subsequent
-    # generations": stop once the best improves by less than 1% from one generation to the next.
+    # generations": stop once the best has improved by less than 1% for 5 generations in a row.
     convergence_threshold: 0.01
-    convergence_generations: 1
+    convergence_generations: 5
 budget:
   max_generations: 20     # 150 + 20 * 120 = 2550 evaluations at most

@@ -1,0 +1,145 @@
+#include "problems/walking_problem.h"
+
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "env/walking_env.h"
+#include "problems/individual.h"
+#include "problems/registry.h"
+#include "problems/sinusoid_gait.h"
+
+namespace walkopt {
+namespace {
+
+std::unique_ptr<WalkingProblem> ShortProblem(int runs, double time_limit, bool noise) {
+  EnvConfig env;
+  env.episode.time_limit = time_limit;
+  if (noise) env.noise.target_stddev = 0.01;
+  return std::make_unique<WalkingProblem>(env, GenomeSpec::PaperDefault(), runs, YAML::Node());
+}
+
+std::vector<double> PaperFlatX(const WalkingProblem& p) {
+  const Individual ind =
+      LoadIndividual(std::string(WALKOPT_SOURCE_DIR) + "/configs/individuals/paper_table4_flat.yaml");
+  return p.genome().Compress(ind.genes);
+}
+
+TEST(WalkingProblemTest, TenPaperGenesWithTheAuthorsBounds) {
+  auto p = ShortProblem(3, 1.0, false);
+  EXPECT_EQ(p->Dimension(), 10);
+  EXPECT_EQ(p->sense(), Sense::kMaximize);
+  EXPECT_EQ(p->VariableNames().front(), "T");
+  EXPECT_EQ(p->Lower().front(), 200);
+  EXPECT_EQ(p->Upper().front(), 600);
+}
+
+TEST(WalkingProblemTest, RunsGetDistinctReproducibleSeeds) {
+  std::set<uint64_t> seeds;
+  for (int r = 0; r < 3; ++r) seeds.insert(WalkingProblem::RunSeed(42, r));
+  EXPECT_EQ(seeds.size(), 3u);
+  EXPECT_EQ(WalkingProblem::RunSeed(42, 1), WalkingProblem::RunSeed(42, 1));
+  EXPECT_NE(WalkingProblem::RunSeed(42, 0), WalkingProblem::RunSeed(43, 0));
+
+  auto p = ShortProblem(3, 1.0, true);
+  const auto x = PaperFlatX(*p);
+  const EvaluationRecord a = p->Evaluate(x, 42);
+  const EvaluationRecord b = p->Evaluate(x, 42);
+  ASSERT_EQ(a.runs.size(), 3u);
+  for (int r = 0; r < 3; ++r) {
+    EXPECT_EQ(a.runs[r].seed, WalkingProblem::RunSeed(42, r));
+    EXPECT_EQ(a.runs[r].dx, b.runs[r].dx);  // same seed, same episode, bit for bit
+  }
+  EXPECT_NE(a.runs[0].dx, a.runs[1].dx);  // with noise on, the runs differ
+  double mean = 0;
+  for (const auto& r : a.runs) mean += r.score / 3;
+  EXPECT_DOUBLE_EQ(a.fitness, mean);
+}
+
+TEST(WalkingProblemTest, RecordHoldsThePaperTableColumns) {
+  auto p = ShortProblem(1, 2.0, false);
+  const EvaluationRecord e = p->Evaluate(PaperFlatX(*p), 1);
+  ASSERT_EQ(e.runs.size(), 1u);
+  const RunRecord& r = e.runs[0];
+  EXPECT_GT(r.duration_s, 0);
+  EXPECT_LE(r.duration_s, 2.0 + 1e-9);
+  EXPECT_NEAR(r.distance, std::hypot(r.dx, r.dy), 1e-12);
+  EXPECT_NEAR(r.vx, r.dx / r.duration_s, 1e-12);
+  EXPECT_NEAR(r.score, PaperScore(static_cast<int>(std::lround(r.duration_s / 0.025)), r.dx,
+                                  r.dy),
+              1e-9);
+  EXPECT_FALSE(r.end_reason.empty());
+  EXPECT_EQ(e.residuals.size(), 1u);
+}
+
+TEST(WalkingProblemTest, BadGenomesAreScoredNotThrown) {
+  auto p = ShortProblem(1, 1.0, false);
+  std::vector<double> x = p->Lower();
+  x[0] = std::numeric_limits<double>::quiet_NaN();
+  EvaluationRecord e = p->Evaluate(x, 1);
+  EXPECT_EQ(e.fitness, p->WorstFitness());
+  EXPECT_FALSE(e.error.empty());
+  e = p->Evaluate({1.0, 2.0}, 1);  // wrong size
+  EXPECT_EQ(e.fitness, p->WorstFitness());
+  // Out of bounds (as BLX children are) is evaluated as given.
+  x = p->Upper();
+  x[4] = 3.29;  // the paper's own knee amplitude, above the 3.1 bound
+  e = p->Evaluate(x, 1);
+  EXPECT_TRUE(e.error.empty());
+  EXPECT_GE(e.fitness, 1.0);
+  x[0] = -5;  // a negative period cannot be a gait: scored worst, with the reason
+  e = p->Evaluate(x, 1);
+  EXPECT_EQ(e.fitness, p->WorstFitness());
+  EXPECT_FALSE(e.error.empty());
+}
+
+TEST(WalkingProblemTest, TraceGivesTheGaitTargetsBeforeClamping) {
+  auto p = ShortProblem(1, 1.0, false);
+  const Individual ind =
+      LoadIndividual(std::string(WALKOPT_SOURCE_DIR) + "/configs/individuals/paper_table4_flat.yaml");
+  std::vector<std::vector<double>> rows;
+  std::vector<double> times;
+  p->RunEpisode(ind.genes, 1, [&](double t, const std::vector<std::string>& names,
+                                  const std::vector<double>& targets) {
+    EXPECT_EQ(names, SinusoidGait::JointNames());
+    times.push_back(t);
+    rows.push_back(targets);
+  });
+  SinusoidGait gait(ind.genes, 0.025);
+  ASSERT_FALSE(rows.empty());
+  for (size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_NEAR(times[k], 0.025 * k, 1e-12);
+    EXPECT_EQ(rows[k], gait.NextTargets());
+  }
+}
+
+TEST(WalkingProblemTest, ConfigErrorsNameTheKey) {
+  auto parse = [](const std::string& yaml) {
+    return WalkingProblem::FromConfig(ConfigReader(YAML::Load(yaml), "t.yaml", "problem"));
+  };
+  EXPECT_NO_THROW(parse("{type: walking, runs: 2, terrain: {type: ramp}}"));
+  try {
+    parse("{type: walking, env: {actuated: [LKnee]}}");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.yaml: problem.env.actuated[0]"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("LKneePitch"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse("{type: walking, terrain: {type: hill}}"), ConfigError);
+  EXPECT_THROW(parse("{type: walking, episode: {tick: 0.02}}"), ConfigError);
+  EXPECT_THROW(parse("{type: walking, runs: 0}"), ConfigError);
+  EXPECT_THROW(parse("{type: walking, env: {contact: {stiffness: -1}}}"), ConfigError);
+}
+
+TEST(WalkingProblemTest, ClonesEvaluateIdentically) {
+  auto p = ShortProblem(1, 1.0, false);
+  auto q = p->Clone();
+  const auto x = PaperFlatX(*p);
+  EXPECT_EQ(p->Evaluate(x, 9).fitness, q->Evaluate(x, 9).fitness);
+}
+
+}  // namespace
+}  // namespace walkopt
