@@ -12,7 +12,7 @@
 #include "env/config_reader.h"
 #include "optimizers/registry.h"
 #include "problems/registry.h"
-#include "problems/walking_problem.h"
+#include "env/env_config.h"
 
 namespace walkopt {
 namespace {
@@ -70,6 +70,17 @@ void ReadProblem(const ConfigReader& root, StudyConfig& config) {
   if (!root.Has("problem")) root.Fail("problem", "required mapping is missing");
   const ConfigReader problem = root.Child("problem");
   config.problem_node = YAML::Clone(problem.node());
+  if (problem.node()["type"] && problem.node()["type"].IsScalar() &&
+      problem.node()["type"].Scalar() == "walking") {
+    // The walking problem loads its model while it is built, and a missing file would be
+    // reported without the config's name and key: check it here first. Parsed from a copy of
+    // the reader so the problem's own unknown-key check is unaffected.
+    const EnvConfig env = ParseEnvConfigSections(
+        ConfigReader(problem.node(), problem.file(), problem.path()));
+    if (!std::filesystem::exists(env.ResolvedUrdf())) {
+      problem.Child("env").Fail("urdf", "file not found: " + env.ResolvedUrdf());
+    }
+  }
   try {
     config.problem = MakeProblem(problem);
   } catch (const ConfigError&) {
@@ -78,13 +89,6 @@ void ReadProblem(const ConfigReader& root, StudyConfig& config) {
     problem.Fail("type", e.what());
   }
   problem.CheckNoUnknownKeys();
-  // A missing model file would otherwise only show when the first episode builds the env.
-  if (auto* walking = dynamic_cast<WalkingProblem*>(config.problem.get())) {
-    const std::string urdf = walking->env_config().ResolvedUrdf();
-    if (!std::filesystem::exists(urdf)) {
-      problem.Child("env").Fail("urdf", "file not found: " + urdf);
-    }
-  }
 }
 
 void ReadOptimizer(const ConfigReader& root, StudyConfig& config) {
