@@ -107,6 +107,7 @@ nlohmann::json ToJson(const Checkpoint& c) {
   j["generations"] = c.generations;
   j["elapsed_s"] = c.elapsed_s;
   j["evaluations_csv_bytes"] = c.evaluations_csv_bytes;
+  j["residuals_csv_bytes"] = c.residuals_csv_bytes;
   if (c.best) {
     j["best"] = {{"generation", c.best->generation}, {"point", ToJson(c.best->point)}};
   } else {
@@ -130,6 +131,7 @@ Checkpoint CheckpointFromJson(const nlohmann::json& j) {
   c.generations = j.at("generations").get<int64_t>();
   c.elapsed_s = j.at("elapsed_s").get<double>();
   c.evaluations_csv_bytes = j.at("evaluations_csv_bytes").get<uint64_t>();
+  c.residuals_csv_bytes = j.value("residuals_csv_bytes", uint64_t{0});
   if (!j.at("best").is_null()) {
     BestRecord b;
     b.generation = j["best"].at("generation").get<int64_t>();

@@ -23,6 +23,7 @@ struct Checkpoint {
   int64_t generations = 0;
   double elapsed_s = 0;
   uint64_t evaluations_csv_bytes = 0;  // evaluations.csv is cut back to this on resume
+  uint64_t residuals_csv_bytes = 0;    // and residuals.csv (loop-owning optimizers) to this
   std::optional<BestRecord> best;
   std::vector<GenerationStats> stats;
   bool finished = false;

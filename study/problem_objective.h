@@ -39,8 +39,8 @@ class ProblemObjective : public BatchObjective {
   // Least-squares view for ceres:lsq: the problem's own residuals (sum r^2 = objective for the
   // test functions). A problem without residuals (the walking problem) keeps the framework's
   // default single residual. The count is learnt from one probe evaluation of a spare clone,
-  // which is not part of the study. Residuals are not stored in evaluations.csv, so a cached
-  // point's residuals are recomputed under its own seed (deterministic, not a new evaluation).
+  // which is not part of the study. A cached point without recorded residuals (a folder
+  // without residuals.csv) has them recomputed under its own seed.
   int NumResiduals() const override;
   std::vector<Vector> EvaluateResidualsBatch(const std::vector<Vector>& xs) override;
 

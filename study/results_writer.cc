@@ -204,6 +204,27 @@ std::vector<EvaluatedPoint> EvaluationsCsv::Read(const std::filesystem::path& pa
   return points;
 }
 
+std::string ResidualsCsvRow(const EvaluatedPoint& p) {
+  std::string row = std::to_string(p.index);
+  for (double r : p.record.residuals) row += "," + FormatDouble(r);
+  return row + "\n";
+}
+
+std::vector<Vector> ReadResidualsCsv(const std::filesystem::path& path, int64_t max_rows) {
+  std::vector<Vector> out(static_cast<size_t>(std::max<int64_t>(0, max_rows)));
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    const std::vector<std::string> c = SplitCsv(line);
+    if (c.empty() || c[0] == "index") continue;
+    const int64_t index = std::stoll(c[0]);
+    if (index < 0 || index >= max_rows) continue;
+    Vector& r = out[static_cast<size_t>(index)];
+    r.clear();
+    for (size_t k = 1; k < c.size(); ++k) r.push_back(ParseDouble(c[k]));
+  }
+  return out;
+}
+
 std::vector<std::string> GenerationsCsvHeader() {
   return {"generation", "evaluations", "best", "mean", "median", "q1",
           "q3",         "min",         "max",  "best_so_far", "elapsed_s"};

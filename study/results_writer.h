@@ -71,6 +71,12 @@ class EvaluationsCsv {
 };
 
 // generations.csv: header and rows; a row alone for appending.
+// residuals.csv, kept only for loop-owning optimizers: `index,r...` per evaluation (any number
+// of residuals), so a resumed ceres:lsq gets the recorded residuals instead of re-simulating.
+std::string ResidualsCsvRow(const EvaluatedPoint& point);
+// Residuals of evaluations 0..max_rows-1 by index (rows past the file's end stay empty).
+std::vector<Vector> ReadResidualsCsv(const std::filesystem::path& path, int64_t max_rows);
+
 std::string GenerationsCsv(const std::vector<GenerationStats>& stats);
 std::string GenerationsCsvRow(const GenerationStats& stats);
 std::vector<std::string> GenerationsCsvHeader();

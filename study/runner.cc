@@ -118,6 +118,17 @@ class StudyRunner : public Observer {
       csv_.Create(dir_ / "evaluations.csv");
       state_.evaluations_csv_bytes = csv_.bytes();
     }
+    if (optimizer_->OwnsLoop()) {
+      const fs::path residuals = dir_ / "residuals.csv";
+      if (checkpoint && fs::exists(residuals)) {
+        fs::resize_file(residuals, std::min<uint64_t>(fs::file_size(residuals),
+                                                      checkpoint->residuals_csv_bytes));
+      } else {
+        WriteFileAtomic(residuals, "index,residuals\n");
+      }
+      residuals_csv_.open(residuals, std::ios::binary | std::ios::app);
+      state_.residuals_csv_bytes = fs::file_size(residuals);
+    }
     // Rebuilt from the checkpoint (dropping rows of generations it does not hold), then
     // appended to: rewriting it every generation would be quadratic for NLopt's many
     // iterations.
@@ -164,6 +175,9 @@ class StudyRunner : public Observer {
     if (static_cast<int64_t>(cache.size()) != checkpoint->evaluations) {
       throw std::runtime_error("evaluations.csv holds fewer rows than the checkpoint");
     }
+    const std::vector<Vector> residuals =
+        ReadResidualsCsv(dir_ / "residuals.csv", checkpoint->evaluations);
+    for (size_t i = 0; i < cache.size(); ++i) cache[i].record.residuals = residuals[i];
     objective_->set_replay_cache(std::move(cache));
     replayed_generations_ = checkpoint->generations;
     elapsed_offset_ = checkpoint->elapsed_s;
@@ -203,6 +217,14 @@ class StudyRunner : public Observer {
     state_.generations = generation;
     state_.elapsed_s = elapsed;
     state_.evaluations_csv_bytes = csv_.bytes();
+    if (residuals_csv_.is_open()) {
+      for (const auto& p : pending_) {
+        const std::string row = ResidualsCsvRow(p);
+        residuals_csv_ << row;
+        state_.residuals_csv_bytes += row.size();
+      }
+      residuals_csv_.flush();
+    }
     generations_csv_ << GenerationsCsvRow(stats);
     generations_csv_.flush();
     if (walking_ && gen_best) {
@@ -261,6 +283,7 @@ class StudyRunner : public Observer {
   ProgressReporter progress_;
   EvaluationsCsv csv_;
   std::ofstream generations_csv_;
+  std::ofstream residuals_csv_;
   RunOptions options_;
   bool walking_ = false;
   std::unique_ptr<Problem> trajectory_problem_;

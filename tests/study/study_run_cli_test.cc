@@ -20,11 +20,11 @@ namespace walkopt::study_test {
 namespace {
 
 std::string Study(const std::string& optimizer, const std::string& budget,
-                  const std::string& problem = "sphere") {
+                  const std::string& problem = "sphere", const std::string& noise = "0.01") {
   return "study: run_test\n"
          "seed: 11\n"
          "threads: 1\n"
-         "problem: {type: " + problem + ", dimension: 5, noise_stddev: 0.01}\n"
+         "problem: {type: " + problem + ", dimension: 5, noise_stddev: " + noise + "}\n"
          "optimizer: " + optimizer + "\n"
          "budget: " + budget + "\n";
 }
@@ -57,6 +57,12 @@ void ExpectSameResults(const fs::path& a, const fs::path& b) {
   EXPECT_EQ(sa["generations"], sb["generations"]);
   EXPECT_EQ(sa["stop_reason"], sb["stop_reason"]);
   EXPECT_EQ(ReadFile(a / "best.yaml"), ReadFile(b / "best.yaml"));
+  EXPECT_EQ(fs::exists(a / "residuals.csv"), fs::exists(b / "residuals.csv"));
+  if (fs::exists(a / "residuals.csv")) {
+    EXPECT_EQ(ReadFile(a / "residuals.csv"), ReadFile(b / "residuals.csv"));
+    EXPECT_EQ(Lines(ReadFile(a / "residuals.csv")).size(),
+              Lines(ReadFile(a / "evaluations.csv")).size());
+  }
 }
 
 TEST(StudyRunCliTest, EveryOutputFileParses) {
@@ -217,6 +223,11 @@ TEST(StudyRunCliTest, KilledAndResumedAskTellRunEqualsUninterruptedRun) {
 // evaluations from evaluations.csv.
 TEST(StudyRunCliTest, KilledAndResumedLoopOwningRunEqualsUninterruptedRun) {
   KillAndResume(Study("{name: 'nlopt:LN_BOBYQA'}", "{max_evaluations: 160}", "rosenbrock"));
+}
+
+// ceres:lsq asks for residuals: the resumed run gets them from residuals.csv.
+TEST(StudyRunCliTest, KilledAndResumedLeastSquaresRunEqualsUninterruptedRun) {
+  KillAndResume(Study("{name: 'ceres:lsq'}", "{max_evaluations: 400}", "rosenbrock", "0"));
 }
 
 TEST(StudyRunCliTest, ResumeWithAnotherSeedIsRefused) {
