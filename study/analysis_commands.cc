@@ -3,6 +3,8 @@
 #include <cmath>
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -12,6 +14,7 @@
 #include "study/bench.h"
 #include "study/commands.h"
 #include "study/plot.h"
+#include "study/results_writer.h"
 
 namespace walkopt {
 namespace {
@@ -23,6 +26,7 @@ struct BenchArgs {
   bool no_plot = false;
   bool quiet = false;
   bool dry_run = false;
+  bool resume = false;
 };
 
 struct PlotArgs {
@@ -63,8 +67,27 @@ int RunBenchCommand(const BenchArgs& args) {
     return 0;
   }
   if (!args.no_plot) GnuplotTerminal(100, 100);  // fail before hours of runs, not after
+  // Runs are deterministic by seed, so a resumed bench keeps the finished rows of runs.csv;
+  // bench.yaml (the config as loaded) makes sure they came from the same config.
+  std::vector<BenchRun> done;
+  const std::filesystem::path dir(out);
+  if (args.resume && std::filesystem::exists(dir / "bench.yaml")) {
+    std::ifstream in(dir / "bench.yaml");
+    const std::string before(std::istreambuf_iterator<char>(in), {});
+    if (before != config.fingerprint) {
+      throw ConfigError("--resume: " + out + " holds the results of a different config (" +
+                        out + "/bench.yaml differs from " + config.file + ")");
+    }
+    if (std::filesystem::exists(dir / "runs.csv")) done = ReadRunsCsv((dir / "runs.csv").string());
+  }
+  std::filesystem::create_directories(dir);
+  WriteFileAtomic(dir / "bench.yaml", config.fingerprint);
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<BenchRun> runs = RunBench(config, threads, args.quiet ? nullptr : &std::cerr);
+  const std::vector<BenchRun> runs =
+      RunBench(config, threads, args.quiet ? nullptr : &std::cerr, done,
+               [&](const std::vector<BenchRun>& finished) {
+                 WriteFileAtomic(dir / "runs.csv", RunsCsv(finished));
+               });
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   WriteBenchResults(config, runs, out, !args.no_plot);
@@ -105,6 +128,8 @@ void RegisterAnalysisCommands(CLI::App& app, int& exit_code) {
   bench->add_flag("--no-plot", b->no_plot, "Skip the ECDF figures (no gnuplot needed)");
   bench->add_flag("--quiet", b->quiet, "No per-run progress lines");
   bench->add_flag("--dry-run", b->dry_run, "Validate the config, print the plan, run nothing");
+  bench->add_flag("--resume", b->resume,
+                  "Keep the finished runs of <out>/runs.csv (same config) and run the rest");
   bench->callback([b, &exit_code] { exit_code = RunBenchCommand(*b); });
 
   CLI::App* plot = app.add_subcommand(

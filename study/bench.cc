@@ -4,8 +4,10 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <ostream>
 #include <set>
@@ -210,10 +212,18 @@ BenchConfig LoadBenchConfig(const std::string& file) {
     }
   }
   root.CheckNoUnknownKeys();
+  config.fingerprint = YAML::Dump(root.node()) + "\n";
   return config;
 }
 
-std::vector<BenchRun> RunBench(const BenchConfig& config, int threads, std::ostream* log) {
+std::vector<BenchRun> RunBench(const BenchConfig& config, int threads, std::ostream* log,
+                               const std::vector<BenchRun>& done_before,
+                               const BenchCheckpointFn& on_run) {
+  auto key = [](const std::string& optimizer, const std::string& problem, uint64_t seed) {
+    return optimizer + "\n" + problem + "\n" + std::to_string(seed);
+  };
+  std::map<std::string, const BenchRun*> previous;
+  for (const BenchRun& r : done_before) previous[key(r.optimizer, r.problem, r.seed)] = &r;
   struct Job {
     size_t problem, optimizer;
     uint64_t seed;
@@ -230,15 +240,36 @@ std::vector<BenchRun> RunBench(const BenchConfig& config, int threads, std::ostr
   const int eval_threads = std::max(1, total_threads / std::max(1, run_threads));
 
   std::vector<BenchRun> rows(jobs.size());
-  std::atomic<size_t> next{0};
-  std::mutex mutex;  // guards `done` and the log
+  std::vector<bool> finished(jobs.size(), false);
   size_t done = 0;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    const auto it = previous.find(key(config.optimizers[jobs[i].optimizer].label,
+                                      config.problems[jobs[i].problem].label, jobs[i].seed));
+    if (it == previous.end()) continue;
+    rows[i] = *it->second;
+    finished[i] = true;
+    ++done;
+  }
+  if (log && done > 0) *log << "resuming: " << done << " of " << jobs.size() << " runs done\n";
+  auto finished_rows = [&] {
+    std::vector<BenchRun> out;
+    for (size_t i = 0; i < rows.size(); ++i) {
+      if (finished[i]) out.push_back(rows[i]);
+    }
+    return out;
+  };
+  std::atomic<size_t> next{0};
+  std::mutex mutex;  // guards rows, finished, done and the log
   auto work = [&] {
     for (size_t i = next.fetch_add(1); i < jobs.size(); i = next.fetch_add(1)) {
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (finished[i]) continue;
+      }
       const Job& job = jobs[i];
       const BenchProblem& problem = config.problems[job.problem];
       const BenchOptimizer& spec = config.optimizers[job.optimizer];
-      BenchRun& row = rows[i];
+      BenchRun row;  // filled here, stored under the lock: on_run reads all rows
       row.optimizer = spec.label;
       row.problem = problem.label;
       row.dimension = problem.problem->Dimension();
@@ -266,12 +297,15 @@ std::vector<BenchRun> RunBench(const BenchConfig& config, int threads, std::ostr
         row.best_fitness = problem.problem->WorstFitness();
       }
       std::lock_guard<std::mutex> lock(mutex);
+      rows[i] = std::move(row);
+      finished[i] = true;
       ++done;
+      if (on_run) on_run(finished_rows());
       if (log) {
-        *log << "[" << done << "/" << jobs.size() << "] " << row.optimizer << " on "
-             << row.problem << " seed " << row.seed << ": best " << row.best_fitness << " after "
-             << row.evaluations << " evaluations (" << ToString(row.stop_reason) << ", "
-             << row.wall_seconds << " s)\n"
+        const BenchRun& r = rows[i];
+        *log << "[" << done << "/" << jobs.size() << "] " << r.optimizer << " on " << r.problem
+             << " seed " << r.seed << ": best " << r.best_fitness << " after " << r.evaluations
+             << " evaluations (" << ToString(r.stop_reason) << ", " << r.wall_seconds << " s)\n"
              << std::flush;
       }
     }
@@ -331,6 +365,54 @@ std::string ArtText(double art) {
 
 }  // namespace
 
+std::string RunsCsv(const std::vector<BenchRun>& runs) {
+  std::ostringstream csv;
+  csv << "optimizer,problem,dim,seed,best_fitness,evaluations,evals_to_target,stop_reason,"
+         "wall_s,message\n";
+  for (const BenchRun& r : runs) {
+    csv << CsvField(r.optimizer) << "," << CsvField(r.problem) << "," << r.dimension << ","
+        << r.seed << "," << FormatDouble(r.best_fitness) << "," << r.evaluations << ","
+        << (r.evals_to_target ? std::to_string(*r.evals_to_target) : "") << ","
+        << ToString(r.stop_reason) << "," << FormatDouble(r.wall_seconds) << ","
+        << CsvField(r.message) << "\n";
+  }
+  return csv.str();
+}
+
+std::vector<BenchRun> ReadRunsCsv(const std::string& file) {
+  const CsvTable t = ReadCsv(file);
+  std::vector<int> c;
+  for (const char* name : {"optimizer", "problem", "dim", "seed", "best_fitness", "evaluations",
+                           "evals_to_target", "stop_reason", "wall_s", "message"}) {
+    c.push_back(t.Column(name));
+    if (c.back() < 0) throw ConfigError(file + ": no '" + name + "' column");
+  }
+  std::vector<BenchRun> runs;
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    const auto& row = t.rows[i];
+    BenchRun r;
+    r.optimizer = row[c[0]];
+    r.problem = row[c[1]];
+    r.dimension = static_cast<int>(t.Number(i, c[2]));
+    char* end = nullptr;
+    r.seed = std::strtoull(row[c[3]].c_str(), &end, 10);  // exact: seeds exceed 2^53
+    if (row[c[3]].empty() || *end != '\0') t.Number(i, c[3]);  // throws, naming the cell
+    r.best_fitness = t.Number(i, c[4]);
+    r.evaluations = static_cast<int64_t>(t.Number(i, c[5]));
+    if (!row[c[6]].empty()) r.evals_to_target = static_cast<int64_t>(t.Number(i, c[6]));
+    const auto reason = StopReasonFromString(row[c[7]]);
+    if (!reason) {
+      throw ConfigError(file + ": line " + std::to_string(i + 2) + ": unknown stop_reason '" +
+                        row[c[7]] + "'");
+    }
+    r.stop_reason = *reason;
+    r.wall_seconds = t.Number(i, c[8]);
+    r.message = row[c[9]];
+    runs.push_back(std::move(r));
+  }
+  return runs;
+}
+
 std::string BenchTableMarkdown(const BenchConfig& config, const std::vector<BenchCell>& cells) {
   std::ostringstream out;
   out << "# Bench `" << config.name << "`\n\n"
@@ -370,17 +452,7 @@ std::vector<std::string> WriteBenchResults(const BenchConfig& config,
     written.push_back(dir + "/" + name);
   };
 
-  std::ostringstream csv;
-  csv << "optimizer,problem,dim,seed,best_fitness,evaluations,evals_to_target,stop_reason,"
-         "wall_s,message\n";
-  for (const BenchRun& r : runs) {
-    csv << CsvField(r.optimizer) << "," << CsvField(r.problem) << "," << r.dimension << ","
-        << r.seed << "," << FormatDouble(r.best_fitness) << "," << r.evaluations << ","
-        << (r.evals_to_target ? std::to_string(*r.evals_to_target) : "") << ","
-        << ToString(r.stop_reason) << "," << FormatDouble(r.wall_seconds) << ","
-        << CsvField(r.message) << "\n";
-  }
-  write("runs.csv", csv.str());
+  write("runs.csv", RunsCsv(runs));
 
   const std::vector<BenchCell> cells = SummarizeBench(config, runs);
   std::ostringstream table;

@@ -2,6 +2,7 @@
 #define WALKOPT_STUDY_BENCH_H_
 
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <optional>
@@ -58,6 +59,7 @@ struct BenchConfig {
   std::vector<BenchProblem> problems;
   int64_t max_evaluations = 0;
   bool stop_at_target = false;  // false: run the whole budget, so best-at-budget is comparable
+  std::string fingerprint;      // the file's YAML re-emitted (comments dropped), for --resume
 };
 
 // Reads and validates a bench file, building every optimizer and problem once, so a config
@@ -80,8 +82,17 @@ struct BenchRun {
 };
 
 // Runs optimizers x problems x seeds on `threads` threads (0 = all cores): whole runs in
-// parallel, each deterministic by its seed. Progress lines go to `log` when given.
-std::vector<BenchRun> RunBench(const BenchConfig& config, int threads, std::ostream* log);
+// parallel, each deterministic by its seed. Progress lines go to `log` when given. Runs in
+// `done` (a previous runs.csv, --resume) are kept, not re-run. `on_run` is called under a lock
+// after every finished run with the finished rows so far (to checkpoint runs.csv).
+using BenchCheckpointFn = std::function<void(const std::vector<BenchRun>& finished)>;
+std::vector<BenchRun> RunBench(const BenchConfig& config, int threads, std::ostream* log,
+                               const std::vector<BenchRun>& done = {},
+                               const BenchCheckpointFn& on_run = nullptr);
+
+// runs.csv, written and read back (for --resume; traces are not stored).
+std::string RunsCsv(const std::vector<BenchRun>& runs);
+std::vector<BenchRun> ReadRunsCsv(const std::string& file);  // throws ConfigError
 
 // One cell of the results table: an optimizer on a problem over all seeds.
 struct BenchCell {

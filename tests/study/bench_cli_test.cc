@@ -166,6 +166,68 @@ TEST_F(BenchCliTest, SummaryMatchesTheRunsByHand) {
   }
 }
 
+TEST_F(BenchCliTest, ResumeKeepsFinishedRunsAndRunsTheRest) {
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(Study("bench " + kSmoke + " --no-plot --quiet --out " + out.string()).code, 0);
+  const CsvTable reference = ReadCsv((out / "runs.csv").string());
+  ASSERT_EQ(reference.rows.size(), 8u);
+  const int wall = reference.Column("wall_s");
+  // As if killed after 5 of 8 runs; a marker wall time shows the kept rows are not re-run.
+  std::ostringstream partial;
+  for (size_t c = 0; c < reference.header.size(); ++c) {
+    partial << (c ? "," : "") << reference.header[c];
+  }
+  partial << "\n";
+  for (size_t r = 0; r < 5; ++r) {
+    for (size_t c = 0; c < reference.header.size(); ++c) {
+      partial << (c ? "," : "")
+              << (static_cast<int>(c) == wall ? "12345" : CsvField(reference.rows[r][c]));
+    }
+    partial << "\n";
+  }
+  std::ofstream(out / "runs.csv") << partial.str();
+
+  const Output o = Study("bench " + kSmoke + " --no-plot --out " + out.string() + " --resume");
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.err.find("resuming: 5 of 8 runs done"), std::string::npos) << o.err;
+  const CsvTable resumed = ReadCsv((out / "runs.csv").string());
+  ASSERT_EQ(resumed.rows.size(), 8u);
+  for (size_t r = 0; r < 8; ++r) {
+    EXPECT_EQ(resumed.rows[r][wall] == "12345", r < 5) << r;
+    for (size_t c = 0; c < resumed.header.size(); ++c) {
+      if (static_cast<int>(c) != wall) {
+        EXPECT_EQ(resumed.rows[r][c], reference.rows[r][c]) << r << "," << c;
+      }
+    }
+  }
+
+  // Another config's folder is refused, and left as it was.
+  const std::string other = Write("other.yaml", Slurp(kSmoke) + "\n# comment only\n");
+  EXPECT_EQ(Study("bench " + other + " --no-plot --quiet --resume --out " + out.string()).code,
+            0);  // comments do not change the config
+  const std::string changed = Write(
+      "changed.yaml", "bench: smoke\nseeds: 3\nbudget: {max_evaluations: 400}\n"
+                      "optimizers: [random]\nproblems: [{type: sphere, dimension: 2}]\n");
+  const std::string runs_before = Slurp(out / "runs.csv");
+  const Output refused = Study("bench " + changed + " --quiet --resume --out " + out.string());
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.err.find("--resume: " + out.string() + " holds the results of a different"),
+            std::string::npos)
+      << refused.err;
+  EXPECT_EQ(Slurp(out / "runs.csv"), runs_before);
+}
+
+TEST_F(BenchCliTest, ShippedConfigsValidate) {
+  for (const char* name : {"smoke", "test_functions", "walking"}) {
+    const std::string file =
+        std::string(WALKOPT_SOURCE_DIR) + "/configs/bench/" + name + ".yaml";
+    const Output o = Study("bench " + file + " --dry-run --out " + (dir_ / name).string());
+    EXPECT_EQ(o.code, 0) << name << ": " << o.err;
+    EXPECT_NE(o.out.find(" runs of "), std::string::npos) << o.out;
+    EXPECT_FALSE(fs::exists(dir_ / name)) << "a dry run writes nothing";
+  }
+}
+
 TEST_F(BenchCliTest, SeedsMayBeACountOrAList) {
   const std::string head = "bench: t\nbudget: {max_evaluations: 10}\n"
                            "optimizers: [random]\nproblems: [{type: sphere, dimension: 2}]\n";
