@@ -186,6 +186,23 @@ TEST_F(PlotCliTest, BadInputIsExitTwoAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir_ / "results/plots"));
 }
 
+TEST_F(PlotCliTest, MissingGnuplotIsAClearErrorBeforeAnyOutput) {
+  WriteResults();
+  const std::string command = "env PATH=/nonexistent " + std::string(WALKOPT_STUDY_BIN) +
+                              " plot " + (dir_ / "results").string() + " --out " +
+                              (dir_ / "figs").string() + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string text;
+  char buf[4096];
+  for (size_t n; (n = fread(buf, 1, sizeof(buf), pipe)) > 0;) text.append(buf, n);
+  const int status = pclose(pipe);
+  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 1);
+  EXPECT_NE(text.find("gnuplot not found on PATH: install it with apt-get install gnuplot-nox"),
+            std::string::npos)
+      << text;
+  EXPECT_FALSE(fs::exists(dir_ / "figs"));
+}
+
 TEST(PlotHelpersTest, CsvFieldsRoundTripThroughTheReader) {
   const fs::path file = fs::temp_directory_path() / ("csv_" + std::to_string(getpid()));
   std::ofstream(file) << "a,b\n" << CsvField("x,y") << "," << CsvField("say \"hi\"") << "\n";
