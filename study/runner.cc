@@ -22,6 +22,20 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+// A run killed inside WriteFileAtomic leaves its "<file>.tmp<pid>" behind.
+void RemoveStaleTemporaries(const fs::path& dir) {
+  std::error_code ec;
+  for (const fs::path& folder : {dir, dir / "trajectories"}) {
+    if (!fs::is_directory(folder, ec)) continue;
+    for (const auto& entry : fs::directory_iterator(folder, ec)) {
+      if (entry.is_regular_file() && entry.path().filename().string().find(".tmp") !=
+                                         std::string::npos) {
+        fs::remove(entry.path(), ec);
+      }
+    }
+  }
+}
+
 class StudyRunner : public Observer {
  public:
   StudyRunner(const StudyConfig& config, const RunOptions& options)
@@ -91,6 +105,7 @@ class StudyRunner : public Observer {
 
   void Setup(const std::optional<Checkpoint>& checkpoint) {
     fs::create_directories(dir_);
+    RemoveStaleTemporaries(dir_);
     WriteFileAtomic(dir_ / "config.yaml", EmitYaml(config_.Resolved()));
     walking_ = dynamic_cast<const WalkingProblem*>(config_.problem.get()) != nullptr;
     if (walking_) {

@@ -203,7 +203,10 @@ void KillAndResume(const std::string& study) {
   EXPECT_FALSE(fs::exists(fs::path(out) / "summary.json"));
   ASSERT_TRUE(RunAndKill(config, out, 5, 13)) << "the run finished before the second kill";
   EXPECT_FALSE(fs::exists(fs::path(out) / "summary.json"));
+  // As if a kill had hit inside an atomic write: the resumed run clears the leftover.
+  WriteFile(fs::path(out) / "summary.json.tmp4242", "{");
   const CliResult resumed = StudyRun(config, out, "--resume --threads 1");
+  EXPECT_FALSE(fs::exists(fs::path(out) / "summary.json.tmp4242"));
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   EXPECT_NE(resumed.err.find("resuming after generation "), std::string::npos) << resumed.err;
   ExpectSameResults(reference, out);
