@@ -214,6 +214,11 @@ class StudyRunner : public Observer {
     std::vector<double> fitness;
     const EvaluatedPoint* gen_best = nullptr;
     for (const auto& p : pending_) {
+      if (!p.record.error.empty() && !reported_error_) {
+        // Scored as the worst fitness, so the run goes on; say so once.
+        progress_.Line("evaluation " + std::to_string(p.index) + ": " + p.record.error);
+        reported_error_ = true;
+      }
       fitness.push_back(p.record.fitness);
       if (!gen_best || Better(sense, p.record.fitness, gen_best->record.fitness)) gen_best = &p;
       if (!state_.best || Better(sense, p.record.fitness, state_.best->point.record.fitness)) {
@@ -278,7 +283,8 @@ class StudyRunner : public Observer {
                                 state_.best)
                             .dump(2) +
                         "\n");
-    SaveState(true, &result);
+    // After a failure the last generation's checkpoint stays, so --resume can try again.
+    if (result.stop_reason != StopReason::kFailure) SaveState(true, &result);
     std::ostringstream done;
     done << "study " << config_.name << ": " << ToString(result.stop_reason);
     if (!result.message.empty()) done << " (" << result.message << ")";
@@ -301,6 +307,7 @@ class StudyRunner : public Observer {
   std::ofstream residuals_csv_;
   RunOptions options_;
   bool walking_ = false;
+  bool reported_error_ = false;
   std::unique_ptr<Problem> trajectory_problem_;
   std::unique_ptr<Optimizer> optimizer_;
   std::unique_ptr<ParallelEvaluator> evaluator_;
