@@ -33,4 +33,4 @@ optimizer:
     convergence_threshold: 0.01
     convergence_generations: 5
 budget:
-  max_generations: 20     # 150 + 20 * 120 = 2550 evaluations at most
+  max_generations: 21     # the initial population + 20 offspring generations: 150 + 20 * 120 = 2550 evaluations at most

@@ -121,7 +121,7 @@ TEST(WalkingProblemTest, ConfigErrorsNameTheKey) {
   };
   EXPECT_NO_THROW(parse("{type: walking, runs: 2, terrain: {type: ramp}}"));
   try {
-    parse("{type: walking, env: {actuated: [LKnee]}}");
+    parse("{type: walking, env: {actuated: [LKneePich]}}");
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("t.yaml: problem.env.actuated[0]"), std::string::npos)
