@@ -58,6 +58,13 @@ class ParallelEvaluator::Impl {
     };
 
     const int workers = static_cast<int>(std::min<int64_t>(total, clones_.size()));
+    if (workers == 1 && (total == 1 || !progress_)) {
+      // Nothing to overlap and no heartbeat to keep: a thread per batch would cost more than
+      // a one-point NLopt "batch" of a test function.
+      work(*clones_[0]);
+      if (error) std::rethrow_exception(error);
+      return out;
+    }
     std::vector<std::thread> pool;
     pool.reserve(static_cast<size_t>(workers));
     for (int w = 0; w < workers; ++w) pool.emplace_back(work, std::ref(*clones_[w]));
