@@ -28,9 +28,10 @@ optimizer:
     mutation_stddev: 1.0
     selection: roulette
     scaling_multiplier: 1.2   # GAlib's default linear scaling
-    # "evolved ... until there were no significant improvements between two subsequent
-    # generations": stop once the best has improved by less than 1% for 5 generations in a row.
-    convergence_threshold: 0.01
-    convergence_generations: 5
+    # The paper evolved "until there were no significant improvements between two subsequent
+    # generations" (its flat run stopped after ~11). That was a judgement; measured here, a
+    # 1%-for-5-generations rule stops after 6 generations because the noisy best of the first
+    # population is rarely beaten early. So the full budget is spent: 20 generations.
+    convergence_threshold: 0
 budget:
   max_generations: 21     # the initial population + 20 offspring generations: 150 + 20 * 120 = 2550 evaluations at most

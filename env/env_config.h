@@ -23,8 +23,11 @@ struct ContactSettings {
   // Soft enough for stable 2 ms steps: the robot sinks ~1.3 mm standing on its 8 spheres.
   double stiffness = 5.0e3;           // N/m per contact sphere (linear spring)
   double damping = 10.0;              // N s/m per contact sphere
-  double mu_static = 1.0;             // Coulomb friction coefficients
-  double mu_dynamic = 0.8;
+  // Coulomb friction: Gazebo's NAO value (naoGazebo.xacro mu1 = mu2 = 0.5, facts sheet S3).
+  // No friction figure of the real sole is published, and the walking results depend on it
+  // strongly (docs/environment.md, "Friction").
+  double mu_static = 0.5;
+  double mu_dynamic = 0.5;
   // "anchor": a tangential spring to the point where the sphere touched down, capped at
   // Coulomb's limit, the anchor sliding when the cap is hit (needs the walkopt stepper).
   // "regularized": force proportional to slip speed below transition_velocity; its
