@@ -21,8 +21,7 @@ optimizer:
   params:
     blx_alpha: 0.5
     bound_handling: "none"
-    convergence_generations: 5
-    convergence_threshold: 0.01
+    convergence_threshold: 0
     crossover_probability: 0.90000000000000002
     mutation_probability: 0.050000000000000003
     mutation_stddev: 1
