@@ -246,14 +246,7 @@ class WalkingEnv::Impl {
     const SimTK::MultibodySystem& system = nao_.system();
     const SimTK::SimbodyMatterSubsystem& matter = nao_.matter();
     const double h = config_.integrator.step;
-    if (quat_ < 0) {
-      quat_ = nao_.torso().getFirstQIndex(state_);
-      for (int i = 0; i < n_; ++i) {
-        const auto& b = nao_.matter().getMobilizedBody(nao_.actuated_body(i));
-        joint_q_.push_back(b.getFirstQIndex(state_));
-        joint_u_.push_back(b.getFirstUIndex(state_));
-      }
-    }
+    if (quat_ < 0) quat_ = nao_.torso().getFirstQIndex(state_);
     SimTK::Vector qdot;
     while (state_.getTime() < t_end - 1e-9) {
       const double dt = std::min(h, t_end - state_.getTime());
@@ -269,21 +262,6 @@ class WalkingEnv::Impl {
       const double norm = std::sqrt(q[quat_] * q[quat_] + q[quat_ + 1] * q[quat_ + 1] +
                                     q[quat_ + 2] * q[quat_ + 2] + q[quat_ + 3] * q[quat_ + 3]);
       for (int k = 0; k < 4; ++k) q[quat_ + k] /= norm;
-      // Hard joint stops: a coordinate that stepped past its limit is put back on it and its
-      // speed into the stop removed (an inelastic impact). The implicit stop spring alone
-      // gives way under the robot's weight on a light joint.
-      SimTK::Vector& u = state_.updU();
-      for (int i = 0; i < n_; ++i) {
-        const int qi = joint_q_[i];
-        const int ui = joint_u_[i];
-        if (q[qi] < nao_.lower()[i]) {
-          q[qi] = nao_.lower()[i];
-          u[ui] = std::max(u[ui], 0.0);
-        } else if (q[qi] > nao_.upper()[i]) {
-          q[qi] = nao_.upper()[i];
-          u[ui] = std::min(u[ui], 0.0);
-        }
-      }
       if (has_constraints_) system.project(state_, 1e-6);
       system.realize(state_, SimTK::Stage::Position);
       nao_.contact().UpdateAnchors(state_);
@@ -378,7 +356,6 @@ class WalkingEnv::Impl {
   bool own_stepper_ = true;
   bool has_constraints_ = false;
   int quat_ = -1;  // index of the torso quaternion in Q
-  std::vector<int> joint_q_, joint_u_;  // Q and U index of each actuated joint
   std::vector<double> joint_inertia_;
   SimTK::Matrix m_inv_;
   std::unique_ptr<NoiseSource> noise_;
