@@ -314,7 +314,11 @@ class WalkingEnv::Impl {
     }
     try {
       const Vec3 p = TorsoP();
-      return p[2] > -1.0 && p[2] < 10.0;
+      if (!(p[2] > -1.0 && p[2] < 10.0)) return false;
+      // Runaway energy: a NAO's torso never moves at 5 m/s (a fall from standing height lands
+      // at ~2.5 m/s); faster means the contact or a stop has thrown the robot, not a gait.
+      nao_.system().realize(s, SimTK::Stage::Velocity);
+      return nao_.torso().getBodyOriginVelocity(s).norm() < 5.0;
     } catch (const std::exception&) {
       return false;
     }
