@@ -150,7 +150,7 @@ void RegisterEnvCommands(CLI::App& app, int& exit_code) {
   bench->add_option("--individual", args->individual, "Individual file for the gait run");
   bench->add_option("--random-gaits", args->random_gaits,
                     "Also run N random gaits (counts blow-ups)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 1000000));
   bench->add_option("--seed", args->seed, "Seed");
   bench->callback([&exit_code, args] {
     exit_code = EnvBench(args->config, args->individual, args->random_gaits, args->seed);
