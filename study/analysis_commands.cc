@@ -13,6 +13,7 @@
 #include "env/config_reader.h"
 #include "study/bench.h"
 #include "study/commands.h"
+#include "study/gnuplot.h"
 #include "study/plot.h"
 #include "study/results_writer.h"
 

@@ -18,7 +18,8 @@
 #include "optimizers/registry.h"
 #include "problems/registry.h"
 #include "study/config.h"
-#include "study/plot.h"
+#include "study/csv_table.h"
+#include "study/gnuplot.h"
 #include "study/parallel_evaluator.h"
 #include "study/problem_objective.h"
 #include "study/results_writer.h"
@@ -440,6 +441,42 @@ std::string BenchTableMarkdown(const BenchConfig& config, const std::vector<Benc
         << Short(c.median_wall_seconds) << " |\n";
   }
   return out.str();
+}
+
+std::string PlotEcdf(const std::vector<EcdfSeries>& series, int64_t max_evaluations,
+                     const std::string& title, const std::string& dir, const std::string& stem) {
+  const std::string terminal = GnuplotTerminal(900, 560);
+  std::ostringstream data;
+  for (const EcdfSeries& s : series) {
+    // Each line starts at 0 and is carried flat to the budget after its last success.
+    data << "# " << s.label << "\n1 0\n";
+    double last = 0;
+    for (const EcdfPoint& p : s.points) {
+      data << p.evaluations << " " << FormatDouble(p.fraction) << "\n";
+      last = p.fraction;
+    }
+    data << std::max<int64_t>(max_evaluations, 2) << " " << FormatDouble(last) << "\n\n\n";
+  }
+  WriteFileAtomic(dir + "/" + stem + ".dat", data.str());
+
+  std::ostringstream gp;
+  gp << terminal << "\nset output " << GnuplotString(stem + ".png") << "\n"
+     << "set title " << GnuplotString(title) << "\n"
+     << "set logscale x\nset xrange [1:" << std::max<int64_t>(max_evaluations, 2) << "]\n"
+     << "set yrange [-0.02:1.02]\nset grid\nset key outside right top\n"
+     << "set xlabel 'evaluations'\nset ylabel 'fraction of runs that reached the target'\n"
+     << "plot";
+  for (size_t i = 0; i < series.size(); ++i) {
+    gp << (i ? ", \\\n     " : " ") << GnuplotString(stem + ".dat") << " index " << i
+       << " using 1:2 with steps lw 2 " << SeriesStyle(i)
+       << " title " << GnuplotString(series[i].label);
+  }
+  if (series.empty()) gp << " 0 notitle";
+  gp << "\n";
+  const std::string script = dir + "/" + stem + ".gp";
+  WriteFileAtomic(script, gp.str());
+  RunGnuplot(script);
+  return dir + "/" + stem + ".png";
 }
 
 std::vector<std::string> WriteBenchResults(const BenchConfig& config,

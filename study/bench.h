@@ -112,6 +112,15 @@ std::vector<BenchCell> SummarizeBench(const BenchConfig& config,
 
 std::string BenchTableMarkdown(const BenchConfig& config, const std::vector<BenchCell>& cells);
 
+// Run-length ECDF figure: fraction of runs at the target against evaluations (log x), one
+// step line per series. Writes <dir>/<stem>.dat, <stem>.gp and <stem>.png; returns the PNG.
+struct EcdfSeries {
+  std::string label;
+  std::vector<EcdfPoint> points;
+};
+std::string PlotEcdf(const std::vector<EcdfSeries>& series, int64_t max_evaluations,
+                     const std::string& title, const std::string& dir, const std::string& stem);
+
 // Writes runs.csv, table.csv, table.md and (with `plot`) the ECDF figures into `dir`.
 // Returns the paths written.
 std::vector<std::string> WriteBenchResults(const BenchConfig& config,

@@ -14,7 +14,7 @@
 
 #include "env/config_reader.h"
 #include "study/bench.h"
-#include "study/plot.h"
+#include "study/csv_table.h"
 
 namespace walkopt {
 namespace {

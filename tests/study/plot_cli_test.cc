@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "study/plot.h"
+#include "study/csv_table.h"
 
 namespace walkopt {
 namespace {

@@ -1,0 +1,47 @@
+// What `study plot` reads from a results folder, kept apart from the gnuplot scripts that
+// draw it (study/plot.cc). Internal to study plot.
+#ifndef WALKOPT_STUDY_PLOT_DATA_H_
+#define WALKOPT_STUDY_PLOT_DATA_H_
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "study/bench_stats.h"
+#include "study/plot.h"
+
+namespace walkopt::plot_internal {
+
+using Points = std::vector<std::pair<double, double>>;
+
+struct Line {
+  std::string label;
+  double key = 0;  // generation, for the colour scale
+  Points xy;
+};
+
+struct Trace {
+  std::string file;
+  std::string label;
+  std::vector<std::vector<double>> rows;  // time, then the selected joints
+};
+
+struct FigureData {
+  std::vector<std::pair<double, BoxStats>> boxes;  // Figure 11, by generation
+  std::string boxes_source;
+  std::string score_label = "fitness";
+  std::vector<Line> generations;  // Figure 12
+  std::vector<Line> long_runs;    // Figure 13
+  std::vector<std::string> joints;
+  std::vector<Trace> traces;  // Figure 14
+};
+
+// Reads every figure's data from options.results_dir (and the trace flags), so bad input
+// is found before anything is written. `out` (absolute) is skipped when looking for files.
+// Throws ConfigError naming the file and what is wrong with it.
+FigureData LoadFigureData(const PlotOptions& options, const std::filesystem::path& out);
+
+}  // namespace walkopt::plot_internal
+
+#endif  // WALKOPT_STUDY_PLOT_DATA_H_
