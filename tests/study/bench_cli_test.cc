@@ -1,83 +1,36 @@
 // `study bench` end to end: the smoke config, determinism, and bad configs.
-#include <sys/wait.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
-
 #include "env/config_reader.h"
 #include "study/bench.h"
 #include "study/csv_table.h"
+#include "tests/study/study_test_util.h"
 
-namespace walkopt {
+namespace walkopt::study_test {
 namespace {
-
-namespace fs = std::filesystem;
-
-struct Output {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
-
-Output Study(const std::string& args) {
-  const std::string err_file =
-      (fs::temp_directory_path() / ("bench_test_err_" + std::to_string(getpid()))).string();
-  const std::string command = std::string(WALKOPT_STUDY_BIN) + " " + args + " 2>" + err_file;
-  Output o;
-  FILE* pipe = popen(command.c_str(), "r");
-  char buf[4096];
-  for (size_t n; (n = fread(buf, 1, sizeof(buf), pipe)) > 0;) o.out.append(buf, n);
-  const int status = pclose(pipe);
-  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  o.err.assign(std::istreambuf_iterator<char>(in), {});
-  fs::remove(err_file);
-  return o;
-}
-
-std::string Slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-bool IsPng(const fs::path& file) {
-  const std::string bytes = Slurp(file);
-  return bytes.size() > 2000 && bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
-}
 
 class BenchCliTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("bench_cli_" + std::string(::testing::UnitTest::GetInstance()
-                                           ->current_test_info()->name()) +
-            "_" + std::to_string(getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   std::string Write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
+    WriteFile(dir_ / name, text);
     return (dir_ / name).string();
   }
 
-  fs::path dir_;
+  TempDir tmp_;
+  const fs::path dir_ = tmp_.path();
 };
 
-const std::string kSmoke = std::string(WALKOPT_SOURCE_DIR) + "/configs/bench/smoke.yaml";
+const std::string kSmoke = SourcePath("configs/bench/smoke.yaml");
 
 TEST_F(BenchCliTest, SmokeBenchWritesRunsTablesAndEcdf) {
   const fs::path out = dir_ / "out";
-  const Output o = Study("bench " + kSmoke + " --threads 2 --quiet --out " + out.string());
+  const CliResult o = RunStudyCli("bench " + kSmoke + " --threads 2 --quiet --out " + out.string());
   ASSERT_EQ(o.code, 0) << o.err;
   EXPECT_NE(o.out.find("| cmaes |"), std::string::npos) << o.out;
 
@@ -103,11 +56,11 @@ TEST_F(BenchCliTest, SmokeBenchWritesRunsTablesAndEcdf) {
 
   const CsvTable table = ReadCsv((out / "table.csv").string());
   ASSERT_EQ(table.rows.size(), 4u);
-  for (const char* c : {"best_median", "best_q1", "best_q3", "success_rate", "art",
-                        "wall_median_s"}) {
+  for (const char* c :
+       {"best_median", "best_q1", "best_q3", "success_rate", "art", "wall_median_s"}) {
     EXPECT_GE(table.Column(c), 0) << c;
   }
-  const std::string md = Slurp(out / "table.md");
+  const std::string md = ReadFile(out / "table.md");
   EXPECT_NE(md.find("## sphere"), std::string::npos);
   EXPECT_NE(md.find("## rastrigin"), std::string::npos);
   EXPECT_NE(md.find("aRT"), std::string::npos);
@@ -118,10 +71,10 @@ TEST_F(BenchCliTest, SmokeBenchWritesRunsTablesAndEcdf) {
 }
 
 TEST_F(BenchCliTest, RunsAreDeterministicWhateverTheThreadCount) {
-  const Output a = Study("bench " + kSmoke + " --no-plot --quiet --threads 1 --out " +
-                         (dir_ / "a").string());
-  const Output b = Study("bench " + kSmoke + " --no-plot --quiet --threads 2 --out " +
-                         (dir_ / "b").string());
+  const CliResult a = RunStudyCli("bench " + kSmoke + " --no-plot --quiet --threads 1 --out " +
+                                  (dir_ / "a").string());
+  const CliResult b = RunStudyCli("bench " + kSmoke + " --no-plot --quiet --threads 2 --out " +
+                                  (dir_ / "b").string());
   ASSERT_EQ(a.code, 0) << a.err;
   ASSERT_EQ(b.code, 0) << b.err;
   const CsvTable ra = ReadCsv((dir_ / "a/runs.csv").string());
@@ -168,7 +121,7 @@ TEST_F(BenchCliTest, SummaryMatchesTheRunsByHand) {
 
 TEST_F(BenchCliTest, ResumeKeepsFinishedRunsAndRunsTheRest) {
   const fs::path out = dir_ / "out";
-  ASSERT_EQ(Study("bench " + kSmoke + " --no-plot --quiet --out " + out.string()).code, 0);
+  ASSERT_EQ(RunStudyCli("bench " + kSmoke + " --no-plot --quiet --out " + out.string()).code, 0);
   const CsvTable reference = ReadCsv((out / "runs.csv").string());
   ASSERT_EQ(reference.rows.size(), 8u);
   const int wall = reference.Column("wall_s");
@@ -185,9 +138,10 @@ TEST_F(BenchCliTest, ResumeKeepsFinishedRunsAndRunsTheRest) {
     }
     partial << "\n";
   }
-  std::ofstream(out / "runs.csv") << partial.str();
+  WriteFile(out / "runs.csv", partial.str());
 
-  const Output o = Study("bench " + kSmoke + " --no-plot --out " + out.string() + " --resume");
+  const CliResult o =
+      RunStudyCli("bench " + kSmoke + " --no-plot --out " + out.string() + " --resume");
   ASSERT_EQ(o.code, 0) << o.err;
   EXPECT_NE(o.err.find("resuming: 5 of 8 runs done"), std::string::npos) << o.err;
   const CsvTable resumed = ReadCsv((out / "runs.csv").string());
@@ -202,26 +156,28 @@ TEST_F(BenchCliTest, ResumeKeepsFinishedRunsAndRunsTheRest) {
   }
 
   // Another config's folder is refused, and left as it was.
-  const std::string other = Write("other.yaml", Slurp(kSmoke) + "\n# comment only\n");
-  EXPECT_EQ(Study("bench " + other + " --no-plot --quiet --resume --out " + out.string()).code,
-            0);  // comments do not change the config
-  const std::string changed = Write(
-      "changed.yaml", "bench: smoke\nseeds: 3\nbudget: {max_evaluations: 400}\n"
-                      "optimizers: [random]\nproblems: [{type: sphere, dimension: 2}]\n");
-  const std::string runs_before = Slurp(out / "runs.csv");
-  const Output refused = Study("bench " + changed + " --quiet --resume --out " + out.string());
+  const std::string other = Write("other.yaml", ReadFile(kSmoke) + "\n# comment only\n");
+  EXPECT_EQ(
+      RunStudyCli("bench " + other + " --no-plot --quiet --resume --out " + out.string()).code,
+      0);  // comments do not change the config
+  const std::string changed =
+      Write("changed.yaml",
+            "bench: smoke\nseeds: 3\nbudget: {max_evaluations: 400}\n"
+            "optimizers: [random]\nproblems: [{type: sphere, dimension: 2}]\n");
+  const std::string runs_before = ReadFile(out / "runs.csv");
+  const CliResult refused =
+      RunStudyCli("bench " + changed + " --quiet --resume --out " + out.string());
   EXPECT_EQ(refused.code, 2);
   EXPECT_NE(refused.err.find("--resume: " + out.string() + " holds the results of a different"),
             std::string::npos)
       << refused.err;
-  EXPECT_EQ(Slurp(out / "runs.csv"), runs_before);
+  EXPECT_EQ(ReadFile(out / "runs.csv"), runs_before);
 }
 
 TEST_F(BenchCliTest, ShippedConfigsValidate) {
   for (const char* name : {"smoke", "test_functions", "walking"}) {
-    const std::string file =
-        std::string(WALKOPT_SOURCE_DIR) + "/configs/bench/" + name + ".yaml";
-    const Output o = Study("bench " + file + " --dry-run --out " + (dir_ / name).string());
+    const std::string file = SourcePath("configs/bench/" + std::string(name) + ".yaml");
+    const CliResult o = RunStudyCli("bench " + file + " --dry-run --out " + (dir_ / name).string());
     EXPECT_EQ(o.code, 0) << name << ": " << o.err;
     EXPECT_NE(o.out.find(" runs of "), std::string::npos) << o.out;
     EXPECT_FALSE(fs::exists(dir_ / name)) << "a dry run writes nothing";
@@ -229,8 +185,9 @@ TEST_F(BenchCliTest, ShippedConfigsValidate) {
 }
 
 TEST_F(BenchCliTest, SeedsMayBeACountOrAList) {
-  const std::string head = "bench: t\nbudget: {max_evaluations: 10}\n"
-                           "optimizers: [random]\nproblems: [{type: sphere, dimension: 2}]\n";
+  const std::string head =
+      "bench: t\nbudget: {max_evaluations: 10}\n"
+      "optimizers: [random]\nproblems: [{type: sphere, dimension: 2}]\n";
   EXPECT_EQ(LoadBenchConfig(Write("a.yaml", head + "seeds: 3\n")).seeds,
             (std::vector<uint64_t>{1, 2, 3}));
   EXPECT_EQ(LoadBenchConfig(Write("b.yaml", head + "seeds: [5, 9]\n")).seeds,
@@ -272,19 +229,19 @@ TEST_F(BenchCliTest, BadConfigsAreOneLineExitTwoAndWriteNothing) {
   for (const auto& c : cases) {
     const std::string file = Write("bad" + std::to_string(i++) + ".yaml", c.yaml);
     const fs::path out = dir_ / "out";
-    const Output o = Study("bench " + file + " --quiet --out " + out.string());
+    const CliResult o = RunStudyCli("bench " + file + " --quiet --out " + out.string());
     EXPECT_EQ(o.code, 2) << c.yaml << o.err;
-    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+    EXPECT_EQ(NewlineCount(o.err), 1) << o.err;
     EXPECT_NE(o.err.find(file + ": " + c.expect), std::string::npos) << o.err;
     EXPECT_FALSE(fs::exists(out)) << c.yaml;
   }
-  const Output missing = Study("bench " + (dir_ / "none.yaml").string());
+  const CliResult missing = RunStudyCli("bench " + (dir_ / "none.yaml").string());
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.err.find("none.yaml: cannot open file"), std::string::npos) << missing.err;
-  const Output threads = Study("bench " + kSmoke + " --threads many");
+  const CliResult threads = RunStudyCli("bench " + kSmoke + " --threads many");
   EXPECT_EQ(threads.code, 2);
   EXPECT_NE(threads.err.find("--threads"), std::string::npos) << threads.err;
 }
 
 }  // namespace
-}  // namespace walkopt
+}  // namespace walkopt::study_test

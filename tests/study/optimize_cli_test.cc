@@ -1,51 +1,18 @@
 // `study optimize` end to end through the real executable.
-#include <sys/wait.h>
+#include <gtest/gtest.h>
 
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
+#include "tests/study/study_test_util.h"
 
-
-namespace walkopt {
+namespace walkopt::study_test {
 namespace {
 
-struct Output {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
-
-Output Study(const std::string& args) {
-  const std::string err_file =
-      (std::filesystem::temp_directory_path() / ("optimize_test_err_" + std::to_string(getpid())))
-          .string();
-  const std::string command = std::string(WALKOPT_STUDY_BIN) + " " + args + " 2>" + err_file;
-  Output o;
-  FILE* pipe = popen(command.c_str(), "r");
-  char buf[4096];
-  for (size_t n; (n = fread(buf, 1, sizeof(buf), pipe)) > 0;) o.out.append(buf, n);
-  const int status = pclose(pipe);
-  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  o.err.assign(std::istreambuf_iterator<char>(in), {});
-  std::filesystem::remove(err_file);
-  return o;
-}
-
-int Lines(const std::string& text) {
-  int n = 0;
-  for (char c : text) n += c == '\n';
-  return n;
-}
-
 TEST(OptimizeCliTest, JsonResultHasSummaryKeysAndTheTrueFitness) {
-  const Output o =
-      Study("optimize --problem sphere --dim 3 --optimizer cmaes --seed 2 --max-evals 600 --json");
+  const CliResult o = RunStudyCli(
+      "optimize --problem sphere --dim 3 --optimizer cmaes --seed 2 --max-evals 600 --json");
   ASSERT_EQ(o.code, 0) << o.err;
   const nlohmann::json j = nlohmann::json::parse(o.out);
   for (const char* key : {"optimizer", "seed", "evaluations", "stop_reason", "wall_seconds"}) {
@@ -65,9 +32,10 @@ TEST(OptimizeCliTest, JsonResultHasSummaryKeysAndTheTrueFitness) {
 }
 
 TEST(OptimizeCliTest, SameSeedSameResult) {
-  const std::string args = "optimize --problem rastrigin --dim 4 --optimizer ga --seed 7 "
-                           "--max-evals 300 --json";
-  const Output a = Study(args), b = Study(args + " --threads 2");
+  const std::string args =
+      "optimize --problem rastrigin --dim 4 --optimizer ga --seed 7 "
+      "--max-evals 300 --json";
+  const CliResult a = RunStudyCli(args), b = RunStudyCli(args + " --threads 2");
   ASSERT_EQ(a.code, 0) << a.err;
   ASSERT_EQ(b.code, 0) << b.err;
   const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
@@ -78,8 +46,9 @@ TEST(OptimizeCliTest, SameSeedSameResult) {
 }
 
 TEST(OptimizeCliTest, TargetStopsTheRunEarly) {
-  const Output o = Study("optimize --problem sphere --dim 2 --optimizer cmaes --target 1e-2 "
-                         "--max-evals 5000 --json");
+  const CliResult o = RunStudyCli(
+      "optimize --problem sphere --dim 2 --optimizer cmaes --target 1e-2 "
+      "--max-evals 5000 --json");
   ASSERT_EQ(o.code, 0) << o.err;
   const nlohmann::json j = nlohmann::json::parse(o.out);
   EXPECT_EQ(j["stop_reason"], "target_reached");
@@ -88,7 +57,8 @@ TEST(OptimizeCliTest, TargetStopsTheRunEarly) {
 }
 
 TEST(OptimizeCliTest, TextOutputNamesTheResult) {
-  const Output o = Study("optimize --problem sphere --dim 2 --optimizer random --max-evals 50");
+  const CliResult o =
+      RunStudyCli("optimize --problem sphere --dim 2 --optimizer random --max-evals 50");
   ASSERT_EQ(o.code, 0) << o.err;
   EXPECT_NE(o.out.find("random"), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("max_evaluations"), std::string::npos) << o.out;
@@ -96,7 +66,7 @@ TEST(OptimizeCliTest, TextOutputNamesTheResult) {
 }
 
 TEST(OptimizeCliTest, ListNamesTheOptimizers) {
-  const Output o = Study("optimize --list");
+  const CliResult o = RunStudyCli("optimize --list");
   ASSERT_EQ(o.code, 0) << o.err;
   std::istringstream lines(o.out);
   bool ga = false, cmaes = false;
@@ -106,7 +76,7 @@ TEST(OptimizeCliTest, ListNamesTheOptimizers) {
   }
   EXPECT_TRUE(ga) << o.out;
   EXPECT_TRUE(cmaes) << o.out;
-  EXPECT_GE(Lines(o.out), 5);
+  EXPECT_GE(NewlineCount(o.out), 5);
 }
 
 TEST(OptimizeCliTest, BadInputIsOneLineAndExitCodeTwo) {
@@ -129,13 +99,13 @@ TEST(OptimizeCliTest, BadInputIsOneLineAndExitCodeTwo) {
       {"optimize --optimizer cmaes", "--problem: required"},
   };
   for (const auto& c : cases) {
-    const Output o = Study(c.args);
+    const CliResult o = RunStudyCli(c.args);
     EXPECT_EQ(o.code, 2) << c.args;
-    EXPECT_EQ(Lines(o.err), 1) << c.args << "\n" << o.err;
+    EXPECT_EQ(NewlineCount(o.err), 1) << c.args << "\n" << o.err;
     EXPECT_NE(o.err.find(c.expect), std::string::npos) << c.args << "\n" << o.err;
     EXPECT_TRUE(o.out.empty()) << c.args;
   }
 }
 
 }  // namespace
-}  // namespace walkopt
+}  // namespace walkopt::study_test

@@ -1,73 +1,21 @@
 // `study plot` on small synthetic results folders: the PNGs exist and are real images.
-#include <sys/wait.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 
-#include <gtest/gtest.h>
-
 #include "study/csv_table.h"
+#include "tests/study/study_test_util.h"
 
-namespace walkopt {
+namespace walkopt::study_test {
 namespace {
-
-namespace fs = std::filesystem;
-
-struct Output {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
-
-Output Study(const std::string& args) {
-  const std::string err_file =
-      (fs::temp_directory_path() / ("plot_test_err_" + std::to_string(getpid()))).string();
-  const std::string command = std::string(WALKOPT_STUDY_BIN) + " " + args + " 2>" + err_file;
-  Output o;
-  FILE* pipe = popen(command.c_str(), "r");
-  char buf[4096];
-  for (size_t n; (n = fread(buf, 1, sizeof(buf), pipe)) > 0;) o.out.append(buf, n);
-  const int status = pclose(pipe);
-  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  o.err.assign(std::istreambuf_iterator<char>(in), {});
-  fs::remove(err_file);
-  return o;
-}
-
-// PNG signature, then the IHDR chunk's big-endian width and height.
-bool IsPng(const fs::path& file, int min_width = 300) {
-  std::ifstream in(file, std::ios::binary);
-  const std::string bytes(std::istreambuf_iterator<char>(in), {});
-  if (bytes.size() < 5000 || bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) return false;
-  if (bytes.compare(12, 4, "IHDR") != 0) return false;
-  auto be32 = [&](size_t at) {
-    uint32_t v = 0;
-    for (size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
-    return v;
-  };
-  return be32(16) >= static_cast<unsigned>(min_width) && be32(20) >= 200u;
-}
 
 class PlotCliTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("plot_cli_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-            std::to_string(getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_ / "results/trajectories");
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  void SetUp() override { fs::create_directories(dir_ / "results/trajectories"); }
 
-  void Write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
-  }
+  void Write(const std::string& name, const std::string& text) { WriteFile(dir_ / name, text); }
 
   // A walking-like study: 4 generations of 12 scores that improve, each generation's best
   // trajectory, two long runs, and two joint traces with the gait's shape.
@@ -116,17 +64,19 @@ class PlotCliTest : public ::testing::Test {
     }
   }
 
-  fs::path dir_;
+  TempDir tmp_;
+  const fs::path dir_ = tmp_.path();
 };
 
 TEST_F(PlotCliTest, DrawsFiguresElevenToFourteen) {
   WriteResults();
   const fs::path results = dir_ / "results";
-  const Output o = Study("plot " + results.string() + " --compare-trace " +
-                         (dir_ / "ramp.csv").string() + " --trace-label plane --compare-label ramp");
+  const CliResult o =
+      RunStudyCli("plot " + results.string() + " --compare-trace " + (dir_ / "ramp.csv").string() +
+                  " --trace-label plane --compare-label ramp");
   ASSERT_EQ(o.code, 0) << o.err;
-  for (const char* png : {"fig11_scores.png", "fig12_trajectories.png", "fig13_long_runs.png",
-                          "fig14_joints.png"}) {
+  for (const char* png :
+       {"fig11_scores.png", "fig12_trajectories.png", "fig13_long_runs.png", "fig14_joints.png"}) {
     EXPECT_TRUE(IsPng(results / "plots" / png)) << png;
     EXPECT_NE(o.out.find(png), std::string::npos) << o.out;
     // The gnuplot script stays beside the figure, so it can be edited and re-run.
@@ -144,8 +94,8 @@ TEST_F(PlotCliTest, UsesGenerationsCsvWithoutEvaluationsAndHonoursOut) {
   fs::remove(dir_ / "results/evaluations.csv");
   fs::remove_all(dir_ / "results/trajectories");
   const fs::path out = dir_ / "figs";
-  const Output o = Study("plot " + (dir_ / "results").string() + " --out " + out.string() +
-                         " --joints LKneePitch,LHipPitch --t-from 1 --t-to 2");
+  const CliResult o = RunStudyCli("plot " + (dir_ / "results").string() + " --out " + out.string() +
+                                  " --joints LKneePitch,LHipPitch --t-from 1 --t-to 2");
   ASSERT_EQ(o.code, 0) << o.err;
   EXPECT_TRUE(IsPng(out / "fig11_scores.png"));
   EXPECT_FALSE(fs::exists(out / "fig12_trajectories.png"));
@@ -157,57 +107,52 @@ TEST_F(PlotCliTest, UsesGenerationsCsvWithoutEvaluationsAndHonoursOut) {
 
 TEST_F(PlotCliTest, BadInputIsExitTwoAndWritesNothing) {
   const std::string results = (dir_ / "results").string();
-  Output o = Study("plot " + results);
+  CliResult o = RunStudyCli("plot " + results);
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find("nothing to plot"), std::string::npos) << o.err;
   EXPECT_FALSE(fs::exists(dir_ / "results/plots"));
 
-  o = Study("plot " + (dir_ / "missing").string());
+  o = RunStudyCli("plot " + (dir_ / "missing").string());
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find("no such directory"), std::string::npos) << o.err;
 
   WriteResults();
-  o = Study("plot " + results + " --joints LNoSuchJoint");
+  o = RunStudyCli("plot " + results + " --joints LNoSuchJoint");
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find("no column 'LNoSuchJoint'"), std::string::npos) << o.err;
   EXPECT_FALSE(fs::exists(dir_ / "results/plots"));
 
-  o = Study("plot " + results + " --t-to abc");
+  o = RunStudyCli("plot " + results + " --t-to abc");
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find("--t-to: expected a finite number"), std::string::npos) << o.err;
 
   Write("results/evaluations.csv", "index,generation,fitness\n0,1,12\n1,1,oops\n");
-  o = Study("plot " + results);
+  o = RunStudyCli("plot " + results);
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find("evaluations.csv: line 3: column 'fitness': expected a number, got 'oops'"),
             std::string::npos)
       << o.err;
-  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+  EXPECT_EQ(NewlineCount(o.err), 1) << o.err;
   EXPECT_FALSE(fs::exists(dir_ / "results/plots"));
 }
 
 TEST_F(PlotCliTest, MissingGnuplotIsAClearErrorBeforeAnyOutput) {
   WriteResults();
-  const std::string command = "env PATH=/nonexistent " + std::string(WALKOPT_STUDY_BIN) +
-                              " plot " + (dir_ / "results").string() + " --out " +
-                              (dir_ / "figs").string() + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string text;
-  char buf[4096];
-  for (size_t n; (n = fread(buf, 1, sizeof(buf), pipe)) > 0;) text.append(buf, n);
-  const int status = pclose(pipe);
-  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 1);
-  EXPECT_NE(text.find("gnuplot not found on PATH: install it with apt-get install gnuplot-nox"),
+  const CliResult o =
+      RunStudyCli("plot " + (dir_ / "results").string() + " --out " + (dir_ / "figs").string(),
+                  "PATH=/nonexistent");
+  EXPECT_EQ(o.code, 1);
+  EXPECT_NE(o.err.find("gnuplot not found on PATH: install it with apt-get install gnuplot-nox"),
             std::string::npos)
-      << text;
+      << o.err;
   EXPECT_FALSE(fs::exists(dir_ / "figs"));
 }
 
 TEST(PlotHelpersTest, CsvFieldsRoundTripThroughTheReader) {
-  const fs::path file = fs::temp_directory_path() / ("csv_" + std::to_string(getpid()));
-  std::ofstream(file) << "a,b\n" << CsvField("x,y") << "," << CsvField("say \"hi\"") << "\n";
+  const TempDir tmp;
+  const fs::path file = tmp.path() / "fields.csv";
+  WriteFile(file, "a,b\n" + CsvField("x,y") + "," + CsvField("say \"hi\"") + "\n");
   const CsvTable t = ReadCsv(file.string());
-  fs::remove(file);
   ASSERT_EQ(t.rows.size(), 1u);
   EXPECT_EQ(t.rows[0][0], "x,y");
   EXPECT_EQ(t.rows[0][1], "say \"hi\"");
@@ -216,4 +161,4 @@ TEST(PlotHelpersTest, CsvFieldsRoundTripThroughTheReader) {
 }
 
 }  // namespace
-}  // namespace walkopt
+}  // namespace walkopt::study_test

@@ -1,11 +1,14 @@
 // Helpers for the study tests: temporary folders, running the real `study` binary, reading
-// result files.
+// and writing files, checking PNGs. One copy for all of tests/study/.
 #ifndef WALKOPT_TESTS_STUDY_STUDY_TEST_UTIL_H_
 #define WALKOPT_TESTS_STUDY_STUDY_TEST_UTIL_H_
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,8 +16,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace walkopt::study_test {
 
@@ -58,11 +59,13 @@ struct CliResult {
 
 inline std::string Quote(const std::string& s) { return "'" + s + "'"; }
 
-// Runs `study <args>` with stdout captured and stderr in a file.
-inline CliResult RunStudyCli(const std::string& args) {
+// Runs `study <args>` with stdout captured and stderr in a file. `env` (e.g. "PATH=/x") sets
+// environment variables for this run only.
+inline CliResult RunStudyCli(const std::string& args, const std::string& env = "") {
   TempDir tmp;
   const std::string err_file = tmp / "stderr";
-  const std::string command = std::string(WALKOPT_STUDY_BIN) + " " + args + " 2>" + err_file;
+  const std::string command = (env.empty() ? "" : "env " + env + " ") +
+                              std::string(WALKOPT_STUDY_BIN) + " " + args + " 2>" + err_file;
   CliResult r;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) return r;
@@ -72,6 +75,25 @@ inline CliResult RunStudyCli(const std::string& args) {
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.err = ReadFile(err_file);
   return r;
+}
+
+// Newlines in `text`: an error message is exactly one line ending in one.
+inline long NewlineCount(const std::string& text) {
+  return std::count(text.begin(), text.end(), '\n');
+}
+
+// A real image: the PNG signature, some content, and an IHDR chunk whose big-endian width and
+// height are at least the given size (a failed gnuplot leaves an empty or tiny file).
+inline bool IsPng(const fs::path& file, unsigned min_width = 300, unsigned min_height = 200) {
+  const std::string bytes = ReadFile(file);
+  if (bytes.size() < 5000 || bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) return false;
+  if (bytes.compare(12, 4, "IHDR") != 0) return false;
+  auto be32 = [&](size_t at) {
+    uint32_t v = 0;
+    for (size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+    return v;
+  };
+  return be32(16) >= min_width && be32(20) >= min_height;
 }
 
 inline std::vector<std::string> Lines(const std::string& text) {
