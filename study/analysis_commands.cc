@@ -1,7 +1,7 @@
 // `study bench` (optimizer comparison over seeds) and `study plot` (the paper's figures).
 #include <cerrno>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -76,8 +76,8 @@ int RunBenchCommand(const BenchArgs& args) {
     std::ifstream in(dir / "bench.yaml");
     const std::string before(std::istreambuf_iterator<char>(in), {});
     if (before != config.fingerprint) {
-      throw ConfigError("--resume: " + out + " holds the results of a different config (" +
-                        out + "/bench.yaml differs from " + config.file + ")");
+      throw ConfigError("--resume: " + out + " holds the results of a different config (" + out +
+                        "/bench.yaml differs from " + config.file + ")");
     }
     if (std::filesystem::exists(dir / "runs.csv")) done = ReadRunsCsv((dir / "runs.csv").string());
   }
@@ -98,8 +98,8 @@ int RunBenchCommand(const BenchArgs& args) {
   int failed = 0;
   for (const BenchRun& r : runs) failed += r.stop_reason == StopReason::kFailure;
   if (failed > 0) {
-    std::cerr << "study bench: " << failed << " runs failed (see the message column of "
-              << out << "/runs.csv)\n";
+    std::cerr << "study bench: " << failed << " runs failed (see the message column of " << out
+              << "/runs.csv)\n";
     return 1;
   }
   return 0;
@@ -112,7 +112,10 @@ int RunPlotCommand(PlotArgs args) {
   for (std::string j; std::getline(joints, j, ',');) {
     if (!j.empty()) args.options.joints.push_back(j);
   }
-  for (const std::string& png : PlotStudyResults(args.options)) std::cout << png << "\n";
+  const PlotResult result = PlotStudyResults(args.options);
+  for (const std::string& png : result.written) std::cout << png << "\n";
+  // stdout stays a list of PNGs; what was left out goes beside the progress and errors.
+  for (const std::string& note : result.skipped) std::cerr << "study plot: " << note << "\n";
   return 0;
 }
 

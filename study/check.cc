@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "env/config_reader.h"
+#include "study/csv_table.h"
 #include "study/results_writer.h"
 
 namespace walkopt {
@@ -44,9 +45,12 @@ std::string Fraction(double f, size_t of) {
 
 std::string ToString(Verdict v) {
   switch (v) {
-    case Verdict::kMatches: return "matches";
-    case Verdict::kBeats: return "beats";
-    case Verdict::kShort: return "short";
+    case Verdict::kMatches:
+      return "matches";
+    case Verdict::kBeats:
+      return "beats";
+    case Verdict::kShort:
+      return "short";
   }
   return "?";
 }
@@ -97,8 +101,8 @@ CheckRow MakeRow(const PublishedFigure& published, double measured) {
 std::vector<CheckRow> MainRows(const std::string& terrain, const ReplayResult& main) {
   const std::string test = terrain == "ramp" ? "ramp" : "flat";
   std::vector<CheckRow> rows;
-  rows.push_back(MakeRow(FindPublished(test, "duration_mean"),
-                         Mean(main.runs, &RunRecord::duration_s)));
+  rows.push_back(
+      MakeRow(FindPublished(test, "duration_mean"), Mean(main.runs, &RunRecord::duration_s)));
   rows.push_back(MakeRow(FindPublished(test, "dx_mean"), Mean(main.runs, &RunRecord::dx)));
   rows.push_back(MakeRow(FindPublished(test, "vx_mean"), Mean(main.runs, &RunRecord::vx)));
   if (test == "flat") {
@@ -111,9 +115,9 @@ std::vector<CheckRow> LongRows(const ReplayResult& long_test) {
   const size_t n = long_test.runs.size();
   int past50 = 0, reached200 = 0;
   for (const auto& r : long_test.runs) {
-    past50 += r.distance >= 50.0 ? 1 : 0;
+    past50 += r.distance >= kLongTestMarkMeters ? 1 : 0;
     // The cap ends a run at the first tick past 200 m, so a tiny shortfall cannot occur.
-    reached200 += r.distance >= 200.0 - 1e-6 || r.end_reason == "max_distance" ? 1 : 0;
+    reached200 += r.distance >= kLongTestCapMeters - 1e-6 || r.end_reason == "max_distance" ? 1 : 0;
   }
   const double denom = n ? static_cast<double>(n) : 1.0;
   std::vector<CheckRow> rows;
@@ -164,7 +168,7 @@ CheckReport RunCheck(const std::string& results_dir, const CheckOptions& options
       ReplayOptions long_opts = main;
       long_opts.runs = options.long_runs;
       long_opts.time_limit = 0;
-      long_opts.max_distance = 200.0;
+      long_opts.max_distance = kLongTestCapMeters;
       report.long_test = Replay(best, long_opts);
       report.has_long = true;
       for (auto& row : LongRows(report.long_test)) report.rows.push_back(row);
@@ -220,6 +224,29 @@ nlohmann::json CheckJson(const CheckReport& r) {
   if (r.has_long) j["long"] = ReplayJson(r.long_test);
   if (r.has_transfer) j["transfer"] = ReplayJson(r.transfer);
   return j;
+}
+
+std::string LongRunsCsv(const std::vector<RunRecord>& runs) {
+  std::string csv = "run,distance_m,duration_s,dx,dy,vx,fell,end_reason,score,seed\n";
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const RunRecord& r = runs[i];
+    csv += std::to_string(i + 1) + "," + FormatDouble(r.distance) + "," +
+           FormatDouble(r.duration_s) + "," + FormatDouble(r.dx) + "," + FormatDouble(r.dy) + "," +
+           FormatDouble(r.vx) + "," + (r.fell ? "1" : "0") + "," + CsvField(r.end_reason) + "," +
+           FormatDouble(r.score) + "," + std::to_string(r.seed) + "\n";
+  }
+  return csv;
+}
+
+void WriteCheckFiles(const CheckReport& report, const std::string& dir) {
+  const std::filesystem::path folder(dir);
+  if (report.has_long) {
+    WriteFileAtomic(folder / "long_runs.csv", LongRunsCsv(report.long_test.runs));
+  } else {
+    std::filesystem::remove(folder / "long_runs.csv");
+  }
+  WriteFileAtomic(folder / "check.md", CheckMarkdown(report));
+  WriteFileAtomic(folder / "check.json", CheckJson(report).dump(2) + "\n");
 }
 
 }  // namespace walkopt

@@ -1,10 +1,9 @@
 #ifndef WALKOPT_STUDY_CHECK_H_
 #define WALKOPT_STUDY_CHECK_H_
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "study/replay.h"
 
@@ -16,8 +15,7 @@ std::string ToString(Verdict verdict);
 
 // Within `tolerance` (relative) of the published value: matches; otherwise beats or short,
 // depending on which direction is better for the quantity.
-Verdict Compare(double measured, double published, bool higher_is_better,
-                double tolerance = 0.05);
+Verdict Compare(double measured, double published, bool higher_is_better, double tolerance = 0.05);
 
 // One figure the paper publishes, with where it is stated.
 struct PublishedFigure {
@@ -37,11 +35,16 @@ const PublishedFigure& FindPublished(const std::string& test, const std::string&
 struct CheckRow {
   PublishedFigure published;
   double measured = 0;
-  std::string measured_text;   // e.g. "9/10"
+  std::string measured_text;  // e.g. "9/10"
   std::string published_text;
   Verdict verdict = Verdict::kShort;
 };
 CheckRow MakeRow(const PublishedFigure& published, double measured);
+
+// The paper's long test (Section 5.1, Figure 13): runs without time limit, stopped at the
+// cap; it counts the runs that pass the mark and those that reach the cap.
+constexpr double kLongTestMarkMeters = 50.0;
+constexpr double kLongTestCapMeters = 200.0;
 
 struct CheckOptions {
   int long_runs = 10;  // 0 skips the long test
@@ -56,7 +59,7 @@ struct CheckReport {
   bool has_long = false;
   ReplayResult long_test;  // flat only
   bool has_transfer = false;
-  ReplayResult transfer;   // the flat individual on the ramp
+  ReplayResult transfer;  // the flat individual on the ramp
   std::vector<CheckRow> rows;
 };
 
@@ -70,6 +73,16 @@ std::vector<CheckRow> TransferRows(const ReplayResult& transfer);
 CheckReport RunCheck(const std::string& results_dir, const CheckOptions& options);
 std::string CheckMarkdown(const CheckReport& report);
 nlohmann::json CheckJson(const CheckReport& report);
+
+// long_runs.csv, what `study plot` draws Figure 13 from: a header, then one row per long-test
+// run: run (from 1), distance_m (straight line from the start), duration_s, dx, dy, vx, fell
+// (1/0), end_reason, score, seed.
+std::string LongRunsCsv(const std::vector<RunRecord>& runs);
+
+// Writes check.md, check.json and, when the report has a long test, long_runs.csv into
+// `dir`, each atomically. A long_runs.csv left by an earlier check is removed when this one has
+// no long test, so the folder never mixes two checks.
+void WriteCheckFiles(const CheckReport& report, const std::string& dir);
 
 }  // namespace walkopt
 

@@ -2,10 +2,12 @@
 // by study/plot_data.cc.
 #include "study/plot.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
 #include "env/config_reader.h"
+#include "study/check.h"
 #include "study/gnuplot.h"
 #include "study/plot_data.h"
 #include "study/results_writer.h"
@@ -104,6 +106,61 @@ std::string PlotLines(const fs::path& out, const std::string& stem, const std::s
   return Render(out, stem, gp.str());
 }
 
+// Figure 13 as a bar per long run: the distance it reached, coloured by whether it fell, with
+// the paper's 50 m mark and 200 m cap.
+std::string PlotLongDistances(const fs::path& out, const FigureData& d) {
+  std::ostringstream data;
+  data << "# run distance_m fell (1, 0; -1 not recorded)\n";
+  int lo = d.long_distances.front().run, hi = lo, past_mark = 0, reached_cap = 0;
+  double longest = 0;
+  bool categories[3] = {false, false, false};  // not recorded, did not fall, fell
+  for (const auto& r : d.long_distances) {
+    data << r.run << " " << FormatDouble(r.distance_m) << " " << r.fell << "\n";
+    lo = std::min(lo, r.run);
+    hi = std::max(hi, r.run);
+    longest = std::max(longest, r.distance_m);
+    past_mark += r.distance_m >= kLongTestMarkMeters;
+    reached_cap += r.distance_m >= kLongTestCapMeters - 1e-6;
+    categories[r.fell + 1] = true;
+  }
+  WriteFileAtomic(out / "fig13_long_distances.dat", data.str());
+  const std::string n = std::to_string(d.long_distances.size());
+  const std::string title = "Long test: distance reached per run (no time limit, up to " +
+                            FormatDouble(kLongTestCapMeters) + " m): " + std::to_string(past_mark) +
+                            "/" + n + " past " + FormatDouble(kLongTestMarkMeters) + " m, " +
+                            std::to_string(reached_cap) + "/" + n + " reached " +
+                            FormatDouble(kLongTestCapMeters) + " m";
+  std::ostringstream gp;
+  gp << Header("fig13_long_distances.png", title, 900, 560)
+     << "set xlabel 'long run'\nset ylabel 'distance from the start (m)'\n"
+     << "set style fill solid 0.6 border -1\nset boxwidth 0.7 absolute\n"
+     << "set key outside right top\nset grid noxtics\n"
+     << "set xrange [" << lo - 0.6 << ":" << hi + 0.6 << "]\n"
+     << (hi - lo <= 30 ? "set xtics 1\n" : "")
+     << "set yrange [0:" << FormatDouble(std::max(1.1 * kLongTestCapMeters, 1.1 * longest))
+     << "]\nplot";
+  static const struct {
+    int fell;
+    const char* colour;
+    const char* title;
+  } kCategories[] = {
+      {-1, "#1f77b4", "distance"}, {0, "#2ca02c", "did not fall"}, {1, "#d62728", "fell"}};
+  const char* sep = " ";
+  for (const auto& c : kCategories) {
+    if (!categories[c.fell + 1]) continue;  // gnuplot rejects a series without points
+    gp << sep << "'fig13_long_distances.dat' using 1:($3 == " << c.fell
+       << " ? $2 : 1/0) with boxes lc rgb '" << c.colour << "' title '" << c.title << "'";
+    sep = ", \\\n     ";
+  }
+  gp << sep << "'fig13_long_distances.dat' using 1:2:(sprintf('%.1f', $2)) with labels "
+     << "offset 0,0.7 notitle" << sep << FormatDouble(kLongTestMarkMeters)
+     << " with lines dt 2 lw 2 lc rgb '#555555' title '" << FormatDouble(kLongTestMarkMeters)
+     << " m'" << sep << FormatDouble(kLongTestCapMeters)
+     << " with lines dt 3 lw 2 lc rgb 'black' title '" << FormatDouble(kLongTestCapMeters)
+     << " m (cap)'\n";
+  return Render(out, "fig13_long_distances", gp.str());
+}
+
 std::string PlotJoints(const fs::path& out, const FigureData& d) {
   std::ostringstream data;
   for (const Trace& t : d.traces) {
@@ -137,7 +194,7 @@ std::string PlotJoints(const fs::path& out, const FigureData& d) {
 
 }  // namespace
 
-std::vector<std::string> PlotStudyResults(const PlotOptions& options) {
+PlotResult PlotStudyResults(const PlotOptions& options) {
   const fs::path dir(options.results_dir);
   if (!fs::is_directory(dir)) throw ConfigError(options.results_dir + ": no such directory");
   const fs::path out = options.out_dir.empty() ? dir / "plots" : fs::path(options.out_dir);
@@ -149,14 +206,15 @@ std::vector<std::string> PlotStudyResults(const PlotOptions& options) {
   const FigureData data =
       plot_internal::LoadFigureData(options, fs::absolute(out).lexically_normal());
   if (data.boxes.empty() && data.generations.empty() && data.long_runs.empty() &&
-      data.traces.empty()) {
+      data.long_distances.empty() && data.traces.empty()) {
     throw ConfigError(options.results_dir +
                       ": nothing to plot (no evaluations.csv, generations.csv, "
-                      "trajectories/gen_*.csv, long_run_*.csv or --trace)");
+                      "trajectories/gen_*.csv, long_runs.csv, long_run_*.csv or --trace)");
   }
   GnuplotTerminal(100, 100);  // fails here, before any output, when gnuplot is missing
   fs::create_directories(out);
-  std::vector<std::string> written;
+  PlotResult result;
+  std::vector<std::string>& written = result.written;
   if (!data.boxes.empty()) written.push_back(PlotBoxes(out, data));
   if (!data.generations.empty()) {
     written.push_back(PlotLines(out, "fig12_trajectories",
@@ -167,8 +225,17 @@ std::vector<std::string> PlotStudyResults(const PlotOptions& options) {
     written.push_back(PlotLines(out, "fig13_long_runs", "Long runs of the best individual",
                                 data.long_runs, false));
   }
+  if (!data.long_distances.empty()) {
+    written.push_back(PlotLongDistances(out, data));
+  } else {
+    result.skipped.push_back("skipped Figure 13 (distance reached by each long run): " +
+                             (data.has_long_runs_csv
+                                  ? (dir / "long_runs.csv").string() + " holds no runs"
+                                  : "no " + (dir / "long_runs.csv").string()) +
+                             "; `study check` on a flat study writes it");
+  }
   if (!data.traces.empty()) written.push_back(PlotJoints(out, data));
-  return written;
+  return result;
 }
 
 }  // namespace walkopt

@@ -21,9 +21,14 @@ struct PlotOptions {
   double t_to = 3;  // seconds of trace shown: the ramp-in and a few steady cycles
 };
 
-// The paper's Figures 11-14 from a study's results folder, as far as its files allow. Returns
-// the PNGs written; throws ConfigError when the folder holds nothing to plot.
-std::vector<std::string> PlotStudyResults(const PlotOptions& options);
+struct PlotResult {
+  std::vector<std::string> written;  // the PNGs
+  std::vector<std::string> skipped;  // one sentence per figure not drawn, saying why
+};
+
+// The paper's Figures 11-14 from a study's results folder, as far as its files allow. Throws
+// ConfigError when the folder holds nothing to plot.
+PlotResult PlotStudyResults(const PlotOptions& options);
 
 }  // namespace walkopt
 

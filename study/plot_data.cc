@@ -1,6 +1,7 @@
 #include "study/plot_data.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -96,6 +97,23 @@ void LoadTrajectories(const fs::path& dir, const fs::path& out_dir, FigureData& 
             [&](const Line& a, const Line& b) { return natural(a.label) < natural(b.label); });
 }
 
+// long_runs.csv, written by `study check` beside check.json.
+void LoadLongRuns(const fs::path& dir, FigureData& data) {
+  const fs::path file = dir / "long_runs.csv";
+  if (!fs::is_regular_file(file)) return;
+  data.has_long_runs_csv = true;
+  const CsvTable t = ReadCsv(file.string());
+  const int cr = RequireColumn(t, {"run"}), cd = RequireColumn(t, {"distance_m"});
+  const int cf = t.Column("fell");
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    LongRun run;
+    run.run = static_cast<int>(std::lround(t.Number(r, cr)));
+    run.distance_m = t.Number(r, cd);
+    if (cf >= 0) run.fell = t.Number(r, cf) != 0 ? 1 : 0;
+    data.long_distances.push_back(run);
+  }
+}
+
 Trace LoadTrace(const std::string& flag, const std::string& file, const std::string& label,
                 std::vector<std::string>& joints, const PlotOptions& options) {
   if (!fs::is_regular_file(file)) throw ConfigError(flag + ": " + file + ": no such file");
@@ -138,6 +156,7 @@ FigureData LoadFigureData(const PlotOptions& options, const fs::path& out) {
   FigureData data;
   LoadBoxes(dir, data);
   LoadTrajectories(dir, out, data);
+  LoadLongRuns(dir, data);
   data.joints = options.joints;
   std::string trace = options.trace;
   if (trace.empty() && fs::is_regular_file(dir / "trace.csv")) trace = (dir / "trace.csv").string();

@@ -27,12 +27,21 @@ struct Trace {
   std::vector<std::vector<double>> rows;  // time, then the selected joints
 };
 
+// One row of long_runs.csv (`study check`'s long test).
+struct LongRun {
+  int run = 0;
+  double distance_m = 0;
+  int fell = -1;  // 1 fell, 0 did not, -1 not recorded
+};
+
 struct FigureData {
   std::vector<std::pair<double, BoxStats>> boxes;  // Figure 11, by generation
   std::string boxes_source;
   std::string score_label = "fitness";
   std::vector<Line> generations;  // Figure 12
-  std::vector<Line> long_runs;    // Figure 13
+  std::vector<Line> long_runs;    // Figure 13, trajectories from long_run_*.csv
+  bool has_long_runs_csv = false;
+  std::vector<LongRun> long_distances;  // Figure 13, distance per run from long_runs.csv
   std::vector<std::string> joints;
   std::vector<Trace> traces;  // Figure 14
 };

@@ -1,5 +1,4 @@
 // study run | validate | replay | check.
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -79,8 +78,7 @@ struct ReplayFlags {
 void RegisterReplay(CLI::App& app, int& exit_code) {
   auto f = std::make_shared<ReplayFlags>();
   CLI::App* replay = app.add_subcommand("replay", "Replay an individual (or a study's best)");
-  replay->add_option("individual", f->input, "Individual YAML file or results folder")
-      ->required();
+  replay->add_option("individual", f->input, "Individual YAML file or results folder")->required();
   replay->add_option("--runs", f->runs, "Episodes (default: the individual's runs)");
   replay->add_option("--terrain", f->terrain, "flat or ramp (default: the individual's)");
   replay->add_option("--seed", f->seed,
@@ -108,12 +106,13 @@ void RegisterReplay(CLI::App& app, int& exit_code) {
       std::cout << ReplayJson(result).dump(2) << "\n";
     } else {
       std::cout << result.individual << " on " << result.terrain << ", "
-                << (result.time_limit > 0 ? FormatDouble(result.time_limit) + " s" : "no time limit")
+                << (result.time_limit > 0 ? FormatDouble(result.time_limit) + " s"
+                                          : "no time limit")
                 << (result.max_distance > 0 ? ", up to " + FormatDouble(result.max_distance) + " m"
                                             : "")
                 << "\n\n"
-                << FormatRunTable(result.runs) << "\nfitness (mean score): "
-                << FormatDouble(result.fitness) << "\n";
+                << FormatRunTable(result.runs)
+                << "\nfitness (mean score): " << FormatDouble(result.fitness) << "\n";
     }
     exit_code = 0;
   });
@@ -133,12 +132,8 @@ void RegisterCheck(CLI::App& app, int& exit_code) {
   check->callback([dir, json, options, &exit_code] {
     if (options->long_runs < 0) throw ConfigError("--long-runs: must be >= 0");
     const CheckReport report = RunCheck(*dir, *options);
-    const std::string md = CheckMarkdown(report);
-    const std::string js = CheckJson(report).dump(2) + "\n";
-    const std::filesystem::path folder(*dir);
-    WriteFileAtomic(folder / "check.md", md);
-    WriteFileAtomic(folder / "check.json", js);
-    std::cout << (*json ? js : md);
+    WriteCheckFiles(report, *dir);
+    std::cout << (*json ? CheckJson(report).dump(2) + "\n" : CheckMarkdown(report));
     exit_code = 0;
   });
 }

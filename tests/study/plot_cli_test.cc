@@ -105,6 +105,47 @@ TEST_F(PlotCliTest, UsesGenerationsCsvWithoutEvaluationsAndHonoursOut) {
   EXPECT_NE(script.find("generations.csv"), std::string::npos);
 }
 
+// Figure 13 from `study check`'s long_runs.csv alone: one bar per run with the 50 m and
+// 200 m marks; said plainly when the file is not there.
+TEST_F(PlotCliTest, DrawsFigureThirteenFromLongRunsCsv) {
+  Write("results/long_runs.csv",
+        "run,distance_m,duration_s,dx,dy,vx,fell,end_reason,score,seed\n"
+        "1,154.2,436,150.1,35.4,0.344,1,fall,0,11\n"
+        "2,31.5,95,31,5.6,0.326,1,fall,0,12\n"
+        "3,200.03,590,198.2,27,0.336,0,max_distance,0,13\n");
+  const fs::path results = dir_ / "results";
+  CliResult o = RunStudyCli("plot " + results.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  const fs::path png = results / "plots/fig13_long_distances.png";
+  EXPECT_TRUE(IsPng(png));
+  EXPECT_EQ(o.out, png.string() + "\n");
+  EXPECT_EQ(o.err.find("skipped"), std::string::npos) << o.err;
+  const auto data = Lines(ReadFile(results / "plots/fig13_long_distances.dat"));
+  ASSERT_EQ(data.size(), 4u);  // a comment, then one row per run
+  EXPECT_EQ(data[3], "3 200.03 0");
+  const std::string script = ReadFile(results / "plots/fig13_long_distances.gp");
+  EXPECT_NE(script.find("with boxes"), std::string::npos) << script;
+  EXPECT_NE(script.find("50 with lines"), std::string::npos) << script;
+  EXPECT_NE(script.find("200 with lines"), std::string::npos) << script;
+  EXPECT_NE(script.find("2/3 past 50 m"), std::string::npos) << script;
+  EXPECT_NE(script.find("1/3 reached 200 m"), std::string::npos) << script;
+
+  fs::remove(results / "long_runs.csv");
+  WriteResults();
+  o = RunStudyCli("plot " + results.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.err.find("study plot: skipped Figure 13 (distance reached by each long run): no " +
+                       (results / "long_runs.csv").string()),
+            std::string::npos)
+      << o.err;
+  EXPECT_EQ(o.out.find("fig13_long_distances.png"), std::string::npos) << o.out;
+
+  Write("results/long_runs.csv", "run,distance\n1,20\n");
+  o = RunStudyCli("plot " + results.string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("long_runs.csv: no 'distance_m' column"), std::string::npos) << o.err;
+}
+
 TEST_F(PlotCliTest, BadInputIsExitTwoAndWritesNothing) {
   const std::string results = (dir_ / "results").string();
   CliResult o = RunStudyCli("plot " + results);

@@ -1,13 +1,19 @@
 // The comparison against the paper's published figures.
-#include "study/check.h"
-
 #include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "study/check.h"
+#include "study/results_writer.h"
+#include "tests/study/study_test_util.h"
 
 namespace walkopt {
 namespace {
 
+namespace fs = std::filesystem;
+
 RunRecord MakeRun(double duration, double dx, double score, bool fell = false,
-              double distance = -1) {
+                  double distance = -1) {
   RunRecord r;
   r.duration_s = duration;
   r.dx = dx;
@@ -109,6 +115,45 @@ TEST(StudyCheckTest, MarkdownHasOneRowPerFigure) {
   const nlohmann::json j = CheckJson(report);
   EXPECT_EQ(j["rows"].size(), 4u);
   EXPECT_EQ(j["rows"][1]["verdict"], "short");
+}
+
+TEST(StudyCheckTest, LongRunsCsvHasOneRowPerRun) {
+  std::vector<RunRecord> runs = {MakeRun(100, 40, 0, true, 50), MakeRun(370, 200, 0, false, 200)};
+  runs[0].dy = 30;
+  runs[0].end_reason = "fall";
+  runs[0].seed = 7;
+  runs[1].end_reason = "max_distance";
+  const auto lines = study_test::Lines(LongRunsCsv(runs));
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0], "run,distance_m,duration_s,dx,dy,vx,fell,end_reason,score,seed");
+  EXPECT_EQ(lines[1], "1,50,100,40,30,0.4,1,fall,0,7");
+  EXPECT_EQ(lines[2], "2,200,370," + FormatDouble(200.0) + ",0," + FormatDouble(200.0 / 370) +
+                          ",0,max_distance,0,0");
+  EXPECT_EQ(study_test::Lines(LongRunsCsv({})).size(), 1u);  // the header alone
+}
+
+TEST(StudyCheckTest, CheckFilesIncludeTheLongRunsOnlyWithALongTest) {
+  const study_test::TempDir tmp;
+  CheckReport report;
+  report.individual = "x_best";
+  report.terrain = "flat";
+  report.main.runs = {MakeRun(15, 8, 250)};
+  report.rows = MainRows("flat", report.main);
+  report.has_long = true;
+  report.long_test.runs.assign(3, MakeRun(100, 55, 0, true, 55));
+  WriteCheckFiles(report, tmp.path().string());
+  EXPECT_EQ(study_test::ReadFile(tmp.path() / "check.md"), CheckMarkdown(report));
+  EXPECT_EQ(study_test::ReadFile(tmp.path() / "check.json"), CheckJson(report).dump(2) + "\n");
+  EXPECT_EQ(study_test::Lines(study_test::ReadFile(tmp.path() / "long_runs.csv")).size(), 4u);
+
+  // A later check without the long test takes the earlier long runs away with it.
+  report.has_long = false;
+  WriteCheckFiles(report, tmp.path().string());
+  EXPECT_TRUE(fs::exists(tmp.path() / "check.json"));
+  EXPECT_FALSE(fs::exists(tmp.path() / "long_runs.csv"));
+  for (const auto& entry : fs::directory_iterator(tmp.path())) {  // no temporaries left
+    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
+  }
 }
 
 }  // namespace

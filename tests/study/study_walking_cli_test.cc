@@ -1,8 +1,8 @@
 // The walking-specific commands through the real binary, on short episodes: a tiny walking
 // study, replay (table, JSON, trace, record) and check.
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "problems/individual.h"
@@ -19,9 +19,9 @@ nlohmann::json Json(const std::string& text) { return nlohmann::json::parse(text
 TEST(StudyReplayCliTest, JsonTableTraceAndRecord) {
   TempDir tmp;
   const std::string trace = tmp / "trace.csv", record = tmp / "record.csv";
-  const CliResult r = RunStudyCli("replay " + Quote(SourcePath(kTable4)) +
-                                  " --runs 2 --json --trace " + Quote(trace) + " --record " +
-                                  Quote(record));
+  const CliResult r =
+      RunStudyCli("replay " + Quote(SourcePath(kTable4)) + " --runs 2 --json --trace " +
+                  Quote(trace) + " --record " + Quote(record));
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json j = Json(r.out);
   ASSERT_EQ(j["runs"].size(), 2u);
@@ -51,10 +51,10 @@ TEST(StudyReplayCliTest, JsonTableTraceAndRecord) {
   const auto first = SplitCsvLine(lines[1]);
   ASSERT_EQ(first.size(), SinusoidGait::JointNames().size() + 1);
   EXPECT_EQ(std::stod(first[0]), 0.0);
-  EXPECT_DOUBLE_EQ(std::stod(first[2]), -0.211);          // LHipPitch = Oc
-  EXPECT_DOUBLE_EQ(std::stod(first[3]), 0.622);           // LKneePitch = Oj
+  EXPECT_DOUBLE_EQ(std::stod(first[2]), -0.211);              // LHipPitch = Oc
+  EXPECT_DOUBLE_EQ(std::stod(first[3]), 0.622);               // LKneePitch = Oj
   EXPECT_NEAR(std::stod(first[4]), -(0.622 - 0.211), 1e-12);  // ankle keeps the foot level
-  EXPECT_DOUBLE_EQ(std::stod(first[11]), 1.57);           // LShoulderPitch, arms down
+  EXPECT_DOUBLE_EQ(std::stod(first[11]), 1.57);               // LShoulderPitch, arms down
 
   // Record: t and 7 pose values per body, one row per recorded tick.
   const auto rec = Lines(ReadFile(record));
@@ -146,6 +146,21 @@ TEST(StudyWalkingRunCliTest, TinyStudyReplayAndCheck) {
   EXPECT_EQ(c["rows"].size(), 4u + 2 + 1);
   EXPECT_TRUE(fs::exists(dir / "check.md"));
   EXPECT_EQ(Json(ReadFile(dir / "check.json")), c);
+
+  // The long runs' data for `study plot`'s Figure 13, the same runs as in check.json.
+  const auto long_rows = Lines(ReadFile(dir / "long_runs.csv"));
+  ASSERT_EQ(long_rows.size(), 2u);
+  EXPECT_EQ(long_rows[0], "run,distance_m,duration_s,dx,dy,vx,fell,end_reason,score,seed");
+  const auto cells = SplitCsvLine(long_rows[1]);
+  ASSERT_EQ(cells.size(), 10u) << long_rows[1];
+  const nlohmann::json& run = c["long"]["runs"][0];
+  EXPECT_EQ(cells[0], "1");
+  EXPECT_EQ(std::stod(cells[2]), run["duration_s"].get<double>());
+  EXPECT_EQ(std::stod(cells[3]), run["dx"].get<double>());
+  EXPECT_EQ(std::stod(cells[4]), run["dy"].get<double>());
+  EXPECT_NEAR(std::stod(cells[1]), std::hypot(std::stod(cells[3]), std::stod(cells[4])), 1e-9);
+  EXPECT_EQ(cells[6], run["fell"].get<bool>() ? "1" : "0");
+  EXPECT_FALSE(cells[7].empty());  // why the run ended
 }
 
 }  // namespace
