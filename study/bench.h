@@ -5,11 +5,10 @@
 #include <functional>
 #include <iosfwd>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "optimizers/optimizer.h"
 #include "optimizers/types.h"
@@ -23,8 +22,8 @@ namespace walkopt {
 // run) and `study bench` (many).
 struct TracedRun {
   OptimizeResult result;
-  double best_fitness = 0;        // result.best_objective in the problem's own sense
-  std::vector<TracePoint> trace;  // best-so-far OBJECTIVE (minimised) per improvement
+  double best_fitness = 0;         // result.best_objective in the problem's own sense
+  std::vector<TracePoint> trace;   // best-so-far OBJECTIVE (minimised) per improvement
   std::optional<BestRecord> best;  // the best evaluation; generation = batch number from 1
 };
 
@@ -46,7 +45,7 @@ struct BenchOptimizer {
 };
 
 struct BenchProblem {
-  std::string label;  // unique; defaults to the problem's Name()
+  std::string label;             // unique; defaults to the problem's Name()
   std::optional<double> target;  // fitness, in the problem's own sense
   std::shared_ptr<const Problem> problem;
 };
@@ -107,8 +106,7 @@ struct BenchCell {
   double median_wall_seconds = 0;
   int failures = 0;  // runs that stopped with kFailure
 };
-std::vector<BenchCell> SummarizeBench(const BenchConfig& config,
-                                      const std::vector<BenchRun>& runs);
+std::vector<BenchCell> SummarizeBench(const BenchConfig& config, const std::vector<BenchRun>& runs);
 
 std::string BenchTableMarkdown(const BenchConfig& config, const std::vector<BenchCell>& cells);
 
