@@ -51,8 +51,17 @@ void Cmaes::Initialize(const Bounds& bounds, uint64_t seed) {
   best_ = BestPoint();
   stop_ = StopReason::kNone;
   stop_message_.clear();
-  StartRun(default_lambda_, options_.sigma0,
-           options_.random_initial_mean ? RandomMean() : Eigen::VectorXd::Constant(n, 0.5));
+  Eigen::VectorXd mean =
+      options_.random_initial_mean ? RandomMean() : Eigen::VectorXd::Constant(n, 0.5);
+  if (start_point()) {
+    // The run works in the unit box; the warm start is mapped into it.
+    const Vector x = bounds.Clamp(*start_point());
+    for (int i = 0; i < n; ++i) {
+      const double width = bounds.upper[i] - bounds.lower[i];
+      mean[i] = width > 0 ? (x[i] - bounds.lower[i]) / width : 0.5;
+    }
+  }
+  StartRun(default_lambda_, options_.sigma0, mean);
   initialized_ = true;
 }
 

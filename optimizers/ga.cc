@@ -63,6 +63,9 @@ void SteadyStateGa::Initialize(const Bounds& bounds, uint64_t seed) {
   for (Vector& x : children_) {
     for (int i = 0; i < n; ++i) x[i] = rng_.Uniform(bounds.lower[i], bounds.upper[i]);
   }
+  // The warm start replaces one random member; the others keep their draws, so the rest of
+  // the run's random stream is the same as without it.
+  if (start_point()) children_[0] = bounds.Clamp(*start_point());
   children_f_.assign(options_.population, std::numeric_limits<double>::infinity());
   to_evaluate_.resize(options_.population);
   std::iota(to_evaluate_.begin(), to_evaluate_.end(), 0);

@@ -28,6 +28,7 @@ void LoopOwningOptimizer::RequireInitialized() const {
 }
 
 Vector LoopOwningOptimizer::StartPoint(bool random) const {
+  if (start_point()) return bounds_.Clamp(*start_point());
   const int n = bounds_.Dimension();
   Vector x(n);
   // A stream of its own, so the start point does not depend on what else uses the seed.

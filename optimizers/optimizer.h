@@ -2,6 +2,7 @@
 #define WALKOPT_OPTIMIZERS_OPTIMIZER_H_
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,13 @@ class Optimizer {
 
   virtual bool OwnsLoop() const { return false; }
 
+  // Warm start: the point the next Initialize() starts from instead of the default (CMA-ES's
+  // initial mean, NLopt's and Ceres's x0, the first member of the GA's initial population and
+  // the first candidate of random search). It is clamped into the bounds. A restart (IPOP/BIPOP)
+  // still draws its own mean: the warm start is where the search begins, not a constraint.
+  void SetStartPoint(std::optional<Vector> x) { start_point_ = std::move(x); }
+  const std::optional<Vector>& start_point() const { return start_point_; }
+
   // Ask/tell. `max_count` is the number of evaluations left in the budget (> 0); an optimizer
   // returns at most that many candidates so a budget is honoured exactly.
   virtual std::vector<Vector> Ask(int64_t max_count) = 0;
@@ -70,6 +78,9 @@ class Optimizer {
   // Default: RunAskTell(*this, ...). Loop-owning optimizers override.
   virtual OptimizeResult Minimize(BatchObjective& objective, const Budget& budget,
                                   Observer* observer);
+
+ private:
+  std::optional<Vector> start_point_;
 };
 
 // The single run loop over ask/tell: ask, evaluate, tell, check budget/target/observer/

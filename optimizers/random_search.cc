@@ -23,6 +23,7 @@ void RandomSearch::Initialize(const Bounds& bounds, uint64_t seed) {
   bounds_ = bounds;
   rng_ = Rng(seed);
   best_ = BestPoint();
+  start_pending_ = start_point().has_value();
   initialized_ = true;
 }
 
@@ -34,6 +35,11 @@ std::vector<Vector> RandomSearch::Ask(int64_t max_count) {
     for (int i = 0; i < bounds_.Dimension(); ++i) {
       x[i] = rng_.Uniform(bounds_.lower[i], bounds_.upper[i]);
     }
+  }
+  // The warm start is the first candidate; it replaces a draw, so later draws do not shift.
+  if (start_pending_ && !xs.empty()) {
+    xs[0] = bounds_.Clamp(*start_point());
+    start_pending_ = false;
   }
   return xs;
 }
@@ -53,7 +59,8 @@ nlohmann::json RandomSearch::SaveState() const {
   return {{"optimizer", Name()},
           {"rng", rng_.Save()},
           {"bounds", BoundsToJson(bounds_)},
-          {"best", best_.Save()}};
+          {"best", best_.Save()},
+          {"start_pending", start_pending_}};
 }
 
 void RandomSearch::LoadState(const nlohmann::json& state) {
@@ -61,6 +68,7 @@ void RandomSearch::LoadState(const nlohmann::json& state) {
   Initialize(BoundsFromJson(state.at("bounds")), 0);
   rng_.Load(state.at("rng").get<std::string>());
   best_.Load(state.at("best"));
+  start_pending_ = state.value("start_pending", false);
 }
 
 }  // namespace walkopt

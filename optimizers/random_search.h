@@ -36,6 +36,7 @@ class RandomSearch : public Optimizer {
   Bounds bounds_;
   Rng rng_;
   bool initialized_ = false;
+  bool start_pending_ = false;  // the warm start has not been handed out yet
   BestPoint best_;
 };
 

@@ -12,6 +12,8 @@
 #include "env/config_reader.h"
 #include "optimizers/registry.h"
 #include "problems/registry.h"
+#include "problems/walking_problem.h"
+#include "study/replay.h"
 #include "env/env_config.h"
 
 namespace walkopt {
@@ -91,12 +93,51 @@ void ReadProblem(const ConfigReader& root, StudyConfig& config) {
   problem.CheckNoUnknownKeys();
 }
 
+// `optimizer.start`: the free-gene vector as a list, or (walking problems) an individual file
+// or results folder whose genes are compressed with the problem's genome.
+Vector ReadStartPoint(const ConfigReader& optimizer, const Problem& problem) {
+  const YAML::Node node = optimizer.node()["start"];
+  const size_t dim = problem.Lower().size();
+  Vector x;
+  if (node.IsSequence()) {
+    for (const YAML::Node& v : node) {
+      try {
+        x.push_back(v.as<double>());
+      } catch (const YAML::Exception&) {
+        optimizer.Fail("start", "list entries must be numbers");
+      }
+    }
+  } else if (node.IsScalar()) {
+    const auto* walking = dynamic_cast<const WalkingProblem*>(&problem);
+    if (walking == nullptr) {
+      optimizer.Fail("start", "an individual file needs a walking problem; give a list");
+    }
+    try {
+      x = walking->genome().Compress(LoadReplayIndividual(node.as<std::string>()).genes);
+    } catch (const std::exception& e) {
+      optimizer.Fail("start", e.what());
+    }
+  } else {
+    optimizer.Fail("start", "must be a list of numbers or an individual file / results folder");
+  }
+  if (x.size() != dim) {
+    optimizer.Fail("start", "has " + std::to_string(x.size()) + " values, the problem has " +
+                                std::to_string(dim) + " free variables");
+  }
+  for (double v : x) {
+    if (!std::isfinite(v)) optimizer.Fail("start", "values must be finite");
+  }
+  return x;
+}
+
 void ReadOptimizer(const ConfigReader& root, StudyConfig& config) {
   if (!root.Has("optimizer")) root.Fail("optimizer", "required mapping is missing");
   const ConfigReader optimizer = root.Child("optimizer");
   optimizer.Allow("name");
   optimizer.Allow("params");
+  optimizer.Allow("start");
   optimizer.CheckNoUnknownKeys();
+  if (optimizer.Has("start")) config.start_point = ReadStartPoint(optimizer, *config.problem);
   config.optimizer_name = optimizer.RequireString("name");
   const ConfigReader params = optimizer.Child("params");
   config.optimizer_params = YamlToJson(params.node());
@@ -258,7 +299,9 @@ Budget StudyConfig::OptimizerBudget() const {
 }
 
 std::unique_ptr<Optimizer> StudyConfig::MakeConfiguredOptimizer() const {
-  return MakeOptimizer(optimizer_name, optimizer_params);
+  std::unique_ptr<Optimizer> optimizer = MakeOptimizer(optimizer_name, optimizer_params);
+  optimizer->SetStartPoint(start_point);
+  return optimizer;
 }
 
 YAML::Node StudyConfig::Resolved() const {
@@ -271,6 +314,11 @@ YAML::Node StudyConfig::Resolved() const {
   out["problem"] = YAML::Clone(problem_node);
   out["optimizer"]["name"] = optimizer_name;
   out["optimizer"]["params"] = JsonToYaml(optimizer_params);
+  if (start_point) {
+    YAML::Node start(YAML::NodeType::Sequence);
+    for (double v : *start_point) start.push_back(v);
+    out["optimizer"]["start"] = start;
+  }
   YAML::Node budget(YAML::NodeType::Map);
   budget["max_evaluations"] = max_evaluations;
   budget["max_generations"] = max_generations;

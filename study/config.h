@@ -34,6 +34,8 @@ struct StudyConfig {
   YAML::Node problem_node;  // the `problem:` mapping as written
   std::string optimizer_name;
   nlohmann::json optimizer_params = nlohmann::json::object();
+  // `optimizer.start`, resolved to the free-variable vector (clamped into the bounds later).
+  std::optional<Vector> start_point;
   // Budget in the PROBLEM's units as written (`target` is a fitness).
   int64_t max_evaluations = 0;
   int64_t max_generations = 0;

@@ -110,6 +110,49 @@ TEST_F(StudyConfigTest, BadValuesThrowConfigErrorWithThePath) {
             file + ": budget.max_wall_seconds: expected a number, got 'soon'");
 }
 
+TEST_F(StudyConfigTest, OptimizerStartIsAListOrAnIndividual) {
+  const StudyConfig listed = LoadStudyConfig(Write(
+      "study: w1\nproblem: {type: sphere, dimension: 2}\n"
+      "optimizer: {name: cmaes, start: [0.5, -1]}\nbudget: {max_evaluations: 10}\n"));
+  ASSERT_TRUE(listed.start_point.has_value());
+  EXPECT_EQ(*listed.start_point, (Vector{0.5, -1}));
+  EXPECT_EQ(listed.MakeConfiguredOptimizer()->start_point(), listed.start_point);
+  // The resolved config (config.yaml, --resume's fingerprint) holds the vector itself.
+  EXPECT_EQ(listed.Resolved()["optimizer"]["start"].as<std::vector<double>>(),
+            (std::vector<double>{0.5, -1}));
+
+  // A walking problem takes an individual: its free genes in the genome's order.
+  const StudyConfig walking = LoadStudyConfig(Write(
+      "study: w2\nproblem: {type: walking, runs: 1}\n"
+      "optimizer: {name: ga, start: " WALKOPT_SOURCE_DIR
+      "/configs/individuals/paper_table4_flat.yaml}\nbudget: {max_evaluations: 10}\n"));
+  ASSERT_TRUE(walking.start_point.has_value());
+  ASSERT_EQ(walking.start_point->size(), 10u);
+  EXPECT_DOUBLE_EQ(walking.start_point->front(), 295.0);  // T comes first
+
+  const std::string file = tmp_ / "study.yaml";
+  auto message = [&](const std::string& text) {
+    try {
+      LoadStudyConfig(Write(text));
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("study: w3\nproblem: {type: sphere, dimension: 2}\n"
+                    "optimizer: {name: cmaes, start: [1, 2, 3]}\n"
+                    "budget: {max_evaluations: 10}\n"),
+            file + ": optimizer.start: has 3 values, the problem has 2 free variables");
+  EXPECT_EQ(message("study: w4\nproblem: {type: sphere, dimension: 2}\n"
+                    "optimizer: {name: cmaes, start: best.yaml}\n"
+                    "budget: {max_evaluations: 10}\n"),
+            file + ": optimizer.start: an individual file needs a walking problem; give a list");
+  EXPECT_EQ(message("study: w5\nproblem: {type: walking, runs: 1}\n"
+                    "optimizer: {name: cmaes, start: /no/such/folder}\n"
+                    "budget: {max_evaluations: 10}\n"),
+            file + ": optimizer.start: /no/such/folder: no such file or folder");
+}
+
 TEST(StudyThreadsTest, ZeroMeansAllCores) {
   EXPECT_GE(ResolveThreads(0), 1);
   EXPECT_EQ(ResolveThreads(3), 3);
