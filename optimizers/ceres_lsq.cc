@@ -41,16 +41,17 @@ class ResidualFunctor {
             r = {std::sqrt(std::max(f - *lower_bound_, 0.0))};
             return {f};
           }
-          const std::vector<Vector> rs = objective_.EvaluateResidualsBatch(batch);
-          if (rs.size() != 1 || static_cast<int>(rs[0].size()) != num_residuals_) {
+          const BatchObjective::ResidualBatch b = objective_.EvaluateResidualsBatch(batch);
+          const std::vector<Vector>& rs = b.residuals;
+          if (rs.size() != 1 || static_cast<int>(rs[0].size()) != num_residuals_ ||
+              b.objectives.size() != 1) {
             throw std::runtime_error(
                 "EvaluateResidualsBatch returned " + std::to_string(rs.empty() ? 0 : rs[0].size()) +
                 " residuals, NumResiduals() says " + std::to_string(num_residuals_));
           }
           r = rs[0];
-          double sum = 0;
-          for (double v : r) sum += v * v;
-          return {sum};
+          // Ceres minimises sum r^2; the run reports and records the objective itself.
+          return {b.objectives[0]};
         });
     if (fs.empty()) return false;
     for (int k = 0; k < num_residuals_; ++k) {

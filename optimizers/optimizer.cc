@@ -23,12 +23,13 @@ Vector Bounds::Clamp(Vector x) const {
   return x;
 }
 
-std::vector<Vector> BatchObjective::EvaluateResidualsBatch(const std::vector<Vector>& xs) {
-  const std::vector<double> fs = EvaluateBatch(xs);
-  std::vector<Vector> residuals;
-  residuals.reserve(fs.size());
-  for (double f : fs) residuals.push_back({std::sqrt(std::max(f, 0.0))});
-  return residuals;
+BatchObjective::ResidualBatch BatchObjective::EvaluateResidualsBatch(
+    const std::vector<Vector>& xs) {
+  ResidualBatch out;
+  out.objectives = EvaluateBatch(xs);
+  out.residuals.reserve(out.objectives.size());
+  for (double f : out.objectives) out.residuals.push_back({std::sqrt(std::max(f, 0.0))});
+  return out;
 }
 
 std::string ToString(StopReason reason) {

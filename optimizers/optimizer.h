@@ -24,8 +24,15 @@ class BatchObjective {
   // residual sqrt(max(f, 0)) from EvaluateBatch, which is faithful only for objectives >= 0
   // (ceres:lsq's objective_lower_bound parameter shifts other objectives instead). The study
   // overrides both to hand the problem's own residuals to Ceres.
+  // Each point's objective comes back with its residuals, so a least-squares optimizer reports
+  // (and a study records) the objective itself, not sum r^2, when the two differ (the walking
+  // problem's residuals are 400 - score per episode; its objective is the mean score).
+  struct ResidualBatch {
+    std::vector<Vector> residuals;
+    std::vector<double> objectives;
+  };
   virtual int NumResiduals() const { return 1; }
-  virtual std::vector<Vector> EvaluateResidualsBatch(const std::vector<Vector>& xs);
+  virtual ResidualBatch EvaluateResidualsBatch(const std::vector<Vector>& xs);
 };
 
 // Called after each generation; returning false stops the run (kStoppedByCaller).

@@ -82,15 +82,17 @@ int ProblemObjective::NumResiduals() const {
   return num_residuals_ > 0 ? num_residuals_ : BatchObjective::NumResiduals();
 }
 
-std::vector<Vector> ProblemObjective::EvaluateResidualsBatch(const std::vector<Vector>& xs) {
+BatchObjective::ResidualBatch ProblemObjective::EvaluateResidualsBatch(
+    const std::vector<Vector>& xs) {
   NumResiduals();  // probes once
   if (num_residuals_ == 0) {
     return BatchObjective::EvaluateResidualsBatch(xs);
   }
   const size_t n = static_cast<size_t>(num_residuals_);
   std::vector<EvaluatedPoint> points = EvaluatePoints(xs);
-  std::vector<Vector> out;
+  ResidualBatch out;
   for (auto& p : points) {
+    out.objectives.push_back(MinimizedObjective(sense_, p.record.fitness));
     if (p.from_cache && p.record.residuals.empty()) {
       p.record.residuals =
           evaluator_.Evaluate({p.x}, base_seed_, p.index).front().residuals;
@@ -102,7 +104,7 @@ std::vector<Vector> ProblemObjective::EvaluateResidualsBatch(const std::vector<V
       const double f = std::min(std::abs(MinimizedObjective(sense_, p.record.fitness)), 1e200);
       r.assign(n, std::sqrt(f / static_cast<double>(n)));
     }
-    out.push_back(std::move(r));
+    out.residuals.push_back(std::move(r));
   }
   return out;
 }

@@ -42,7 +42,7 @@ class ProblemObjective : public BatchObjective {
   // which is not part of the study. A cached point without recorded residuals (a folder
   // without residuals.csv) has them recomputed under its own seed.
   int NumResiduals() const override;
-  std::vector<Vector> EvaluateResidualsBatch(const std::vector<Vector>& xs) override;
+  ResidualBatch EvaluateResidualsBatch(const std::vector<Vector>& xs) override;
 
   void set_on_batch(BatchFn fn) { on_batch_ = std::move(fn); }
   // cache[i] must be evaluation i (index == i).

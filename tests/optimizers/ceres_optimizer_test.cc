@@ -22,13 +22,14 @@ class ResidualSphere : public BatchObjective {
     return out;
   }
   int NumResiduals() const override { return 5; }
-  std::vector<Vector> EvaluateResidualsBatch(const std::vector<Vector>& xs) override {
+  ResidualBatch EvaluateResidualsBatch(const std::vector<Vector>& xs) override {
     residual_calls += static_cast<int64_t>(xs.size());
-    std::vector<Vector> out;
+    ResidualBatch out;
     for (const Vector& x : xs) {
       Vector r;
       for (double v : x) r.push_back(v - testing::kSphereOptimum);
-      out.push_back(r);
+      out.residuals.push_back(r);
+      out.objectives.push_back(testing::ShiftedSphere(x));
     }
     return out;
   }
@@ -48,6 +49,30 @@ TEST(CeresOptimizerTest, LeastSquaresUsesTheObjectivesResiduals) {
   EXPECT_LT(r.best_objective, 1e-16);
   EXPECT_LT(r.evaluations, 100);  // linear residuals: Gauss-Newton solves it in one step
   EXPECT_EQ(r.stop_reason, StopReason::kConverged) << r.message;
+}
+
+// The walking problem's case: residuals whose sum of squares is not the objective. The run
+// reports the objective (here the sphere plus 7), not Ceres's cost.
+class OffsetResidualSphere : public ResidualSphere {
+ public:
+  ResidualBatch EvaluateResidualsBatch(const std::vector<Vector>& xs) override {
+    ResidualBatch out = ResidualSphere::EvaluateResidualsBatch(xs);
+    for (double& f : out.objectives) f += 7.0;
+    return out;
+  }
+};
+
+TEST(CeresOptimizerTest, LeastSquaresReportsTheObjectiveNotTheCost) {
+  auto opt = MakeOptimizer("ceres:lsq");
+  opt->Initialize(Box(5, -5, 5), 1);
+  OffsetResidualSphere objective;
+  Budget budget;
+  budget.max_evaluations = 1000;
+  const OptimizeResult r = opt->Minimize(objective, budget, nullptr);
+  EXPECT_NEAR(r.best_objective, 7.0, 1e-12);
+  EXPECT_NEAR(opt->BestObjective(), 7.0, 1e-12);
+  ASSERT_EQ(r.best_x.size(), 5u);
+  EXPECT_NEAR(r.best_x[0], testing::kSphereOptimum, 1e-6);
 }
 
 TEST(CeresOptimizerTest, LowerBoundShiftsNegativeObjectives) {

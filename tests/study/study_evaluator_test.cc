@@ -122,12 +122,15 @@ TEST(StudyProblemObjectiveTest, ResidualsAreTheProblemsOwn) {
   ProblemObjective objective(evaluator, 1, 0);
   EXPECT_EQ(objective.NumResiduals(), 4);  // 2 (n - 1) residuals
   const Vector x = {0.5, -1, 2};
-  const auto r = objective.EvaluateResidualsBatch({x});
+  const auto b = objective.EvaluateResidualsBatch({x});
+  const auto& r = b.residuals;
   ASSERT_EQ(r.size(), 1u);
   ASSERT_EQ(r[0].size(), 4u);
   double sum = 0;
   for (double v : r[0]) sum += v * v;
+  ASSERT_EQ(b.objectives.size(), 1u);
   EXPECT_NEAR(sum, objective.EvaluateBatch({x})[0], 1e-9);
+  EXPECT_NEAR(b.objectives[0], sum, 1e-9);  // for Rosenbrock the objective is sum r^2
   EXPECT_EQ(objective.next_index(), 2);  // the residual evaluation counts as an evaluation
 }
 
