@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "env/config_reader.h"
+#include "optimizers/rng.h"
 #include "study/csv_table.h"
 #include "study/results_writer.h"
 
@@ -16,6 +17,8 @@ constexpr char kTable3[] = "paper Table 3 (best flat individual, 3 runs)";
 constexpr char kTable5[] = "paper Table 5 (best ramp individual, 3 runs)";
 constexpr char kFlatScore[] = "authors' raw data (implementation-facts.md)";
 constexpr char kLong[] = "paper Section 5.1 and Figure 13 (10 runs, no time limit, 200 m cap)";
+constexpr char kFresh3[] = "paper Table 3 (no fall in its 3 runs; mean speed)";
+constexpr char kFresh5[] = "paper Table 5 (no fall in its 3 runs; mean speed)";
 constexpr char kTransfer[] = "paper Section 5.2 (flat individual falls as it reaches the ramp)";
 
 std::string Num(double v, int digits = 3) {
@@ -71,6 +74,12 @@ const std::vector<PublishedFigure>& PublishedFigures() {
       {"ramp", "duration_mean", "time walked per run", 15.0, "s", true, kTable5},
       {"ramp", "dx_mean", "distance along x per run", 4.9, "m", true, kTable5},
       {"ramp", "vx_mean", "speed along x", 0.326, "m/s", true, kTable5},
+      // Fresh noise seeds: the paper's runs did not fall (lower is better).
+      {"flat_fresh", "fell", "fresh-seed runs of 15 s that fall", 0.0, "of runs", false, kFresh3},
+      {"flat_fresh", "vx_mean", "speed along x, fresh-seed runs", 0.54, "m/s", true, kFresh3},
+      {"flat_fresh", "score_mean", "score, fresh-seed runs", 260.0, "", true, kFlatScore},
+      {"ramp_fresh", "fell", "fresh-seed runs of 15 s that fall", 0.0, "of runs", false, kFresh5},
+      {"ramp_fresh", "vx_mean", "speed along x, fresh-seed runs", 0.326, "m/s", true, kFresh5},
       // Counts out of the paper's 10 runs, held as fractions so any --long-runs compares.
       {"long", "past_50m", "runs past 50 m", 0.9, "of runs", true, kLong},
       {"long", "reached_200m", "runs reaching 200 m", 0.1, "of runs", true, kLong},
@@ -107,6 +116,23 @@ std::vector<CheckRow> MainRows(const std::string& terrain, const ReplayResult& m
   rows.push_back(MakeRow(FindPublished(test, "vx_mean"), Mean(main.runs, &RunRecord::vx)));
   if (test == "flat") {
     rows.push_back(MakeRow(FindPublished(test, "score_mean"), Mean(main.runs, &RunRecord::score)));
+  }
+  return rows;
+}
+
+uint64_t FreshSeed(uint64_t study_seed) { return DeriveSeed(study_seed, 0x66726573680aULL); }
+
+std::vector<CheckRow> FreshRows(const std::string& terrain, const ReplayResult& fresh) {
+  const std::string test = terrain == "ramp" ? "ramp_fresh" : "flat_fresh";
+  const size_t n = fresh.runs.size();
+  const int falls = CountFalls(fresh.runs);
+  CheckRow fell = MakeRow(FindPublished(test, "fell"), n ? falls / double(n) : 0.0);
+  fell.measured_text = std::to_string(falls) + "/" + std::to_string(n);
+  fell.published_text = "0/3";
+  std::vector<CheckRow> rows = {fell};
+  rows.push_back(MakeRow(FindPublished(test, "vx_mean"), Mean(fresh.runs, &RunRecord::vx)));
+  if (test == "flat_fresh") {
+    rows.push_back(MakeRow(FindPublished(test, "score_mean"), Mean(fresh.runs, &RunRecord::score)));
   }
   return rows;
 }
@@ -158,6 +184,15 @@ CheckReport RunCheck(const std::string& results_dir, const CheckOptions& options
   report.main = Replay(best, main);
   report.terrain = report.main.terrain;
   report.rows = MainRows(report.terrain, report.main);
+  if (options.fresh_runs > 0) {
+    ReplayOptions fresh = main;
+    fresh.runs = options.fresh_runs;
+    fresh.seed = FreshSeed(main.seed);
+    report.fresh = Replay(best, fresh);
+    report.fresh_seed = fresh.seed;
+    report.has_fresh = true;
+    for (auto& row : FreshRows(report.terrain, report.fresh)) report.rows.push_back(row);
+  }
 
   if (report.terrain == "flat") {
     ReplayOptions transfer = main;
@@ -190,6 +225,12 @@ std::string CheckMarkdown(const CheckReport& r) {
           ToString(row.verdict) + "** | " + row.published.source + " |\n";
   }
   md += "\n## " + r.terrain + ": 3 runs of 15 s\n\n```\n" + FormatRunTable(r.main.runs) + "```\n";
+  if (r.has_fresh) {
+    md += "\n## Fresh seeds: " + std::to_string(r.fresh.runs.size()) +
+          " runs of 15 s under noise the study never used (seed " +
+          std::to_string(r.fresh_seed) + ")\n\n```\n" +
+          FormatRunTable(r.fresh.runs) + "```\n";
+  }
   if (r.has_long) {
     md += "\n## Long test: " + std::to_string(r.long_test.runs.size()) +
           " runs without time limit, up to 200 m\n\n```\n" + FormatRunTable(r.long_test.runs) +
@@ -221,6 +262,7 @@ nlohmann::json CheckJson(const CheckReport& r) {
                          {"source", row.published.source}});
   }
   j["main"] = ReplayJson(r.main);
+  if (r.has_fresh) j["fresh"] = ReplayJson(r.fresh);
   if (r.has_long) j["long"] = ReplayJson(r.long_test);
   if (r.has_transfer) j["transfer"] = ReplayJson(r.transfer);
   return j;

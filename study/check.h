@@ -48,6 +48,9 @@ constexpr double kLongTestCapMeters = 200.0;
 
 struct CheckOptions {
   int long_runs = 10;  // 0 skips the long test
+  // The best of a noisy search is partly luck (its recorded 3 runs are the ones it was picked
+  // on): the fresh test walks it again under noise seeds the study never used. 0 skips it.
+  int fresh_runs = 10;
   int threads = 0;     // parallel episodes (0 = all cores)
 };
 
@@ -56,6 +59,9 @@ struct CheckReport {
   std::string individual;
   std::string terrain;  // the study's
   ReplayResult main;    // 3 runs of 15 s on the study's terrain
+  bool has_fresh = false;
+  ReplayResult fresh;  // fresh_runs runs of 15 s on the study's terrain, new noise seeds
+  uint64_t fresh_seed = 0;
   bool has_long = false;
   ReplayResult long_test;  // flat only
   bool has_transfer = false;
@@ -65,7 +71,11 @@ struct CheckReport {
 
 // Rows for a replay of the main test (flat or ramp), the long test and the transfer test.
 std::vector<CheckRow> MainRows(const std::string& terrain, const ReplayResult& main);
+std::vector<CheckRow> FreshRows(const std::string& terrain, const ReplayResult& fresh);
 std::vector<CheckRow> LongRows(const ReplayResult& long_test);
+// Seed of the fresh test: derived from the study's seed, so it is reproducible, but never one
+// of the study's evaluation seeds' run streams.
+uint64_t FreshSeed(uint64_t study_seed);
 std::vector<CheckRow> TransferRows(const ReplayResult& transfer);
 
 // Replays the study's best as the paper did and compares. Throws ConfigError for a folder

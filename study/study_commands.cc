@@ -128,9 +128,12 @@ void RegisterCheck(CLI::App& app, int& exit_code) {
   check->add_flag("--json", *json, "Print JSON instead of Markdown");
   check->add_option("--long-runs", options->long_runs,
                     "Runs of the flat long test (no time limit, 200 m; 0 skips it)");
+  check->add_option("--fresh-runs", options->fresh_runs,
+                    "Runs of 15 s under new noise seeds (0 skips them)");
   check->add_option("--threads", options->threads, "Episodes in parallel (0 = all cores)");
   check->callback([dir, json, options, &exit_code] {
     if (options->long_runs < 0) throw ConfigError("--long-runs: must be >= 0");
+    if (options->fresh_runs < 0) throw ConfigError("--fresh-runs: must be >= 0");
     const CheckReport report = RunCheck(*dir, *options);
     WriteCheckFiles(report, *dir);
     std::cout << (*json ? CheckJson(report).dump(2) + "\n" : CheckMarkdown(report));

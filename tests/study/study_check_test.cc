@@ -102,6 +102,22 @@ TEST(StudyCheckTest, LongAndTransferRowsCountRuns) {
   EXPECT_EQ(TransferRows(transfer)[0].measured_text, "0/3");
 }
 
+TEST(StudyCheckTest, FreshRowsCountFallsAgainstThePapersNone) {
+  ReplayResult fresh;
+  fresh.runs = {MakeRun(15, 8.1, 260), MakeRun(4, 2, 60, true), MakeRun(15, 8.1, 260)};
+  const auto flat = FreshRows("flat", fresh);
+  ASSERT_EQ(flat.size(), 3u);
+  EXPECT_EQ(Row(flat, "fell").measured_text, "1/3");
+  EXPECT_EQ(Row(flat, "fell").verdict, Verdict::kShort);
+  fresh.runs[1] = MakeRun(15, 8.1, 260);
+  EXPECT_EQ(Row(FreshRows("flat", fresh), "fell").verdict, Verdict::kMatches);
+  EXPECT_EQ(Row(FreshRows("flat", fresh), "score_mean").verdict, Verdict::kMatches);
+  EXPECT_EQ(FreshRows("ramp", fresh).size(), 2u);  // the ramp score is not published
+  // Never the study's own run streams.
+  EXPECT_NE(FreshSeed(100), 100u);
+  EXPECT_EQ(FreshSeed(100), FreshSeed(100));
+}
+
 TEST(StudyCheckTest, MarkdownHasOneRowPerFigure) {
   CheckReport report;
   report.individual = "x_best";

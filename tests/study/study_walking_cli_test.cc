@@ -135,7 +135,7 @@ TEST(StudyWalkingRunCliTest, TinyStudyReplayAndCheck) {
   EXPECT_EQ(j["fitness"].get<double>(), summary["best"]["fitness"].get<double>());
   EXPECT_EQ(j["runs"], summary["best"]["runs"]);
 
-  const CliResult check = RunStudyCli("check " + Quote(out) + " --long-runs 1 --json");
+  const CliResult check = RunStudyCli("check " + Quote(out) + " --long-runs 1 --fresh-runs 2 --json");
   ASSERT_EQ(check.code, 0) << check.err;
   const nlohmann::json c = Json(check.out);
   EXPECT_EQ(c["terrain"], "flat");
@@ -143,7 +143,9 @@ TEST(StudyWalkingRunCliTest, TinyStudyReplayAndCheck) {
   EXPECT_EQ(c["main"]["time_limit"], 15.0);
   EXPECT_EQ(c["long"]["runs"].size(), 1u);
   EXPECT_EQ(c["transfer"]["terrain"], "ramp");
-  EXPECT_EQ(c["rows"].size(), 4u + 2 + 1);
+  EXPECT_EQ(c["fresh"]["runs"].size(), 2u);
+  EXPECT_EQ(c["fresh"]["time_limit"], 15.0);
+  EXPECT_EQ(c["rows"].size(), 4u + 3 + 2 + 1);
   EXPECT_TRUE(fs::exists(dir / "check.md"));
   EXPECT_EQ(Json(ReadFile(dir / "check.json")), c);
 
