@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <map>
 
@@ -60,8 +61,8 @@ std::optional<int64_t> EvaluationsToTarget(const std::vector<TracePoint>& trace,
 
 double SuccessRate(const std::vector<RunLength>& runs) {
   if (runs.empty()) return 0;
-  const auto successes = std::count_if(runs.begin(), runs.end(),
-                                       [](const RunLength& r) { return r.evals_to_target; });
+  const auto successes =
+      std::count_if(runs.begin(), runs.end(), [](const RunLength& r) { return r.evals_to_target; });
   return static_cast<double>(successes) / static_cast<double>(runs.size());
 }
 
@@ -92,6 +93,39 @@ std::vector<EcdfPoint> Ecdf(const std::vector<RunLength>& runs) {
     points.push_back({evals, static_cast<double>(cumulative) / static_cast<double>(runs.size())});
   }
   return points;
+}
+
+std::vector<int64_t> LogEvaluationGrid(int64_t max_evaluations, int points) {
+  std::vector<int64_t> grid;
+  if (max_evaluations < 1) return grid;
+  const double log_max = std::log(static_cast<double>(max_evaluations));
+  for (int k = 0; k < points; ++k) {
+    const double t = points > 1 ? static_cast<double>(k) / (points - 1) : 1.0;
+    const int64_t e = std::clamp<int64_t>(std::llround(std::exp(t * log_max)), 1, max_evaluations);
+    if (grid.empty() || e > grid.back()) grid.push_back(e);
+  }
+  if (grid.empty() || grid.back() != max_evaluations) grid.push_back(max_evaluations);
+  return grid;
+}
+
+std::vector<ConvergencePoint> Convergence(const std::vector<std::vector<TracePoint>>& traces,
+                                          const std::vector<int64_t>& grid) {
+  std::vector<ConvergencePoint> out;
+  std::vector<double> values;
+  for (const int64_t e : grid) {
+    values.clear();
+    for (const std::vector<TracePoint>& trace : traces) {
+      // The trace is ascending in evaluation: the last point at or before e holds the value.
+      const auto after = std::upper_bound(
+          trace.begin(), trace.end(), e,
+          [](int64_t evaluation, const TracePoint& p) { return evaluation < p.evaluation; });
+      if (after != trace.begin()) values.push_back(std::prev(after)->best);
+    }
+    if (values.empty()) continue;
+    const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+    out.push_back({e, static_cast<int>(values.size()), Median(values), *lo, *hi});
+  }
+  return out;
 }
 
 }  // namespace walkopt

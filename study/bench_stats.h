@@ -41,7 +41,7 @@ std::optional<int64_t> EvaluationsToTarget(const std::vector<TracePoint>& trace,
 
 // What aRT and the ECDF need of one run.
 struct RunLength {
-  int64_t evaluations = 0;                // evaluations the run spent
+  int64_t evaluations = 0;                 // evaluations the run spent
   std::optional<int64_t> evals_to_target;  // set when the run reached the target
 };
 
@@ -59,6 +59,24 @@ struct EcdfPoint {
   double fraction = 0;
 };
 std::vector<EcdfPoint> Ecdf(const std::vector<RunLength>& runs);
+
+// About `points` evaluation counts spaced evenly in log from 1 to `max_evaluations`, rounded,
+// distinct, ascending, always ending at `max_evaluations` (empty when it is < 1).
+std::vector<int64_t> LogEvaluationGrid(int64_t max_evaluations, int points);
+
+// Best-so-far of several runs compared at common evaluation counts. At a grid evaluation e, a
+// run's value is that of its last trace point with evaluation <= e (a step function, carried
+// flat after its last improvement); a run with no point yet is left out there, and a grid
+// point no run has a value at is dropped. The values are taken as given, in either sense.
+struct ConvergencePoint {
+  int64_t evaluation = 0;
+  int runs = 0;  // runs with a value at this evaluation
+  double median = 0;
+  double min = 0;
+  double max = 0;
+};
+std::vector<ConvergencePoint> Convergence(const std::vector<std::vector<TracePoint>>& traces,
+                                          const std::vector<int64_t>& grid);
 
 }  // namespace walkopt
 

@@ -1,9 +1,12 @@
 #include "study/bench_stats.h"
 
-#include <cmath>
-#include <limits>
-
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <vector>
 
 namespace walkopt {
 namespace {
@@ -68,8 +71,7 @@ TEST(BenchStatsTest, AverageRunningTimeFollowsCoco) {
 }
 
 TEST(BenchStatsTest, EcdfCountsFractionOfAllRunsAtEachSuccess) {
-  const std::vector<RunLength> runs = {
-      {1000, 100}, {1000, 300}, {1000, std::nullopt}, {1000, 100}};
+  const std::vector<RunLength> runs = {{1000, 100}, {1000, 300}, {1000, std::nullopt}, {1000, 100}};
   const std::vector<EcdfPoint> ecdf = Ecdf(runs);
   ASSERT_EQ(ecdf.size(), 2u);
   EXPECT_EQ(ecdf[0].evaluations, 100);
@@ -77,6 +79,67 @@ TEST(BenchStatsTest, EcdfCountsFractionOfAllRunsAtEachSuccess) {
   EXPECT_EQ(ecdf[1].evaluations, 300);
   EXPECT_DOUBLE_EQ(ecdf[1].fraction, 0.75);
   EXPECT_TRUE(Ecdf({{10, std::nullopt}}).empty());
+}
+
+TEST(BenchStatsTest, LogEvaluationGridRunsFromOneToTheBudget) {
+  EXPECT_EQ(LogEvaluationGrid(1000, 4), (std::vector<int64_t>{1, 10, 100, 1000}));
+  EXPECT_EQ(LogEvaluationGrid(1, 60), (std::vector<int64_t>{1}));
+  EXPECT_TRUE(LogEvaluationGrid(0, 60).empty());
+  // Small budgets: rounding collapses neighbours, which are kept once.
+  const std::vector<int64_t> grid = LogEvaluationGrid(400, 60);
+  ASSERT_GE(grid.size(), 2u);
+  EXPECT_LE(grid.size(), 60u);
+  EXPECT_EQ(grid.front(), 1);
+  EXPECT_EQ(grid.back(), 400);
+  EXPECT_TRUE(std::adjacent_find(grid.begin(), grid.end(), std::greater_equal<int64_t>()) ==
+              grid.end());
+}
+
+TEST(BenchStatsTest, ConvergenceIsTheMedianOfStepTracesAtEachGridPoint) {
+  // Three seeds' best-so-far (improvements only); seed b starts at 3, seed c at 8.
+  const std::vector<std::vector<TracePoint>> traces = {
+      {{1, 10.0}, {5, 4.0}, {20, 1.0}},
+      {{3, 8.0}, {10, 2.0}},
+      {{8, 6.0}, {30, 0.5}},
+  };
+  const std::vector<ConvergencePoint> c = Convergence(traces, {1, 2, 3, 5, 8, 10, 20, 30, 100});
+  ASSERT_EQ(c.size(), 9u);
+  const struct {
+    int64_t evaluation;
+    int runs;
+    double median, min, max;
+  } expected[] = {
+      {1, 1, 10, 10, 10},   // only a has a value: b and c are left out
+      {2, 1, 10, 10, 10},   // a carried flat between improvements
+      {3, 2, 9, 8, 10},     // a 10, b 8
+      {5, 2, 6, 4, 8},      // a 4, b 8
+      {8, 3, 6, 4, 8},      // a 4, b 8, c 6
+      {10, 3, 4, 2, 6},     // a 4, b 2, c 6
+      {20, 3, 2, 1, 6},     // a 1, b 2, c 6
+      {30, 3, 1, 0.5, 2},   // a 1, b 2, c 0.5
+      {100, 3, 1, 0.5, 2},  // past every run's last improvement
+  };
+  for (size_t i = 0; i < c.size(); ++i) {
+    EXPECT_EQ(c[i].evaluation, expected[i].evaluation) << i;
+    EXPECT_EQ(c[i].runs, expected[i].runs) << i;
+    EXPECT_DOUBLE_EQ(c[i].median, expected[i].median) << i;
+    EXPECT_DOUBLE_EQ(c[i].min, expected[i].min) << i;
+    EXPECT_DOUBLE_EQ(c[i].max, expected[i].max) << i;
+  }
+}
+
+TEST(BenchStatsTest, ConvergenceDropsGridPointsBeforeAnyRunHasAValue) {
+  const std::vector<std::vector<TracePoint>> traces = {{{3, 8.0}}, {{8, 6.0}}, {}};
+  const std::vector<ConvergencePoint> c = Convergence(traces, {1, 2, 3, 8});
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].evaluation, 3);
+  EXPECT_EQ(c[0].runs, 1);
+  EXPECT_DOUBLE_EQ(c[0].median, 8.0);
+  EXPECT_EQ(c[1].evaluation, 8);
+  EXPECT_EQ(c[1].runs, 2);  // the empty trace never counts
+  EXPECT_DOUBLE_EQ(c[1].median, 7.0);
+  EXPECT_TRUE(Convergence({}, {1, 10}).empty());
+  EXPECT_TRUE(Convergence({{}, {}}, {1, 10}).empty());
 }
 
 }  // namespace
