@@ -6,9 +6,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 #include "env/config_reader.h"
 #include "study/bench.h"
@@ -80,15 +82,32 @@ int RunBenchCommand(const BenchArgs& args) {
                         "/bench.yaml differs from " + config.file + ")");
     }
     if (std::filesystem::exists(dir / "runs.csv")) done = ReadRunsCsv((dir / "runs.csv").string());
+    // The kept runs are not re-run, so their traces can only come from the old traces.csv.
+    if (!done.empty() && std::filesystem::exists(dir / "traces.csv")) {
+      ReadTracesCsv((dir / "traces.csv").string(), config, done);
+    } else if (!done.empty()) {
+      std::cerr << "study bench: --resume: no " << out << "/traces.csv, so the " << done.size()
+                << " kept runs have no trace rows (nor convergence lines)\n";
+    }
   }
   std::filesystem::create_directories(dir);
   WriteFileAtomic(dir / "bench.yaml", config.fingerprint);
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<BenchRun> runs =
-      RunBench(config, threads, args.quiet ? nullptr : &std::cerr, done,
-               [&](const std::vector<BenchRun>& finished) {
-                 WriteFileAtomic(dir / "runs.csv", RunsCsv(finished));
-               });
+  // Each run's trace rows, formatted once (on_run is called under RunBench's lock).
+  std::map<std::tuple<std::string, std::string, uint64_t>, std::string> trace_rows;
+  const std::vector<BenchRun> runs = RunBench(
+      config, threads, args.quiet ? nullptr : &std::cerr, done,
+      [&](const std::vector<BenchRun>& finished) {
+        std::string traces = kTracesCsvHeader;
+        for (const BenchRun& r : finished) {
+          const auto [it, added] = trace_rows.try_emplace({r.optimizer, r.problem, r.seed});
+          if (added) it->second = TraceRows(config, r);
+          traces += it->second;
+        }
+        // traces.csv first, so every run of runs.csv has its trace for --resume.
+        WriteFileAtomic(dir / "traces.csv", traces);
+        WriteFileAtomic(dir / "runs.csv", RunsCsv(finished));
+      });
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   WriteBenchResults(config, runs, out, !args.no_plot);
@@ -122,14 +141,16 @@ int RunPlotCommand(PlotArgs args) {
 }  // namespace
 
 void RegisterAnalysisCommands(CLI::App& app, int& exit_code) {
-  CLI::App* bench = app.add_subcommand(
-      "bench", "Compare optimizers over problems and seeds (runs.csv, table.md, ECDF plots)");
+  CLI::App* bench = app.add_subcommand("bench",
+                                       "Compare optimizers over problems and seeds (runs.csv, "
+                                       "table.md, ECDF and convergence plots)");
   auto b = std::make_shared<BenchArgs>();
   bench->option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   bench->add_option("config", b->config, "Bench YAML file")->required();
   bench->add_option("--out", b->out, "Output folder (default results/bench/<bench>)");
   bench->add_option("--threads", b->threads, "Threads, 0 = all cores (default 0)");
-  bench->add_flag("--no-plot", b->no_plot, "Skip the ECDF figures (no gnuplot needed)");
+  bench->add_flag("--no-plot", b->no_plot,
+                  "Skip the ECDF and convergence figures (no gnuplot needed)");
   bench->add_flag("--quiet", b->quiet, "No per-run progress lines");
   bench->add_flag("--dry-run", b->dry_run, "Validate the config, print the plan, run nothing");
   bench->add_flag("--resume", b->resume,

@@ -89,9 +89,20 @@ std::vector<BenchRun> RunBench(const BenchConfig& config, int threads, std::ostr
                                const std::vector<BenchRun>& done = {},
                                const BenchCheckpointFn& on_run = nullptr);
 
-// runs.csv, written and read back (for --resume; traces are not stored).
+// runs.csv, written and read back (for --resume; the traces are in traces.csv).
 std::string RunsCsv(const std::vector<BenchRun>& runs);
 std::vector<BenchRun> ReadRunsCsv(const std::string& file);  // throws ConfigError
+
+// traces.csv: every run's best-so-far trace, one row per improvement (optimizer, problem, seed,
+// evaluation, best_fitness), best_fitness in the problem's sense. ReadTracesCsv (--resume) sets
+// the trace of each run of `runs` that has rows in `file` and returns how many did; throws
+// ConfigError for a malformed file.
+std::string TracesCsv(const BenchConfig& config, const std::vector<BenchRun>& runs);
+// TracesCsv is this header line, then TraceRows of each run in order (a checkpoint formats each
+// finished run's rows once, not all of them after every run).
+inline constexpr char kTracesCsvHeader[] = "optimizer,problem,seed,evaluation,best_fitness\n";
+std::string TraceRows(const BenchConfig& config, const BenchRun& run);
+int ReadTracesCsv(const std::string& file, const BenchConfig& config, std::vector<BenchRun>& runs);
 
 // One cell of the results table: an optimizer on a problem over all seeds.
 struct BenchCell {
@@ -119,8 +130,14 @@ struct EcdfSeries {
 std::string PlotEcdf(const std::vector<EcdfSeries>& series, int64_t max_evaluations,
                      const std::string& title, const std::string& dir, const std::string& stem);
 
-// Writes runs.csv, table.csv, table.md and (with `plot`) the ECDF figures into `dir`.
-// Returns the paths written.
+// Convergence figure of one problem: per optimizer, the median over seeds of the best-so-far
+// fitness (problem's sense) against evaluations (log x), a min..max band and the target.
+// Writes <dir>/convergence_<label>.dat, .gp and .png; returns the PNG.
+std::string PlotConvergence(const BenchConfig& config, const BenchProblem& problem,
+                            const std::vector<BenchRun>& runs, const std::string& dir);
+
+// Writes runs.csv, traces.csv, table.csv, table.md and (with `plot`) the ECDF and convergence
+// figures into `dir`. Returns the paths written.
 std::vector<std::string> WriteBenchResults(const BenchConfig& config,
                                            const std::vector<BenchRun>& runs,
                                            const std::string& dir, bool plot);

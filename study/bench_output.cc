@@ -1,5 +1,5 @@
 // `study bench` output: runs.csv (written and read back), the results tables and the ECDF
-// figures.
+// figures. traces.csv and the convergence figures are in study/bench_traces.cc.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -154,6 +154,8 @@ std::vector<std::string> WriteBenchResults(const BenchConfig& config,
     written.push_back(dir + "/" + name);
   };
 
+  // traces.csv first: every run listed in runs.csv then has its trace on disk (for --resume).
+  write("traces.csv", TracesCsv(config, runs));
   write("runs.csv", RunsCsv(runs));
 
   const std::vector<BenchCell> cells = SummarizeBench(config, runs);
@@ -173,6 +175,9 @@ std::vector<std::string> WriteBenchResults(const BenchConfig& config,
   write("table.md", BenchTableMarkdown(config, cells));
 
   if (!plot) return written;
+  for (const BenchProblem& p : config.problems) {
+    written.push_back(PlotConvergence(config, p, runs, dir));
+  }
   // One ECDF over every problem with a target (as COCO aggregates functions), then one each.
   auto series_for = [&](const std::string& only_problem) {
     std::vector<EcdfSeries> series;
