@@ -1,0 +1,26 @@
+study: crs2_flat
+seed: 100
+threads: 1
+output: /work/scratch/results/crs2_flat
+checkpoint_every: 1
+problem:
+  type: walking
+  runs: 3
+  terrain:
+    type: flat
+  episode:
+    control_tick: 0.025
+    time_limit: 15.0
+    fall_drop: 0.15
+  noise:
+    initial_joint_stddev: 0.01
+    target_stddev: 0.005
+    friction_rel_stddev: 0.05
+optimizer:
+  name: nlopt:GN_CRS2_LM
+  params:
+    {}
+budget:
+  max_evaluations: 2550
+  max_generations: 0
+  max_wall_seconds: 0
