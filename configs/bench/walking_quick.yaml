@@ -25,5 +25,6 @@ problems:
     terrain: {type: flat}
     episode: {control_tick: 0.025, time_limit: 15.0, fall_drop: 0.15}
     noise: {initial_joint_stddev: 0.01, target_stddev: 0.005, friction_rel_stddev: 0.05}
-    # A 15 s episode without a fall that gets 1 m ahead scores ~46; our GA's best is ~40.
-    target: 45
+    # 150 = a 15 s episode without a fall that gets ~4.5 m ahead (1 + 15 + 10 D + 20 dx); the
+    # paper's best (8.1 m) scores ~260. Issue 7's comparison is configs/bench/walking_compare.yaml.
+    target: 150
