@@ -2,11 +2,10 @@
 #define WALKOPT_OPTIMIZERS_OPTIMIZER_H_
 
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "optimizers/types.h"
 

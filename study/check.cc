@@ -227,9 +227,8 @@ std::string CheckMarkdown(const CheckReport& r) {
   md += "\n## " + r.terrain + ": 3 runs of 15 s\n\n```\n" + FormatRunTable(r.main.runs) + "```\n";
   if (r.has_fresh) {
     md += "\n## Fresh seeds: " + std::to_string(r.fresh.runs.size()) +
-          " runs of 15 s under noise the study never used (seed " +
-          std::to_string(r.fresh_seed) + ")\n\n```\n" +
-          FormatRunTable(r.fresh.runs) + "```\n";
+          " runs of 15 s under noise the study never used (seed " + std::to_string(r.fresh_seed) +
+          ")\n\n```\n" + FormatRunTable(r.fresh.runs) + "```\n";
   }
   if (r.has_long) {
     md += "\n## Long test: " + std::to_string(r.long_test.runs.size()) +

@@ -51,7 +51,7 @@ struct CheckOptions {
   // The best of a noisy search is partly luck (its recorded 3 runs are the ones it was picked
   // on): the fresh test walks it again under noise seeds the study never used. 0 skips it.
   int fresh_runs = 10;
-  int threads = 0;     // parallel episodes (0 = all cores)
+  int threads = 0;  // parallel episodes (0 = all cores)
 };
 
 struct CheckReport {

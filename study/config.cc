@@ -10,11 +10,11 @@
 #include <thread>
 
 #include "env/config_reader.h"
+#include "env/env_config.h"
 #include "optimizers/registry.h"
 #include "problems/registry.h"
 #include "problems/walking_problem.h"
 #include "study/replay.h"
-#include "env/env_config.h"
 
 namespace walkopt {
 namespace {
@@ -62,8 +62,7 @@ void ReadBudget(const ConfigReader& budget, StudyConfig& config) {
   if (config.max_generations < 0) budget.Fail("max_generations", "must be >= 0");
   if (config.max_wall_seconds < 0) budget.Fail("max_wall_seconds", "must be >= 0");
   // A run with no limit could go on for ever if the optimizer never converges.
-  if (config.max_evaluations == 0 && config.max_generations == 0 &&
-      config.max_wall_seconds == 0) {
+  if (config.max_evaluations == 0 && config.max_generations == 0 && config.max_wall_seconds == 0) {
     budget.Fail("", "set at least one of max_evaluations, max_generations, max_wall_seconds");
   }
 }
@@ -77,8 +76,8 @@ void ReadProblem(const ConfigReader& root, StudyConfig& config) {
     // The walking problem loads its model while it is built, and a missing file would be
     // reported without the config's name and key: check it here first. Parsed from a copy of
     // the reader so the problem's own unknown-key check is unaffected.
-    const EnvConfig env = ParseEnvConfigSections(
-        ConfigReader(problem.node(), problem.file(), problem.path()));
+    const EnvConfig env =
+        ParseEnvConfigSections(ConfigReader(problem.node(), problem.file(), problem.path()));
     if (!std::filesystem::exists(env.ResolvedUrdf())) {
       problem.Child("env").Fail("urdf", "file not found: " + env.ResolvedUrdf());
     }

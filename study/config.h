@@ -1,13 +1,13 @@
 #ifndef WALKOPT_STUDY_CONFIG_H_
 #define WALKOPT_STUDY_CONFIG_H_
 
+#include <yaml-cpp/yaml.h>
+
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include "optimizers/optimizer.h"
 #include "optimizers/types.h"

@@ -94,8 +94,7 @@ BatchObjective::ResidualBatch ProblemObjective::EvaluateResidualsBatch(
   for (auto& p : points) {
     out.objectives.push_back(MinimizedObjective(sense_, p.record.fitness));
     if (p.from_cache && p.record.residuals.empty()) {
-      p.record.residuals =
-          evaluator_.Evaluate({p.x}, base_seed_, p.index).front().residuals;
+      p.record.residuals = evaluator_.Evaluate({p.x}, base_seed_, p.index).front().residuals;
     }
     Vector r = p.record.residuals;
     if (r.size() != n) {
