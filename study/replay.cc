@@ -184,6 +184,20 @@ ReplayResult Replay(const Individual& individual, const ReplayOptions& options) 
   return result;
 }
 
+namespace {
+
+// "yes" for a fall; the ramp's other stops, scored like a fall, are named so a table tells a
+// robot that fell from one that drifted 1 m sideways.
+std::string StopCell(const RunRecord& r) {
+  if (!r.fell) return "no";
+  if (r.end_reason == "ramp_drift") return "drift";
+  if (r.end_reason == "ramp_backwards") return "back";
+  if (r.end_reason == "blow_up") return "blown";  // the simulation blew up
+  return "yes";
+}
+
+}  // namespace
+
 std::string FormatRunTable(const std::vector<RunRecord>& runs) {
   const std::vector<size_t> w = {4, 8, 8, 8, 9, 5, 8};
   auto row = [&](const std::vector<std::string>& cells) {
@@ -198,7 +212,7 @@ std::string FormatRunTable(const std::vector<RunRecord>& runs) {
   for (size_t i = 0; i < runs.size(); ++i) {
     const RunRecord& r = runs[i];
     out += row({std::to_string(i + 1), Fixed(r.duration_s, 2), Fixed(r.dx, 3), Fixed(r.dy, 3),
-                Fixed(r.vx, 3), r.fell ? "yes" : "no", Fixed(r.score, 1)});
+                Fixed(r.vx, 3), StopCell(r), Fixed(r.score, 1)});
     t += r.duration_s, dx += r.dx, dy += r.dy, vx += r.vx, score += r.score;
     fell += r.fell ? 1 : 0;
   }

@@ -118,6 +118,18 @@ TEST(StudyCheckTest, FreshRowsCountFallsAgainstThePapersNone) {
   EXPECT_EQ(FreshSeed(100), FreshSeed(100));
 }
 
+TEST(StudyRunTableTest, NamesTheRampStopsThatAreScoredAsFalls) {
+  std::vector<RunRecord> runs = {MakeRun(15, 3, 120), MakeRun(4, 1, 30, true),
+                                 MakeRun(6, 0.5, 28, true)};
+  runs[1].end_reason = "fall";
+  runs[2].end_reason = "ramp_drift";
+  const std::string table = FormatRunTable(runs);
+  EXPECT_NE(table.find(" no "), std::string::npos) << table;
+  EXPECT_NE(table.find(" yes "), std::string::npos) << table;
+  EXPECT_NE(table.find(" drift "), std::string::npos) << table;
+  EXPECT_NE(table.find("2/3"), std::string::npos) << table;  // both count as stopped
+}
+
 TEST(StudyCheckTest, MarkdownHasOneRowPerFigure) {
   CheckReport report;
   report.individual = "x_best";
