@@ -78,7 +78,8 @@ const std::vector<PublishedFigure>& PublishedFigures() {
       {"flat_fresh", "fell", "fresh-seed runs of 15 s that fall", 0.0, "of runs", false, kFresh3},
       {"flat_fresh", "vx_mean", "speed along x, fresh-seed runs", 0.54, "m/s", true, kFresh3},
       {"flat_fresh", "score_mean", "score, fresh-seed runs", 260.0, "", true, kFlatScore},
-      {"ramp_fresh", "fell", "fresh-seed runs of 15 s that fall", 0.0, "of runs", false, kFresh5},
+      {"ramp_fresh", "fell", "fresh-seed runs of 15 s stopped (fall, 1 m drift, sliding back)", 0.0,
+       "of runs", false, kFresh5},
       {"ramp_fresh", "vx_mean", "speed along x, fresh-seed runs", 0.326, "m/s", true, kFresh5},
       // Counts out of the paper's 10 runs, held as fractions so any --long-runs compares.
       {"long", "past_50m", "runs past 50 m", 0.9, "of runs", true, kLong},
