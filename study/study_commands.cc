@@ -8,6 +8,7 @@
 #include "study/commands.h"
 #include "study/config.h"
 #include "study/replay.h"
+#include "study/rescore.h"
 #include "study/results_writer.h"
 #include "study/runner.h"
 
@@ -141,6 +142,25 @@ void RegisterCheck(CLI::App& app, int& exit_code) {
   });
 }
 
+void RegisterRescore(CLI::App& app, int& exit_code) {
+  auto dir = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  auto options = std::make_shared<RescoreOptions>();
+  CLI::App* rescore = app.add_subcommand(
+      "rescore", "Re-walk a study's top evaluations on unseen seeds and pick the most robust");
+  rescore->add_option("results", *dir, "Results folder of a walking study")->required();
+  rescore->add_option("--top", options->top, "Distinct best evaluations to rescore (default 10)");
+  rescore->add_option("--runs", options->runs, "Episodes per candidate (default 10)");
+  rescore->add_option("--threads", options->threads, "Episodes in parallel (0 = all cores)");
+  rescore->add_flag("--json", *json, "Print JSON instead of Markdown");
+  rescore->callback([dir, json, options, &exit_code] {
+    const RescoreReport report = RunRescore(*dir, *options);
+    WriteRescoreFiles(report, *dir);
+    std::cout << (*json ? RescoreJson(report).dump(2) + "\n" : RescoreMarkdown(report));
+    exit_code = 0;
+  });
+}
+
 }  // namespace
 
 void RegisterStudyCommands(CLI::App& app, int& exit_code) {
@@ -148,6 +168,7 @@ void RegisterStudyCommands(CLI::App& app, int& exit_code) {
   RegisterValidate(app, exit_code);
   RegisterReplay(app, exit_code);
   RegisterCheck(app, exit_code);
+  RegisterRescore(app, exit_code);
 }
 
 }  // namespace walkopt
