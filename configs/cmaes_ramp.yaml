@@ -21,3 +21,5 @@ optimizer:
   params: {restarts: bipop}
 budget:
   max_evaluations: 2550  # the paper GA's budget (150 + 20 x 120)
+# After the run: re-walk the 10 best evaluations 10 times on unseen seeds (study rescore).
+rescore: {top: 10, runs: 10}

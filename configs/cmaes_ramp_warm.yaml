@@ -21,3 +21,5 @@ optimizer:
   params: {sigma0: 0.1}   # a local search around the flat gait (0.3 = the default, global)
 budget:
   max_evaluations: 1500
+# After the run: re-walk the 10 best evaluations 10 times on unseen seeds (study rescore).
+rescore: {top: 10, runs: 10}

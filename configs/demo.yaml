@@ -15,3 +15,5 @@ optimizer:
   params: {restarts: bipop}
 budget:
   max_evaluations: 400
+# After the run: re-walk the 3 best evaluations 3 times on unseen seeds (study rescore).
+rescore: {top: 3, runs: 3}

@@ -35,3 +35,5 @@ optimizer:
     convergence_threshold: 0
 budget:
   max_generations: 21     # the initial population + 20 offspring generations: 150 + 20 * 120 = 2550 evaluations at most
+# After the run: re-walk the 10 best evaluations 10 times on unseen seeds (study rescore).
+rescore: {top: 10, runs: 10}

@@ -234,6 +234,26 @@ void EmitNode(YAML::Emitter& out, const YAML::Node& node) {
   }
 }
 
+void ReadRescore(const ConfigReader& root, StudyConfig& config) {
+  if (!root.Has("rescore")) return;
+  const ConfigReader rescore = root.Child("rescore");
+  rescore.Allow("top");
+  rescore.Allow("runs");
+  rescore.CheckNoUnknownKeys();
+  if (dynamic_cast<const WalkingProblem*>(config.problem.get()) == nullptr) {
+    root.Fail("rescore", "only walking studies can be rescored (problem '" +
+                             config.problem->Name() + "')");
+  }
+  StudyConfig::Rescore r;
+  const int64_t top = rescore.GetInt("top", r.top);
+  const int64_t runs = rescore.GetInt("runs", r.runs);
+  if (top < 1 || top > 1000) rescore.Fail("top", "must be 1 .. 1000");
+  if (runs < 1 || runs > 1000) rescore.Fail("runs", "must be 1 .. 1000");
+  r.top = static_cast<int>(top);
+  r.runs = static_cast<int>(runs);
+  config.rescore = r;
+}
+
 }  // namespace
 
 std::string EmitYaml(const YAML::Node& node) {
@@ -252,7 +272,7 @@ StudyConfig LoadStudyConfig(const std::string& file, const StudyOverrides& overr
   const ConfigReader root = ConfigReader::FromFile(file);
   // Unknown keys first, so a misspelt section is reported as such, not as a missing one.
   for (const char* key : {"study", "seed", "threads", "output", "checkpoint_every", "problem",
-                          "optimizer", "budget"}) {
+                          "optimizer", "budget", "rescore"}) {
     root.Allow(key);
   }
   root.CheckNoUnknownKeys();
@@ -275,6 +295,7 @@ StudyConfig LoadStudyConfig(const std::string& file, const StudyOverrides& overr
   ReadProblem(root, config);
   ReadOptimizer(root, config);
   ReadBudget(root.Child("budget"), config);
+  ReadRescore(root, config);
 
   if (overrides.threads) {
     if (*overrides.threads < 0) throw ConfigError("--threads: must be >= 0");
@@ -324,6 +345,10 @@ YAML::Node StudyConfig::Resolved() const {
   budget["max_wall_seconds"] = max_wall_seconds;
   if (target_fitness) budget["target"] = *target_fitness;
   out["budget"] = budget;
+  if (rescore) {
+    out["rescore"]["top"] = rescore->top;
+    out["rescore"]["runs"] = rescore->runs;
+  }
   return out;
 }
 
@@ -331,6 +356,7 @@ std::string StudyConfig::Fingerprint() const {
   YAML::Node node = Resolved();
   node.remove("threads");  // results are identical for any thread count
   node.remove("output");
+  node.remove("rescore");  // post-processing: the run's results do not depend on it
   return EmitYaml(node);
 }
 

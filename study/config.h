@@ -41,6 +41,14 @@ struct StudyConfig {
   int64_t max_generations = 0;
   double max_wall_seconds = 0;
   std::optional<double> target_fitness;
+  // `rescore: {top, runs}` (walking only): after the run, `study rescore` of the results folder,
+  // so the study's reported best is also one that holds up on unseen seeds. Post-processing
+  // only: not part of the fingerprint.
+  struct Rescore {
+    int top = 10;
+    int runs = 10;
+  };
+  std::optional<Rescore> rescore;
 
   std::unique_ptr<Problem> problem;  // built from problem_node
 

@@ -153,6 +153,18 @@ std::string RescoreMarkdown(const RescoreReport& r) {
   return md;
 }
 
+std::string RescoreSummaryLine(const RescoreReport& r) {
+  const RescoreCandidate& first = r.candidates.front();
+  const RescoreCandidate& chosen = r.candidates[r.chosen];
+  const size_t n = r.validation.runs.size();
+  return "rescore: study best (evaluation " + std::to_string(first.index) + ", " +
+         Num(first.study_fitness, 1) + ") scores " + Num(first.selection.fitness, 1) + " on " +
+         std::to_string(first.selection.runs.size()) + " unseen runs; chosen evaluation " +
+         std::to_string(chosen.index) + " validates at " + Num(r.validation.fitness, 1) + ", " +
+         std::to_string(CountStopped(r.validation.runs)) + "/" + std::to_string(n) +
+         " stopped, " + Num(MeanVx(r.validation.runs), 3) + " m/s -> best_rescored.yaml";
+}
+
 nlohmann::json RescoreJson(const RescoreReport& r) {
   nlohmann::json j;
   j["results_dir"] = r.results_dir;

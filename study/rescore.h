@@ -46,6 +46,8 @@ uint64_t RescoreValidationSeed(uint64_t study_seed);
 RescoreReport RunRescore(const std::string& results_dir, const RescoreOptions& options);
 std::string RescoreMarkdown(const RescoreReport& report);
 nlohmann::json RescoreJson(const RescoreReport& report);
+// One line for the end of `study run`: the study best's rescored score and the validated choice.
+std::string RescoreSummaryLine(const RescoreReport& report);
 // rescore.md, rescore.json and best_rescored.yaml (an individual file), each atomically.
 void WriteRescoreFiles(const RescoreReport& report, const std::string& dir);
 

@@ -1,4 +1,5 @@
 // study run | validate | replay | check.
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -32,6 +33,24 @@ StudyOverrides Overrides(const RunFlags& f) {
   return o;
 }
 
+// The config's `rescore:` step. A resumed, already finished study is rescored only if it has
+// not been yet, so `--resume` stays cheap.
+void RescoreFinishedStudy(const StudyConfig& config, const RunOutcome& outcome) {
+  if (outcome.already_finished &&
+      std::filesystem::exists(std::filesystem::path(config.output) / "rescore.json")) {
+    return;
+  }
+  RescoreOptions options;
+  options.top = config.rescore->top;
+  options.runs = config.rescore->runs;
+  options.threads = config.threads;
+  std::cerr << "rescore: walking the " << options.top << " best distinct evaluations "
+            << options.runs << " times each on unseen seeds...\n";
+  const RescoreReport report = RunRescore(config.output, options);
+  WriteRescoreFiles(report, config.output);
+  std::cerr << RescoreSummaryLine(report) << "\n";
+}
+
 void RegisterRun(CLI::App& app, int& exit_code) {
   auto flags = std::make_shared<RunFlags>();
   CLI::App* run = app.add_subcommand("run", "Run a study described by a YAML file");
@@ -50,6 +69,7 @@ void RegisterRun(CLI::App& app, int& exit_code) {
     options.eval_delay_ms = flags->eval_delay_ms;
     const RunOutcome outcome = RunStudy(config, options);
     exit_code = outcome.result.stop_reason == StopReason::kFailure ? 1 : 0;
+    if (exit_code == 0 && config.rescore) RescoreFinishedStudy(config, outcome);
   });
 }
 

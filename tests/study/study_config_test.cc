@@ -153,6 +153,40 @@ TEST_F(StudyConfigTest, OptimizerStartIsAListOrAnIndividual) {
             file + ": optimizer.start: /no/such/folder: no such file or folder");
 }
 
+TEST_F(StudyConfigTest, RescoreIsAWalkingPostProcessOutsideTheFingerprint) {
+  const std::string walking = "study: r1\nproblem: {type: walking, runs: 1}\n"
+                              "optimizer: {name: random}\nbudget: {max_evaluations: 10}\n";
+  const StudyConfig plain = LoadStudyConfig(Write(walking));
+  EXPECT_FALSE(plain.rescore.has_value());
+  const StudyConfig with = LoadStudyConfig(Write(walking + "rescore: {top: 4}\n"));
+  ASSERT_TRUE(with.rescore.has_value());
+  EXPECT_EQ(with.rescore->top, 4);
+  EXPECT_EQ(with.rescore->runs, 10);  // default
+  // Adding a rescore step to a finished study's file does not block --resume.
+  EXPECT_EQ(with.Fingerprint(), plain.Fingerprint());
+  EXPECT_EQ(with.Resolved()["rescore"]["runs"].as<int>(), 10);
+  const StudyConfig again = LoadStudyConfig(Write(EmitYaml(with.Resolved())));
+  ASSERT_TRUE(again.rescore.has_value());
+  EXPECT_EQ(again.rescore->top, 4);
+
+  const std::string file = tmp_ / "study.yaml";
+  auto message = [&](const std::string& text) {
+    try {
+      LoadStudyConfig(Write(text));
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(walking + "rescore: {runs: 0}\n"), file + ": rescore.runs: must be 1 .. 1000");
+  EXPECT_EQ(message(walking + "rescore: {tops: 3}\n"),
+            file + ": rescore.tops: unknown key (did you mean 'top'?)");
+  EXPECT_EQ(message("study: r2\nproblem: {type: sphere, dimension: 2}\n"
+                    "optimizer: {name: random}\nbudget: {max_evaluations: 10}\n"
+                    "rescore: {top: 2}\n"),
+            file + ": rescore: only walking studies can be rescored (problem 'sphere')");
+}
+
 TEST(StudyThreadsTest, ZeroMeansAllCores) {
   EXPECT_GE(ResolveThreads(0), 1);
   EXPECT_EQ(ResolveThreads(3), 3);

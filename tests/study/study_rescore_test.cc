@@ -63,6 +63,32 @@ TEST(StudyRescoreCliTest, RescoresTheTopEvaluationsAndWritesTheChosenIndividual)
   EXPECT_EQ(nlohmann::json::parse(again.out), j);
 }
 
+TEST(StudyRescoreCliTest, ARescoreKeyRescoresAtTheEndOfStudyRun) {
+  TempDir tmp;
+  const std::string config = tmp / "walk.yaml";
+  WriteFile(config,
+            "study: tiny_auto\nseed: 7\nthreads: 2\n"
+            "problem:\n  type: walking\n  runs: 2\n  episode: {time_limit: 1.0}\n"
+            "  noise: {target_stddev: 0.01}\n"
+            "optimizer: {name: random, params: {batch_size: 4}}\n"
+            "budget: {max_evaluations: 8}\nrescore: {top: 3, runs: 2}\n");
+  const std::string out = tmp / "out";
+  const CliResult run = RunStudyCli("run " + Quote(config) + " --out " + Quote(out));
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_NE(run.err.find("rescore: study best (evaluation "), std::string::npos) << run.err;
+  ASSERT_TRUE(fs::exists(fs::path(out) / "best_rescored.yaml"));
+  // The same numbers as the command on the finished folder.
+  const CliResult r = RunStudyCli("rescore " + Quote(out) + " --top 3 --runs 2 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(ReadFile(fs::path(out) / "rescore.json")),
+            nlohmann::json::parse(r.out));
+  // --resume of the finished study does not rescore again.
+  const CliResult resumed =
+      RunStudyCli("run " + Quote(config) + " --out " + Quote(out) + " --resume");
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_EQ(resumed.err.find("rescore:"), std::string::npos) << resumed.err;
+}
+
 TEST(StudyRescoreCliTest, BadInputIsOneLineAndExitTwo) {
   TempDir tmp;
   const CliResult missing = RunStudyCli("rescore " + Quote(tmp / "nope"));
