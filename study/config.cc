@@ -241,8 +241,8 @@ void ReadRescore(const ConfigReader& root, StudyConfig& config) {
   rescore.Allow("runs");
   rescore.CheckNoUnknownKeys();
   if (dynamic_cast<const WalkingProblem*>(config.problem.get()) == nullptr) {
-    root.Fail("rescore", "only walking studies can be rescored (problem '" +
-                             config.problem->Name() + "')");
+    root.Fail("rescore",
+              "only walking studies can be rescored (problem '" + config.problem->Name() + "')");
   }
   StudyConfig::Rescore r;
   const int64_t top = rescore.GetInt("top", r.top);

@@ -161,8 +161,8 @@ std::string RescoreSummaryLine(const RescoreReport& r) {
          Num(first.study_fitness, 1) + ") scores " + Num(first.selection.fitness, 1) + " on " +
          std::to_string(first.selection.runs.size()) + " unseen runs; chosen evaluation " +
          std::to_string(chosen.index) + " validates at " + Num(r.validation.fitness, 1) + ", " +
-         std::to_string(CountStopped(r.validation.runs)) + "/" + std::to_string(n) +
-         " stopped, " + Num(MeanVx(r.validation.runs), 3) + " m/s -> best_rescored.yaml";
+         std::to_string(CountStopped(r.validation.runs)) + "/" + std::to_string(n) + " stopped, " +
+         Num(MeanVx(r.validation.runs), 3) + " m/s -> best_rescored.yaml";
 }
 
 nlohmann::json RescoreJson(const RescoreReport& r) {

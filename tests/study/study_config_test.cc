@@ -1,10 +1,9 @@
 // LoadStudyConfig in process: defaults, overrides, the YAML -> JSON parameter conversion.
-#include "study/config.h"
-
 #include <gtest/gtest.h>
 
 #include "env/config_reader.h"
 #include "problems/problem.h"
+#include "study/config.h"
 #include "tests/study/study_test_util.h"
 
 namespace walkopt {
@@ -87,8 +86,9 @@ TEST_F(StudyConfigTest, OverridesReplaceTheFileAndOnlySeedChangesTheFingerprint)
 }
 
 TEST_F(StudyConfigTest, BadValuesThrowConfigErrorWithThePath) {
-  const std::string base = "study: s3\nproblem: {type: sphere, dimension: 2}\n"
-                           "optimizer: {name: random}\n";
+  const std::string base =
+      "study: s3\nproblem: {type: sphere, dimension: 2}\n"
+      "optimizer: {name: random}\n";
   auto message = [&](const std::string& extra) {
     try {
       LoadStudyConfig(Write(base + extra));
@@ -111,9 +111,9 @@ TEST_F(StudyConfigTest, BadValuesThrowConfigErrorWithThePath) {
 }
 
 TEST_F(StudyConfigTest, OptimizerStartIsAListOrAnIndividual) {
-  const StudyConfig listed = LoadStudyConfig(Write(
-      "study: w1\nproblem: {type: sphere, dimension: 2}\n"
-      "optimizer: {name: cmaes, start: [0.5, -1]}\nbudget: {max_evaluations: 10}\n"));
+  const StudyConfig listed = LoadStudyConfig(
+      Write("study: w1\nproblem: {type: sphere, dimension: 2}\n"
+            "optimizer: {name: cmaes, start: [0.5, -1]}\nbudget: {max_evaluations: 10}\n"));
   ASSERT_TRUE(listed.start_point.has_value());
   EXPECT_EQ(*listed.start_point, (Vector{0.5, -1}));
   EXPECT_EQ(listed.MakeConfiguredOptimizer()->start_point(), listed.start_point);
@@ -122,10 +122,10 @@ TEST_F(StudyConfigTest, OptimizerStartIsAListOrAnIndividual) {
             (std::vector<double>{0.5, -1}));
 
   // A walking problem takes an individual: its free genes in the genome's order.
-  const StudyConfig walking = LoadStudyConfig(Write(
-      "study: w2\nproblem: {type: walking, runs: 1}\n"
-      "optimizer: {name: ga, start: " WALKOPT_SOURCE_DIR
-      "/configs/individuals/paper_table4_flat.yaml}\nbudget: {max_evaluations: 10}\n"));
+  const StudyConfig walking = LoadStudyConfig(
+      Write("study: w2\nproblem: {type: walking, runs: 1}\n"
+            "optimizer: {name: ga, start: " WALKOPT_SOURCE_DIR
+            "/configs/individuals/paper_table4_flat.yaml}\nbudget: {max_evaluations: 10}\n"));
   ASSERT_TRUE(walking.start_point.has_value());
   ASSERT_EQ(walking.start_point->size(), 10u);
   EXPECT_DOUBLE_EQ(walking.start_point->front(), 295.0);  // T comes first
@@ -154,8 +154,9 @@ TEST_F(StudyConfigTest, OptimizerStartIsAListOrAnIndividual) {
 }
 
 TEST_F(StudyConfigTest, RescoreIsAWalkingPostProcessOutsideTheFingerprint) {
-  const std::string walking = "study: r1\nproblem: {type: walking, runs: 1}\n"
-                              "optimizer: {name: random}\nbudget: {max_evaluations: 10}\n";
+  const std::string walking =
+      "study: r1\nproblem: {type: walking, runs: 1}\n"
+      "optimizer: {name: random}\nbudget: {max_evaluations: 10}\n";
   const StudyConfig plain = LoadStudyConfig(Write(walking));
   EXPECT_FALSE(plain.rescore.has_value());
   const StudyConfig with = LoadStudyConfig(Write(walking + "rescore: {top: 4}\n"));
