@@ -105,6 +105,10 @@ GenomeSpec GenomeSpec::PaperDefault() {
       Fixed("Or", 0.0, "hip roll neutral angle (rad)"),
       Fixed("Cb", 0.0, "knee pitch amplitude, second half-cycle (rad)"),
       Fixed("Eb", 0.0, "hip roll amplitude, second half-cycle (rad)"),
+      // Beyond the paper (whose gait is open loop): steering by step length.
+      Fixed("Ky", 0.0,
+            "heading feedback gain: hip pitch amplitudes x (1 + Ky yaw) left, (1 - Ky yaw) "
+            "right, yaw = torso yaw (rad); 0 = the paper's open-loop gait"),
   };
   return spec;
 }

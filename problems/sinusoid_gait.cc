@@ -31,18 +31,25 @@ double SinusoidGait::Oscillator::Angle() const {
   return offset + ramp * amplitude * std::sin(2.0 * std::numbers::pi * phase);
 }
 
-void SinusoidGait::Oscillator::Advance(double dphase) {
+bool SinusoidGait::Oscillator::Advance(double dphase) {
   phase += dphase;
   if (phase + kWrapTolerance >= 1.0) {
     // The authors' rule, taken literally: the phase restarts at 0 rather than at phase - 1, so
     // every cycle after the first rounds up to a whole number of ticks.
     phase = 0.0;
     ramp = std::min(1.0, ramp + 0.25);  // equation 4: n/4 for the first 4 cycles
+    return true;
   }
+  return false;
 }
 
 SinusoidGait::SinusoidGait(const std::map<std::string, double>& genes, double control_tick_s)
     : period_s_(Gene(genes, "T") / 1000.0), tick_s_(control_tick_s) {
+  // Individual files written before Ky existed have no Ky: they are open-loop gaits.
+  if (auto it = genes.find("Ky"); it != genes.end()) heading_gain_ = it->second;
+  if (!std::isfinite(heading_gain_)) {
+    throw std::invalid_argument("sinusoid gait: gene Ky must be finite");
+  }
   if (!(period_s_ > 0) || !std::isfinite(period_s_)) {
     throw std::invalid_argument("sinusoid gait: gene T must be a positive period in ms");
   }
@@ -84,15 +91,22 @@ void SinusoidGait::Reset() {
     o.ramp = 0.0;
   }
   tick_ = 0;
+  steer_ = yaw_sum_ = 0.0;
+  yaw_count_ = 0;
 }
 
-std::vector<double> SinusoidGait::NextTargets() {
+std::vector<double> SinusoidGait::NextTargets(double torso_yaw) {
   std::vector<double> targets;
   targets.reserve(JointNames().size());
+  const double steer = steer_;
   for (int side = 0; side < 2; ++side) {
     const Oscillator* o = &oscillators_[side * kPerSide];
     const double hip_roll = o[kHipRoll].Angle();
-    const double hip_pitch = o[kHipPitch].Angle();
+    double hip_pitch = o[kHipPitch].Angle();
+    if (steer != 0.0) {
+      const double factor = std::clamp(side == 0 ? 1.0 + steer : 1.0 - steer, 0.0, 2.0);
+      hip_pitch = o[kHipPitch].offset + factor * (hip_pitch - o[kHipPitch].offset);
+    }
     const double knee = o[kKnee].Angle();
     targets.push_back(hip_roll);
     targets.push_back(hip_pitch);
@@ -105,7 +119,20 @@ std::vector<double> SinusoidGait::NextTargets() {
   targets.push_back(oscillators_[kPerSide + kShoulder].Angle());
 
   const double dphase = tick_s_ / period_s_;
-  for (auto& o : oscillators_) o.Advance(dphase);
+  bool left_hip_wrapped = false;
+  for (size_t i = 0; i < oscillators_.size(); ++i) {
+    const bool wrapped = oscillators_[i].Advance(dphase);
+    if (i == kHipPitch) left_hip_wrapped = wrapped;
+  }
+  if (heading_gain_ != 0.0) {
+    yaw_sum_ += torso_yaw;
+    ++yaw_count_;
+    if (left_hip_wrapped) {
+      steer_ = heading_gain_ * yaw_sum_ / yaw_count_;
+      yaw_sum_ = 0.0;
+      yaw_count_ = 0;
+    }
+  }
   ++tick_;
   return targets;
 }

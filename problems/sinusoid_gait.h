@@ -13,6 +13,12 @@ namespace walkopt {
 // beta in the second; f = 0 during the joint's first cycle, +0.25 at each wrap, up to 1.
 // Right joints are half a cycle behind; hip roll is +E left, -E right; ankle pitch =
 // -(hip pitch + knee pitch) and ankle roll = -(hip roll) from the commanded angles.
+// Beyond the paper, gene Ky (default 0, absent = 0) closes a heading loop: the hip pitch
+// amplitudes become alpha (1 + Ky yaw) on the left and (1 - Ky yaw) on the right, so a robot
+// turned left (yaw > 0) lengthens its left steps and turns back; the factor is kept in [0, 2].
+// yaw is the torso yaw averaged over the last gait cycle, taken when the left hip's phase wraps
+// (the torso sways in yaw within every step; feeding that back would shake the gait), so a
+// factor changes only where both hips' sines are zero and the targets never jump.
 class SinusoidGait {
  public:
   // `genes` holds every gene by name (see GenomeSpec::PaperDefault for names).
@@ -25,7 +31,9 @@ class SinusoidGait {
 
   void Reset();
   // Targets for the current tick (before any joint-limit clamp), then advances the phases.
-  std::vector<double> NextTargets();
+  // `torso_yaw` (rad, about the vertical) is only read when Ky != 0.
+  std::vector<double> NextTargets(double torso_yaw = 0.0);
+  bool uses_feedback() const { return heading_gain_ != 0.0; }
   double time() const;  // time of the next tick (s)
 
  private:
@@ -34,11 +42,15 @@ class SinusoidGait {
     double phase;
     double ramp;
     double Angle() const;
-    void Advance(double dphase);
+    bool Advance(double dphase);  // true when the phase wrapped
   };
   std::vector<Oscillator> oscillators_;  // hip roll, hip pitch, knee, shoulder; L then R
   double period_s_;
   double tick_s_;
+  double heading_gain_ = 0.0;
+  double steer_ = 0.0;  // Ky x the last cycle's mean yaw
+  double yaw_sum_ = 0.0;
+  int yaw_count_ = 0;
   int tick_ = 0;
 };
 

@@ -47,8 +47,8 @@ std::unique_ptr<WalkingProblem> WalkingProblem::FromConfig(const ConfigReader& p
   }
   YAML::Node settings = YAML::Clone(problem.node());
   settings["type"] = "walking";
-  return std::make_unique<WalkingProblem>(std::move(env), std::move(genome),
-                                          static_cast<int>(runs), settings);
+  return std::make_unique<WalkingProblem>(std::move(env), std::move(genome), static_cast<int>(runs),
+                                          settings);
 }
 
 int WalkingProblem::Dimension() const { return genome_.FreeCount(); }
@@ -68,6 +68,16 @@ uint64_t WalkingProblem::RunSeed(uint64_t seed, int run) {
   return z ^ (z >> 31);
 }
 
+namespace {
+
+// Yaw (rad, about the world's vertical) of the torso quaternion in observation[3..6] (w, x, y, z).
+double TorsoYaw(const std::vector<double>& observation) {
+  const double w = observation[3], x = observation[4], y = observation[5], z = observation[6];
+  return std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
+}
+
+}  // namespace
+
 WalkingEnv* WalkingProblem::env() { return walking_env_.get(); }
 
 RunRecord WalkingProblem::RunEpisode(const std::map<std::string, double>& genes, uint64_t seed,
@@ -84,16 +94,17 @@ RunRecord WalkingProblem::RunEpisode(const std::map<std::string, double>& genes,
     auto it = std::find(gait_joints.begin(), gait_joints.end(), actuated[a]);
     if (it != gait_joints.end()) source[a] = static_cast<int>(it - gait_joints.begin());
   }
-  env.Reset(seed);
+  std::vector<double> observation = env.Reset(seed);
   std::vector<double> action = env.JointAngles();
   while (!env.done()) {
     const double t = env.time();
-    const std::vector<double> targets = gait.NextTargets();
+    const std::vector<double> targets =
+        gait.NextTargets(gait.uses_feedback() ? TorsoYaw(observation) : 0.0);
     if (trace) trace(t, gait_joints, targets);
     for (size_t a = 0; a < actuated.size(); ++a) {
       if (source[a] >= 0) action[a] = targets[source[a]];
     }
-    env.Step(action);
+    observation = env.Step(action).observation;
   }
   RunRecord r;
   r.seed = seed;

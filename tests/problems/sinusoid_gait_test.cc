@@ -153,6 +153,44 @@ TEST(SinusoidGaitTest, AnklesCompensateCommandedHipAndKnee) {
   }
 }
 
+TEST(SinusoidGaitTest, HeadingGainScalesHipPitchAmplitudesAgainstTheYaw) {
+  SinusoidGait open(Genes(), kTick);
+  std::map<std::string, double> genes = Genes();
+  genes["Ky"] = 2.0;
+  SinusoidGait steered(genes, kTick);
+  EXPECT_FALSE(open.uses_feedback());
+  EXPECT_TRUE(steered.uses_feedback());
+  SinusoidGait reference(Genes(), kTick);
+  const auto plain_ticks = RunTicks(reference, 43);
+  const auto plain = plain_ticks.back();
+  for (int i = 0; i < 42; ++i) {
+    open.NextTargets(0.1);  // ignored: Ky = 0
+    const auto targets = steered.NextTargets(0.1);
+    // The loop acts on the mean yaw of a finished cycle: the first cycle (ticks 0-9,
+    // T = 10 ticks) is the open-loop gait.
+    if (i < 10) {
+      EXPECT_EQ(targets, plain_ticks[i]) << i;
+    }
+  }
+  const auto o = open.NextTargets(0.1);
+  const auto t = steered.NextTargets(0.1);
+  EXPECT_EQ(o, plain);  // Ky = 0 is the paper's open-loop gait, bit for bit
+  // Yaw 0.1 rad, Ky 2: left amplitude x 1.2, right x 0.8, around the neutral angle Oc.
+  EXPECT_NEAR(t[kLHipPitch], -0.3 + 1.2 * (plain[kLHipPitch] + 0.3), kTol);
+  EXPECT_NEAR(t[kRHipPitch], -0.3 + 0.8 * (plain[kRHipPitch] + 0.3), kTol);
+  EXPECT_DOUBLE_EQ(t[kLAnklePitch], -(t[kLHipPitch] + t[kLKnee]));  // ankles follow
+  EXPECT_EQ(t[kLKnee], plain[kLKnee]);
+  // The factor stays within [0, 2]: a huge yaw stops the right leg's swing, doubles the left.
+  SinusoidGait saturated(genes, kTick);
+  std::vector<double> big;
+  for (int i = 0; i < 43; ++i) big = saturated.NextTargets(5.0);
+  EXPECT_NEAR(big[kLHipPitch], -0.3 + 2.0 * (plain[kLHipPitch] + 0.3), kTol);
+  EXPECT_NEAR(big[kRHipPitch], -0.3, kTol);
+  // Files without Ky are open-loop gaits; a non-finite gain is an error.
+  genes["Ky"] = std::nan("");
+  EXPECT_THROW(SinusoidGait(genes, kTick), std::invalid_argument);
+}
+
 TEST(SinusoidGaitTest, HipRollMirroredOnTheRight) {
   SinusoidGait gait(Genes(), kTick);
   const auto t = RunTicks(gait, 50);
