@@ -81,7 +81,7 @@ double TorsoYaw(const std::vector<double>& observation) {
 WalkingEnv* WalkingProblem::env() { return walking_env_.get(); }
 
 RunRecord WalkingProblem::RunEpisode(const std::map<std::string, double>& genes, uint64_t seed,
-                                     const TraceFn& trace) {
+                                     const TraceFn& trace, const StepFn& after_step) {
   if (!walking_env_) walking_env_ = std::make_unique<WalkingEnv>(env_);
   WalkingEnv& env = *walking_env_;
   const double tick = env_.episode.control_tick;
@@ -105,6 +105,7 @@ RunRecord WalkingProblem::RunEpisode(const std::map<std::string, double>& genes,
       if (source[a] >= 0) action[a] = targets[source[a]];
     }
     observation = env.Step(action).observation;
+    if (after_step) after_step(env, action, observation);
   }
   RunRecord r;
   r.seed = seed;

@@ -22,6 +22,11 @@ class WalkingEnv;
 using TraceFn = std::function<void(double, const std::vector<std::string>&,
                                    const std::vector<double>&)>;
 
+// Per-tick hook after each control tick: the env (joint angles, last servo torques), the
+// action sent (targets before the env's limit clamp) and the observation Step() returned.
+using StepFn = std::function<void(const WalkingEnv&, const std::vector<double>& action,
+                                  const std::vector<double>& observation)>;
+
 // The walking-gait problem: genome -> sinusoid gait -> `runs` episodes -> mean eq-5 score.
 // Maximised. Owns one WalkingEnv (built lazily), so Clone() per worker thread.
 class WalkingProblem : public Problem {
@@ -54,7 +59,7 @@ class WalkingProblem : public Problem {
 
   // One episode of a full gene map (free and fixed genes). `trace` gets every tick's targets.
   RunRecord RunEpisode(const std::map<std::string, double>& genes, uint64_t seed,
-                       const TraceFn& trace = nullptr);
+                       const TraceFn& trace = nullptr, const StepFn& after_step = nullptr);
   // The environment of the last episode (its torso / body trajectories), or null.
   WalkingEnv* env();
 

@@ -65,7 +65,8 @@ void WriteRecord(const std::string& file, WalkingEnv& env) {
 }
 
 RunRecord RunFirst(WalkingProblem& problem, const std::map<std::string, double>& genes,
-                   uint64_t seed, const ReplayOptions& options) {
+                   uint64_t seed, const ReplayOptions& options,
+                   std::vector<JointServoSummary>* joints) {
   if (!options.record_file.empty()) {
     // Body recording is switched on through the env, which exists after a first episode.
     if (!problem.env()) problem.RunEpisode(genes, seed);
@@ -83,8 +84,14 @@ RunRecord RunFirst(WalkingProblem& problem, const std::map<std::string, double>&
       rows.push_back(std::move(row));
     };
   }
-  RunRecord run = problem.RunEpisode(genes, seed, trace);
+  JointLog joint_log;
+  RunRecord run = problem.RunEpisode(genes, seed, trace,
+                                     options.joints_file.empty() ? StepFn() : joint_log.Hook());
   if (!options.trace_file.empty()) WriteTrace(options.trace_file, names, rows);
+  if (!options.joints_file.empty()) {
+    joint_log.WriteCsv(options.joints_file);
+    *joints = joint_log.Summary();
+  }
   if (!options.record_file.empty()) WriteRecord(options.record_file, *problem.env());
   return run;
 }
@@ -164,7 +171,7 @@ ReplayResult Replay(const Individual& individual, const ReplayOptions& options) 
       try {
         const uint64_t seed = WalkingProblem::RunSeed(options.seed, r);
         result.runs[static_cast<size_t>(r)] =
-            r == 0 ? RunFirst(problem, individual.genes, seed, options)
+            r == 0 ? RunFirst(problem, individual.genes, seed, options, &result.joints)
                    : problem.RunEpisode(individual.genes, seed);
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
@@ -233,6 +240,7 @@ nlohmann::json ReplayJson(const ReplayResult& result) {
   j["runs"] = nlohmann::json::array();
   for (const auto& r : result.runs) j["runs"].push_back(RunJson(r));
   j["fitness"] = result.fitness;
+  if (!result.joints.empty()) j["joints"] = JointSummaryJson(result.joints);
   return j;
 }
 

@@ -3,15 +3,15 @@
 
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "problems/individual.h"
 #include "problems/problem.h"
 #include "problems/walking_problem.h"
+#include "study/joint_log.h"
 
 namespace walkopt {
 
@@ -23,8 +23,9 @@ struct ReplayOptions {
   std::optional<double> max_distance;  // m; 0 = none
   uint64_t seed = 0;                   // run r uses WalkingProblem::RunSeed(seed, r)
   int threads = 1;                     // runs in parallel (0 = all cores)
-  std::string trace_file;   // CSV of the gait's targets per tick (first run)
-  std::string record_file;  // CSV of every body's pose per tick (first run)
+  std::string trace_file;              // CSV of the gait's targets per tick (first run)
+  std::string record_file;             // CSV of every body's pose per tick (first run)
+  std::string joints_file;  // CSV of every joint's target, angle, speed, torque (first run)
 };
 
 struct ReplayResult {
@@ -33,7 +34,8 @@ struct ReplayResult {
   double time_limit = 0;
   double max_distance = 0;
   std::vector<RunRecord> runs;
-  double fitness = 0;  // mean score
+  double fitness = 0;                     // mean score
+  std::vector<JointServoSummary> joints;  // first run, when joints_file is set
 };
 
 // An individual file, or a results folder (its best.yaml). Throws ConfigError.

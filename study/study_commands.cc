@@ -89,7 +89,7 @@ struct ReplayFlags {
   std::optional<int> runs;
   std::optional<std::string> terrain;
   std::optional<uint64_t> seed;
-  std::string trace, record;
+  std::string trace, record, joints;
   bool no_time_limit = false;
   std::optional<double> max_distance;
   int threads = 1;
@@ -107,6 +107,9 @@ void RegisterReplay(CLI::App& app, int& exit_code) {
                      "evaluation seed, else 0)");
   replay->add_option("--trace", f->trace, "Write the gait's joint targets per tick (first run)");
   replay->add_option("--record", f->record, "Write every body's pose per tick (first run)");
+  replay->add_option("--joints", f->joints,
+                     "Write every joint's target, angle, speed and torque per tick (first run) "
+                     "and print how often each motor is at its limit");
   replay->add_flag("--no-time-limit", f->no_time_limit, "Walk until a fall (or --max-distance)");
   replay->add_option("--max-distance", f->max_distance, "End a run after this distance (m)");
   replay->add_option("--threads", f->threads, "Runs in parallel (0 = all cores)");
@@ -119,6 +122,7 @@ void RegisterReplay(CLI::App& app, int& exit_code) {
     options.seed = f->seed ? *f->seed : DefaultReplaySeed(f->input);
     options.trace_file = f->trace;
     options.record_file = f->record;
+    options.joints_file = f->joints;
     if (f->no_time_limit) options.time_limit = 0;
     options.max_distance = f->max_distance;
     options.threads = f->threads;
@@ -134,6 +138,10 @@ void RegisterReplay(CLI::App& app, int& exit_code) {
                 << "\n\n"
                 << FormatRunTable(result.runs)
                 << "\nfitness (mean score): " << FormatDouble(result.fitness) << "\n";
+      if (!result.joints.empty()) {
+        std::cout << "\nservos, run 1 (saturated: torque at the motor's torque-speed line):\n\n"
+                  << FormatJointSummary(result.joints);
+      }
     }
     exit_code = 0;
   });

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "problems/individual.h"
@@ -65,6 +66,52 @@ TEST(StudyReplayCliTest, JsonTableTraceAndRecord) {
   EXPECT_EQ(SplitCsvLine(rec[0])[1], "torso_x");
   for (size_t i = 1; i < rec.size(); ++i) ASSERT_EQ(SplitCsvLine(rec[i]).size(), columns) << i;
   EXPECT_GE(rec.size(), lines.size() - 1);  // the initial pose plus every tick
+}
+
+// --joints: every actuated joint's target, angle, speed and torque per tick, and how often its
+// motor is at its limit. The paper's Table 4 gait asks its knees for ~70 rad/s: they run near
+// the motors' no-load speed and lag far behind their targets.
+TEST(StudyReplayCliTest, JointsLogShowsTheServosAtTheirLimits) {
+  TempDir tmp;
+  const std::string joints = tmp / "joints.csv";
+  const CliResult r = RunStudyCli("replay " + Quote(SourcePath(kTable4)) +
+                                  " --runs 1 --json --joints " + Quote(joints));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = Json(r.out);
+  ASSERT_EQ(j["joints"].size(), 12u);
+  const auto lines = Lines(ReadFile(joints));
+  const auto header = SplitCsvLine(lines[0]);
+  ASSERT_EQ(header.size(), 1u + 4 * 12);
+  EXPECT_EQ(header[0], "time");
+  const double ticks = j["runs"][0]["duration_s"].get<double>() / 0.025;
+  EXPECT_NEAR(static_cast<double>(lines.size() - 1), ticks, 1.0);
+  std::map<std::string, nlohmann::json> by_joint;
+  for (const auto& joint : j["joints"]) {
+    by_joint[joint["joint"].get<std::string>()] = joint;
+    for (const char* share : {"saturated_share", "near_no_load_share"}) {
+      EXPECT_GE(joint[share].get<double>(), 0.0);
+      EXPECT_LE(joint[share].get<double>(), 1.0);
+    }
+    EXPECT_GE(joint["rms_error"].get<double>(), 0.0);
+  }
+  ASSERT_TRUE(by_joint.count("RKneePitch"));
+  EXPECT_DOUBLE_EQ(by_joint["RKneePitch"]["no_load_speed"].get<double>(), 6.963);
+  EXPECT_GT(by_joint["RKneePitch"]["near_no_load_share"].get<double>(), 0.2);
+  EXPECT_GT(by_joint["RKneePitch"]["rms_error"].get<double>(), 0.2);
+  // The hip rolls barely move in this gait and track closely.
+  EXPECT_LT(by_joint["RHipRoll"]["rms_error"].get<double>(), 0.05);
+  // Columns: per joint its target, angle, speed and torque; every row complete.
+  const auto first = SplitCsvLine(lines[1]);
+  ASSERT_EQ(first.size(), header.size());
+  EXPECT_EQ(header[1], "LHipRoll_target");
+  EXPECT_EQ(header[4], "LHipRoll_torque");
+  for (size_t i = 1; i < lines.size(); ++i) ASSERT_EQ(SplitCsvLine(lines[i]).size(), header.size());
+
+  // The table form prints the servo summary after the run table.
+  const CliResult table =
+      RunStudyCli("replay " + Quote(SourcePath(kTable4)) + " --runs 1 --joints " + Quote(joints));
+  ASSERT_EQ(table.code, 0) << table.err;
+  EXPECT_NE(table.out.find("| RKneePitch | 8.51 | 6.96 |"), std::string::npos) << table.out;
 }
 
 TEST(StudyReplayCliTest, TableAndFlagOverrides) {
@@ -135,7 +182,8 @@ TEST(StudyWalkingRunCliTest, TinyStudyReplayAndCheck) {
   EXPECT_EQ(j["fitness"].get<double>(), summary["best"]["fitness"].get<double>());
   EXPECT_EQ(j["runs"], summary["best"]["runs"]);
 
-  const CliResult check = RunStudyCli("check " + Quote(out) + " --long-runs 1 --fresh-runs 2 --json");
+  const CliResult check =
+      RunStudyCli("check " + Quote(out) + " --long-runs 1 --fresh-runs 2 --json");
   ASSERT_EQ(check.code, 0) << check.err;
   const nlohmann::json c = Json(check.out);
   EXPECT_EQ(c["terrain"], "flat");
