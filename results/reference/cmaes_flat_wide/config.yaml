@@ -1,0 +1,39 @@
+study: cmaes_flat_wide
+seed: 100
+threads: 0
+output: results/cmaes_flat_wide
+checkpoint_every: 1
+problem:
+  type: walking
+  runs: 3
+  terrain:
+    type: flat
+  episode:
+    control_tick: 0.025
+    time_limit: 15.0
+    fall_drop: 0.15
+  noise:
+    initial_joint_stddev: 0.01
+    target_stddev: 0.005
+    friction_rel_stddev: 0.05
+  genome:
+    - name: Oc
+      lower: -1.0
+      upper: 0.0
+    - name: C
+      lower: 0.0
+      upper: 3.1
+    - name: Dp
+      lower: 0.0
+      upper: 1.5
+    - name: Dn
+      lower: 0.0
+      upper: 1.5
+optimizer:
+  name: cmaes
+  params:
+    restarts: "bipop"
+budget:
+  max_evaluations: 2550
+  max_generations: 0
+  max_wall_seconds: 0
