@@ -109,6 +109,9 @@ GenomeSpec GenomeSpec::PaperDefault() {
       Fixed("Ky", 0.0,
             "heading feedback gain: hip pitch amplitudes x (1 + Ky yaw) left, (1 - Ky yaw) "
             "right, yaw = torso yaw (rad); 0 = the paper's open-loop gait"),
+      Fixed("Kl", 0.0,
+            "lateral gain of the heading loop (rad per m): it steers on yaw + Kl dy, dy the "
+            "torso's sideways offset from the start, so the robot turns back to its line"),
   };
   return spec;
 }

@@ -47,8 +47,9 @@ SinusoidGait::SinusoidGait(const std::map<std::string, double>& genes, double co
     : period_s_(Gene(genes, "T") / 1000.0), tick_s_(control_tick_s) {
   // Individual files written before Ky existed have no Ky: they are open-loop gaits.
   if (auto it = genes.find("Ky"); it != genes.end()) heading_gain_ = it->second;
-  if (!std::isfinite(heading_gain_)) {
-    throw std::invalid_argument("sinusoid gait: gene Ky must be finite");
+  if (auto it = genes.find("Kl"); it != genes.end()) lateral_gain_ = it->second;
+  if (!std::isfinite(heading_gain_) || !std::isfinite(lateral_gain_)) {
+    throw std::invalid_argument("sinusoid gait: genes Ky and Kl must be finite");
   }
   if (!(period_s_ > 0) || !std::isfinite(period_s_)) {
     throw std::invalid_argument("sinusoid gait: gene T must be a positive period in ms");
@@ -95,7 +96,7 @@ void SinusoidGait::Reset() {
   yaw_count_ = 0;
 }
 
-std::vector<double> SinusoidGait::NextTargets(double torso_yaw) {
+std::vector<double> SinusoidGait::NextTargets(double torso_yaw, double lateral_offset) {
   std::vector<double> targets;
   targets.reserve(JointNames().size());
   const double steer = steer_;
@@ -125,7 +126,7 @@ std::vector<double> SinusoidGait::NextTargets(double torso_yaw) {
     if (i == kHipPitch) left_hip_wrapped = wrapped;
   }
   if (heading_gain_ != 0.0) {
-    yaw_sum_ += torso_yaw;
+    yaw_sum_ += torso_yaw + lateral_gain_ * lateral_offset;
     ++yaw_count_;
     if (left_hip_wrapped) {
       steer_ = heading_gain_ * yaw_sum_ / yaw_count_;

@@ -16,6 +16,8 @@ namespace walkopt {
 // Beyond the paper, gene Ky (default 0, absent = 0) closes a heading loop: the hip pitch
 // amplitudes become alpha (1 + Ky yaw) on the left and (1 - Ky yaw) on the right, so a robot
 // turned left (yaw > 0) lengthens its left steps and turns back; the factor is kept in [0, 2].
+// Gene Kl (default 0) adds the sideways offset: the loop steers on yaw + Kl dy, so a robot
+// that has crabbed left of its start line (dy > 0) heads back to it.
 // yaw is the torso yaw averaged over the last gait cycle, taken when the left hip's phase wraps
 // (the torso sways in yaw within every step; feeding that back would shake the gait), so a
 // factor changes only where both hips' sines are zero and the targets never jump.
@@ -31,8 +33,9 @@ class SinusoidGait {
 
   void Reset();
   // Targets for the current tick (before any joint-limit clamp), then advances the phases.
-  // `torso_yaw` (rad, about the vertical) is only read when Ky != 0.
-  std::vector<double> NextTargets(double torso_yaw = 0.0);
+  // `torso_yaw` (rad, about the vertical) and `lateral_offset` (m, the torso's dy since the
+  // start) are only read when Ky != 0.
+  std::vector<double> NextTargets(double torso_yaw = 0.0, double lateral_offset = 0.0);
   bool uses_feedback() const { return heading_gain_ != 0.0; }
   double time() const;  // time of the next tick (s)
 
@@ -48,6 +51,7 @@ class SinusoidGait {
   double period_s_;
   double tick_s_;
   double heading_gain_ = 0.0;
+  double lateral_gain_ = 0.0;
   double steer_ = 0.0;  // Ky x the last cycle's mean yaw
   double yaw_sum_ = 0.0;
   int yaw_count_ = 0;

@@ -99,7 +99,8 @@ RunRecord WalkingProblem::RunEpisode(const std::map<std::string, double>& genes,
   while (!env.done()) {
     const double t = env.time();
     const std::vector<double> targets =
-        gait.NextTargets(gait.uses_feedback() ? TorsoYaw(observation) : 0.0);
+        gait.uses_feedback() ? gait.NextTargets(TorsoYaw(observation), env.dy())
+                             : gait.NextTargets();
     if (trace) trace(t, gait_joints, targets);
     for (size_t a = 0; a < actuated.size(); ++a) {
       if (source[a] >= 0) action[a] = targets[source[a]];

@@ -141,6 +141,7 @@ TEST_F(IndividualTest, NameDefaultsToFileStem) {
   EXPECT_EQ(ind.genes.at("E"), -0.0128);
   // Written before the heading gene existed: read as the open-loop gait it always was.
   EXPECT_EQ(ind.genes.at("Ky"), 0.0);
+  EXPECT_EQ(ind.genes.at("Kl"), 0.0);
 }
 
 TEST_F(IndividualTest, LoadErrorsNameFileAndKey) {

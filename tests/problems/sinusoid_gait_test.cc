@@ -186,6 +186,13 @@ TEST(SinusoidGaitTest, HeadingGainScalesHipPitchAmplitudesAgainstTheYaw) {
   for (int i = 0; i < 43; ++i) big = saturated.NextTargets(5.0);
   EXPECT_NEAR(big[kLHipPitch], -0.3 + 2.0 * (plain[kLHipPitch] + 0.3), kTol);
   EXPECT_NEAR(big[kRHipPitch], -0.3, kTol);
+  // Kl adds the sideways offset: yaw 0.1 rad and dy 0.2 m with Kl 0.5 steer like yaw 0.2 rad.
+  genes["Kl"] = 0.5;
+  SinusoidGait lateral(genes, kTick);
+  std::vector<double> l;
+  for (int i = 0; i < 43; ++i) l = lateral.NextTargets(0.1, 0.2);
+  EXPECT_NEAR(l[kLHipPitch], -0.3 + 1.4 * (plain[kLHipPitch] + 0.3), kTol);
+  EXPECT_NEAR(l[kRHipPitch], -0.3 + 0.6 * (plain[kRHipPitch] + 0.3), kTol);
   // Files without Ky are open-loop gaits; a non-finite gain is an error.
   genes["Ky"] = std::nan("");
   EXPECT_THROW(SinusoidGait(genes, kTick), std::invalid_argument);
