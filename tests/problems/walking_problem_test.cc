@@ -1,10 +1,11 @@
 #include "problems/walking_problem.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
+#include <map>
 #include <set>
-
-#include <gtest/gtest.h>
 
 #include "env/walking_env.h"
 #include "problems/individual.h"
@@ -22,8 +23,8 @@ std::unique_ptr<WalkingProblem> ShortProblem(int runs, double time_limit, bool n
 }
 
 std::vector<double> PaperFlatX(const WalkingProblem& p) {
-  const Individual ind =
-      LoadIndividual(std::string(WALKOPT_SOURCE_DIR) + "/configs/individuals/paper_table4_flat.yaml");
+  const Individual ind = LoadIndividual(std::string(WALKOPT_SOURCE_DIR) +
+                                        "/configs/individuals/paper_table4_flat.yaml");
   return p.genome().Compress(ind.genes);
 }
 
@@ -67,8 +68,7 @@ TEST(WalkingProblemTest, RecordHoldsThePaperTableColumns) {
   EXPECT_LE(r.duration_s, 2.0 + 1e-9);
   EXPECT_NEAR(r.distance, std::hypot(r.dx, r.dy), 1e-12);
   EXPECT_NEAR(r.vx, r.dx / r.duration_s, 1e-12);
-  EXPECT_NEAR(r.score, PaperScore(static_cast<int>(std::lround(r.duration_s / 0.025)), r.dx,
-                                  r.dy),
+  EXPECT_NEAR(r.score, PaperScore(static_cast<int>(std::lround(r.duration_s / 0.025)), r.dx, r.dy),
               1e-9);
   EXPECT_FALSE(r.end_reason.empty());
   EXPECT_EQ(e.residuals.size(), 1u);
@@ -97,16 +97,17 @@ TEST(WalkingProblemTest, BadGenomesAreScoredNotThrown) {
 
 TEST(WalkingProblemTest, TraceGivesTheGaitTargetsBeforeClamping) {
   auto p = ShortProblem(1, 1.0, false);
-  const Individual ind =
-      LoadIndividual(std::string(WALKOPT_SOURCE_DIR) + "/configs/individuals/paper_table4_flat.yaml");
+  const Individual ind = LoadIndividual(std::string(WALKOPT_SOURCE_DIR) +
+                                        "/configs/individuals/paper_table4_flat.yaml");
   std::vector<std::vector<double>> rows;
   std::vector<double> times;
-  p->RunEpisode(ind.genes, 1, [&](double t, const std::vector<std::string>& names,
-                                  const std::vector<double>& targets) {
-    EXPECT_EQ(names, SinusoidGait::JointNames());
-    times.push_back(t);
-    rows.push_back(targets);
-  });
+  p->RunEpisode(
+      ind.genes, 1,
+      [&](double t, const std::vector<std::string>& names, const std::vector<double>& targets) {
+        EXPECT_EQ(names, SinusoidGait::JointNames());
+        times.push_back(t);
+        rows.push_back(targets);
+      });
   SinusoidGait gait(ind.genes, 0.025);
   ASSERT_FALSE(rows.empty());
   for (size_t k = 0; k < rows.size(); ++k) {
@@ -132,6 +133,39 @@ TEST(WalkingProblemTest, ConfigErrorsNameTheKey) {
   EXPECT_THROW(parse("{type: walking, episode: {tick: 0.02}}"), ConfigError);
   EXPECT_THROW(parse("{type: walking, runs: 0}"), ConfigError);
   EXPECT_THROW(parse("{type: walking, env: {contact: {stiffness: -1}}}"), ConfigError);
+}
+
+// The heading loop does what it is for: the robust flat gait, which curves when open loop,
+// walks straighter with Ky = 0.1 (configs/individuals/cmaes_flat_refine_heading.yaml). Each run
+// ends 20 m from the start (about 45 s); measured dx over 4 seeds: 16.2-18.9 m open loop,
+// 19.0-20.0 m with the loop.
+TEST(WalkingProblemTest, HeadingLoopStraightensTheRobustFlatGait) {
+  EnvConfig env;
+  env.episode.time_limit = 0;  // until the distance cap
+  env.episode.max_distance = 20.0;
+  env.noise.initial_joint_stddev = 0.01;
+  env.noise.target_stddev = 0.005;
+  env.noise.friction_rel_stddev = 0.05;
+  WalkingProblem problem(env, GenomeSpec::PaperDefault(), 1, YAML::Node());
+  std::map<std::string, double> genes =
+      LoadIndividual(std::string(WALKOPT_SOURCE_DIR) +
+                     "/configs/individuals/cmaes_flat_refine_heading.yaml")
+          .genes;
+  ASSERT_EQ(genes.at("Ky"), 0.1);
+  auto mean_dx = [&](double ky) {
+    genes["Ky"] = ky;
+    double sum = 0;
+    for (int r = 0; r < 4; ++r) {
+      const RunRecord run = problem.RunEpisode(genes, WalkingProblem::RunSeed(11, r));
+      EXPECT_FALSE(run.fell) << "Ky " << ky << " run " << r;
+      sum += run.dx;
+    }
+    return sum / 4;
+  };
+  const double open_loop = mean_dx(0.0);
+  const double closed_loop = mean_dx(0.1);
+  EXPECT_GT(closed_loop, open_loop + 1.0);
+  EXPECT_GT(closed_loop, 19.0);
 }
 
 TEST(WalkingProblemTest, ClonesEvaluateIdentically) {
