@@ -282,7 +282,8 @@ TEST_F(BenchCliTest, ResumeWithoutTracesCsvKeepsTheRunsWithoutTraces) {
 }
 
 TEST_F(BenchCliTest, ShippedConfigsValidate) {
-  for (const char* name : {"smoke", "test_functions", "walking"}) {
+  for (const char* name :
+       {"smoke", "test_functions", "walking", "walking_compare", "walking_free"}) {
     const std::string file = SourcePath("configs/bench/" + std::string(name) + ".yaml");
     const CliResult o = RunStudyCli("bench " + file + " --dry-run --out " + (dir_ / name).string());
     EXPECT_EQ(o.code, 0) << name << ": " << o.err;

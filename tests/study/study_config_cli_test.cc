@@ -1,8 +1,8 @@
 // Config validation through the real binary: every kind of bad input is one line on stderr,
 // exit code 2, and nothing written.
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "tests/study/study_test_util.h"
 
@@ -14,7 +14,9 @@ std::string SphereConfig(const std::string& out_dir) {
   return "study: cfg\n"
          "seed: 3\n"
          "threads: 1\n"
-         "output: " + out_dir + "\n"
+         "output: " +
+         out_dir +
+         "\n"
          "problem: {type: sphere, dimension: 3}\n"
          "optimizer:\n"
          "  name: ga\n"
@@ -82,15 +84,15 @@ TEST(StudyConfigCliTest, WrongTypeNamesTheKeyAndTheValue) {
 }
 
 TEST(StudyConfigCliTest, BadOptimizerParameterNamesItsPath) {
-  const Failure f = ExpectConfigError(
-      Replace(SphereConfig("__OUT__"), "{population: 10}", "{population: -4}"));
+  const Failure f =
+      ExpectConfigError(Replace(SphereConfig("__OUT__"), "{population: 10}", "{population: -4}"));
   EXPECT_NE(f.err.find(": optimizer.params.population: "), std::string::npos) << f.err;
 }
 
 TEST(StudyConfigCliTest, UnknownOptimizerSuggestsTheClosestName) {
   const Failure f = ExpectConfigError(Replace(SphereConfig("__OUT__"), "name: ga", "name: gaa"));
-  EXPECT_EQ(f.err,
-            "study: " + f.file + ": optimizer.name: unknown optimizer 'gaa' (did you mean 'ga'?)\n");
+  EXPECT_EQ(f.err, "study: " + f.file +
+                       ": optimizer.name: unknown optimizer 'gaa' (did you mean 'ga'?)\n");
 }
 
 TEST(StudyConfigCliTest, UnknownProblemSuggestsTheClosestName) {
@@ -105,22 +107,22 @@ TEST(StudyConfigCliTest, UnknownProblemSuggestsTheClosestName) {
 }
 
 TEST(StudyConfigCliTest, MissingBudgetLimitIsAnError) {
-  const Failure f = ExpectConfigError(
-      Replace(SphereConfig("__OUT__"), "budget: {max_generations: 2}\n", ""));
+  const Failure f =
+      ExpectConfigError(Replace(SphereConfig("__OUT__"), "budget: {max_generations: 2}\n", ""));
   EXPECT_NE(f.err.find(": budget: set at least one of"), std::string::npos) << f.err;
 }
 
 TEST(StudyConfigCliTest, GenomeBoundWithLowerAboveUpperIsAnError) {
-  const Failure f = ExpectConfigError(Replace(
-      SphereConfig("__OUT__"), "problem: {type: sphere, dimension: 3}",
-      "problem:\n  type: walking\n  genome:\n    - {name: T, lower: 600, upper: 200}"));
+  const Failure f = ExpectConfigError(
+      Replace(SphereConfig("__OUT__"), "problem: {type: sphere, dimension: 3}",
+              "problem:\n  type: walking\n  genome:\n    - {name: T, lower: 600, upper: 200}"));
   EXPECT_NE(f.err.find(": problem.genome"), std::string::npos) << f.err;
 }
 
 TEST(StudyConfigCliTest, MissingModelFileIsAnError) {
-  const Failure f = ExpectConfigError(
-      Replace(SphereConfig("__OUT__"), "problem: {type: sphere, dimension: 3}",
-              "problem:\n  type: walking\n  env: {urdf: /nonexistent/nao.urdf}"));
+  const Failure f =
+      ExpectConfigError(Replace(SphereConfig("__OUT__"), "problem: {type: sphere, dimension: 3}",
+                                "problem:\n  type: walking\n  env: {urdf: /nonexistent/nao.urdf}"));
   EXPECT_NE(f.err.find(": problem.env.urdf: "), std::string::npos) << f.err;
 }
 
@@ -146,11 +148,23 @@ TEST(StudyConfigCliTest, ExistingResultsAreNotOverwrittenWithoutResume) {
   EXPECT_EQ(ReadFile(tmp / "results/summary.json"), summary);
 }
 
+// Every study file shipped in configs/ validates. Warm starts name results/reference folders
+// (committed) relative to the repository root, where bin/study runs.
 TEST(StudyConfigCliTest, ShippedConfigsValidate) {
-  for (const char* name : {"paper_flat", "paper_ramp", "demo", "test_sphere"}) {
-    const CliResult r = RunStudyCli("validate " + Quote(SourcePath("configs/") + name + ".yaml"));
-    EXPECT_EQ(r.code, 0) << name << ": " << r.err;
+  const fs::path before = fs::current_path();
+  fs::current_path(SourcePath(""));
+  struct Restore {
+    fs::path dir;
+    ~Restore() { fs::current_path(dir); }
+  } restore{before};
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(SourcePath("configs"))) {
+    if (entry.path().extension() != ".yaml") continue;
+    const CliResult r = RunStudyCli("validate " + Quote(entry.path().string()));
+    EXPECT_EQ(r.code, 0) << entry.path() << ": " << r.err;
+    ++checked;
   }
+  EXPECT_GE(checked, 20);
 }
 
 }  // namespace
