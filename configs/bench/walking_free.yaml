@@ -1,13 +1,13 @@
 # The optimizer comparison on the 13-gene flat problem of configs/cmaes_flat_free.yaml (the
 # paper's problem with its fixed genes Cb, Eb, th freed), where the paper's fitness of 260 is
 # within reach (cmaes_flat_free found 317.7 from a warm start). Cold starts, as in
-# configs/bench/walking_compare.yaml: the GA, CMA-ES and CRS2 (the best three there), 1,000
-# evaluations, 3 seeds; "evaluations to 260" is issue 7's "paper's fitness in < 300 evaluations".
+# configs/bench/walking_compare.yaml: the GA, CMA-ES and CRS2 (the best three there), 600
+# evaluations, 2 seeds; "evaluations to 260" is issue 7's "paper's fitness in < 300 evaluations".
 #   bin/study bench configs/bench/walking_free.yaml
 bench: walking_free
-seeds: 3
+seeds: 2
 budget:
-  max_evaluations: 1000
+  max_evaluations: 600
 optimizers:
   - label: ga_paper
     name: ga
