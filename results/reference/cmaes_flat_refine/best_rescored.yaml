@@ -1,5 +1,5 @@
 name: cmaes_flat_refine_best_rescored
-source: "study rescore of /work/scratch/results/cmaes_flat_refine: evaluation 167, validated mean score 210.40538110909793 over 10 runs"
+source: "study rescore of results/cmaes_flat_refine: evaluation 167, validated mean score 210.40538110909793 over 10 runs"
 fitness: 210.40538110909793
 genes:
   T: 328.1886516129372

@@ -1,7 +1,7 @@
 study: cmaes_flat_refine
 seed: 100
 threads: 1
-output: /work/scratch/results/cmaes_flat_refine
+output: results/cmaes_flat_refine
 checkpoint_every: 1
 problem:
   type: walking

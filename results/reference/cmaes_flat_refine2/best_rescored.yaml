@@ -1,5 +1,5 @@
 name: cmaes_flat_refine2_best_rescored
-source: "study rescore of /work/scratch/results/cmaes_flat_refine2: evaluation 993, validated mean score 197.29428044379338 over 10 runs"
+source: "study rescore of results/cmaes_flat_refine2: evaluation 993, validated mean score 197.29428044379338 over 10 runs"
 fitness: 197.29428044379338
 genes:
   T: 344.41245917875125

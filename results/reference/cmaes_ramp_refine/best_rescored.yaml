@@ -1,5 +1,5 @@
 name: cmaes_ramp_refine_best_rescored
-source: "study rescore of /work/scratch/results/cmaes_ramp_refine: evaluation 1407, validated mean score 102.08505763051392 over 10 runs"
+source: "study rescore of results/cmaes_ramp_refine: evaluation 1407, validated mean score 102.08505763051392 over 10 runs"
 fitness: 102.08505763051392
 genes:
   T: 297.6317313650859

@@ -1,7 +1,7 @@
 study: cmaes_ramp_refine2
 seed: 100
 threads: 1
-output: /work/scratch/results/cmaes_ramp_refine2
+output: results/cmaes_ramp_refine2
 checkpoint_every: 1
 problem:
   type: walking

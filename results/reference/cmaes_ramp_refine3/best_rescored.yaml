@@ -1,5 +1,5 @@
 name: cmaes_ramp_refine3_best_rescored
-source: "study rescore of /work/scratch/results/cmaes_ramp_refine3: evaluation 1323, validated mean score 77.04384810428675 over 10 runs"
+source: "study rescore of results/cmaes_ramp_refine3: evaluation 1323, validated mean score 77.04384810428675 over 10 runs"
 fitness: 77.04384810428675
 genes:
   T: 245.1041684339989

@@ -1,7 +1,7 @@
 study: cmaes_ramp_refine3
 seed: 100
 threads: 2
-output: /work/scratch/results/cmaes_ramp_refine3
+output: results/cmaes_ramp_refine3
 checkpoint_every: 1
 problem:
   type: walking

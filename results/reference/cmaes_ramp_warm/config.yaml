@@ -1,7 +1,7 @@
 study: cmaes_ramp_warm
 seed: 100
 threads: 1
-output: /work/scratch/results/cmaes_ramp_warm
+output: results/cmaes_ramp_warm
 checkpoint_every: 1
 problem:
   type: walking

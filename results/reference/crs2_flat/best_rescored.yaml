@@ -1,5 +1,5 @@
 name: crs2_flat_best_rescored
-source: "study rescore of /work/scratch/results/crs2_flat: evaluation 1764, validated mean score 139.0034774606368 over 10 runs"
+source: "study rescore of results/crs2_flat: evaluation 1764, validated mean score 139.0034774606368 over 10 runs"
 fitness: 139.0034774606368
 genes:
   T: 233.06163274667378

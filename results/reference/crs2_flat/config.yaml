@@ -1,7 +1,7 @@
 study: crs2_flat
 seed: 100
 threads: 1
-output: /work/scratch/results/crs2_flat
+output: results/crs2_flat
 checkpoint_every: 1
 problem:
   type: walking

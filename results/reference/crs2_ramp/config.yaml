@@ -1,7 +1,7 @@
 study: crs2_ramp
 seed: 100
 threads: 1
-output: /work/scratch/results/crs2_ramp
+output: results/crs2_ramp
 checkpoint_every: 1
 problem:
   type: walking
