@@ -130,6 +130,7 @@ std::vector<BenchRun> RunBench(const BenchConfig& config, int threads, std::ostr
       if (config.stop_at_target) budget.target = objective_target;
       try {
         std::unique_ptr<Optimizer> optimizer = MakeOptimizer(spec.name, spec.params);
+        optimizer->SetStartPoint(problem.start);
         TracedRun run = RunTraced(*problem.problem, *optimizer, job.seed, budget, eval_threads);
         row.best_fitness = run.best_fitness;
         row.evaluations = run.result.evaluations;

@@ -48,6 +48,8 @@ struct BenchProblem {
   std::string label;             // unique; defaults to the problem's Name()
   std::optional<double> target;  // fitness, in the problem's own sense
   std::shared_ptr<const Problem> problem;
+  // `start`: every optimizer's warm start on this problem (none: each one's own default).
+  std::optional<Vector> start;
 };
 
 struct BenchConfig {

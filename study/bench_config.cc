@@ -97,6 +97,7 @@ BenchProblem ReadProblem(const ConfigReader& entry) {
   BenchProblem p;
   if (entry.Has("target")) p.target = entry.GetDouble("target", 0);
   const std::string label = entry.GetString("label", "");
+  entry.Allow("start");
   try {
     p.problem = MakeProblem(entry);
   } catch (const ConfigError&) {
@@ -104,6 +105,7 @@ BenchProblem ReadProblem(const ConfigReader& entry) {
   } catch (const std::exception& e) {
     entry.Fail("type", e.what());
   }
+  if (entry.Has("start")) p.start = ReadStartPoint(entry, *p.problem);
   entry.CheckNoUnknownKeys();
   p.label = label.empty() ? p.problem->Name() : label;
   // The label names the problem's ECDF file.

@@ -92,43 +92,6 @@ void ReadProblem(const ConfigReader& root, StudyConfig& config) {
   problem.CheckNoUnknownKeys();
 }
 
-// `optimizer.start`: the free-gene vector as a list, or (walking problems) an individual file
-// or results folder whose genes are compressed with the problem's genome.
-Vector ReadStartPoint(const ConfigReader& optimizer, const Problem& problem) {
-  const YAML::Node node = optimizer.node()["start"];
-  const size_t dim = problem.Lower().size();
-  Vector x;
-  if (node.IsSequence()) {
-    for (const YAML::Node& v : node) {
-      try {
-        x.push_back(v.as<double>());
-      } catch (const YAML::Exception&) {
-        optimizer.Fail("start", "list entries must be numbers");
-      }
-    }
-  } else if (node.IsScalar()) {
-    const auto* walking = dynamic_cast<const WalkingProblem*>(&problem);
-    if (walking == nullptr) {
-      optimizer.Fail("start", "an individual file needs a walking problem; give a list");
-    }
-    try {
-      x = walking->genome().Compress(LoadReplayIndividual(node.as<std::string>()).genes);
-    } catch (const std::exception& e) {
-      optimizer.Fail("start", e.what());
-    }
-  } else {
-    optimizer.Fail("start", "must be a list of numbers or an individual file / results folder");
-  }
-  if (x.size() != dim) {
-    optimizer.Fail("start", "has " + std::to_string(x.size()) + " values, the problem has " +
-                                std::to_string(dim) + " free variables");
-  }
-  for (double v : x) {
-    if (!std::isfinite(v)) optimizer.Fail("start", "values must be finite");
-  }
-  return x;
-}
-
 void ReadOptimizer(const ConfigReader& root, StudyConfig& config) {
   if (!root.Has("optimizer")) root.Fail("optimizer", "required mapping is missing");
   const ConfigReader optimizer = root.Child("optimizer");
@@ -157,6 +120,41 @@ void ReadOptimizer(const ConfigReader& root, StudyConfig& config) {
 }
 
 }  // namespace
+
+Vector ReadStartPoint(const ConfigReader& parent, const Problem& problem) {
+  const YAML::Node node = parent.node()["start"];
+  const size_t dim = problem.Lower().size();
+  Vector x;
+  if (node.IsSequence()) {
+    for (const YAML::Node& v : node) {
+      try {
+        x.push_back(v.as<double>());
+      } catch (const YAML::Exception&) {
+        parent.Fail("start", "list entries must be numbers");
+      }
+    }
+  } else if (node.IsScalar()) {
+    const auto* walking = dynamic_cast<const WalkingProblem*>(&problem);
+    if (walking == nullptr) {
+      parent.Fail("start", "an individual file needs a walking problem; give a list");
+    }
+    try {
+      x = walking->genome().Compress(LoadReplayIndividual(node.as<std::string>()).genes);
+    } catch (const std::exception& e) {
+      parent.Fail("start", e.what());
+    }
+  } else {
+    parent.Fail("start", "must be a list of numbers or an individual file / results folder");
+  }
+  if (x.size() != dim) {
+    parent.Fail("start", "has " + std::to_string(x.size()) + " values, the problem has " +
+                                std::to_string(dim) + " free variables");
+  }
+  for (double v : x) {
+    if (!std::isfinite(v)) parent.Fail("start", "values must be finite");
+  }
+  return x;
+}
 
 nlohmann::json YamlToJson(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return nullptr;

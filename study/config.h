@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "env/config_reader.h"
 #include "optimizers/optimizer.h"
 #include "optimizers/types.h"
 #include "problems/problem.h"
@@ -67,6 +68,11 @@ struct StudyConfig {
 // Reads and validates a study file. Throws ConfigError ("<file>: <key.path>: <what>") for any
 // bad input; writes nothing.
 StudyConfig LoadStudyConfig(const std::string& file, const StudyOverrides& overrides = {});
+
+// The `start` key of `parent` (a study's `optimizer`, a bench's problem entry): the free-variable
+// vector as a list, or (walking problems) an individual file or results folder whose genes are
+// compressed with the problem's genome. Throws ConfigError naming `<key path>.start`.
+Vector ReadStartPoint(const ConfigReader& parent, const Problem& problem);
 
 // A YAML mapping/sequence/scalar as JSON: plain scalars become bool, integer, number or string
 // by their look; quoted scalars stay strings.

@@ -282,13 +282,47 @@ TEST_F(BenchCliTest, ResumeWithoutTracesCsvKeepsTheRunsWithoutTraces) {
 }
 
 TEST_F(BenchCliTest, ShippedConfigsValidate) {
-  for (const char* name :
-       {"smoke", "test_functions", "walking", "walking_compare", "walking_free"}) {
-    const std::string file = SourcePath("configs/bench/" + std::string(name) + ".yaml");
+  int checked = 0;
+  for (const auto& item : fs::directory_iterator(SourcePath("configs/bench"))) {
+    if (item.path().extension() != ".yaml") continue;
+    ++checked;
+    const std::string name = item.path().stem().string();
+    const std::string file = item.path().string();
     const CliResult o = RunStudyCli("bench " + file + " --dry-run --out " + (dir_ / name).string());
     EXPECT_EQ(o.code, 0) << name << ": " << o.err;
     EXPECT_NE(o.out.find(" runs of "), std::string::npos) << o.out;
     EXPECT_FALSE(fs::exists(dir_ / name)) << "a dry run writes nothing";
+  }
+  EXPECT_GE(checked, 6);
+}
+
+// A problem's `start` is every optimizer's warm start: random search's first candidate is the
+// start point, so one evaluation from the sphere's minimum scores exactly 0.
+TEST_F(BenchCliTest, ProblemStartIsEveryOptimizersWarmStart) {
+  const std::string head =
+      "bench: t\nseeds: 2\nbudget: {max_evaluations: 1}\noptimizers: [random]\n";
+  const BenchConfig config = LoadBenchConfig(
+      Write("s.yaml", head + "problems: [{type: sphere, dimension: 2, start: [0, 0]}]\n"));
+  ASSERT_TRUE(config.problems[0].start.has_value());
+  EXPECT_EQ(*config.problems[0].start, (Vector{0, 0}));
+  for (const bool warm : {true, false}) {
+    const std::string file =
+        Write(warm ? "w.yaml" : "c.yaml",
+              head + "problems: [{type: sphere, dimension: 2" +
+                  (warm ? std::string(", start: [0, 0]") : std::string()) + "}]\n");
+    const fs::path out = dir_ / (warm ? "warm" : "cold");
+    const CliResult o = RunStudyCli("bench " + file + " --quiet --out " + out.string());
+    ASSERT_EQ(o.code, 0) << o.err;
+    const CsvTable runs = ReadCsv((out / "runs.csv").string());
+    ASSERT_EQ(runs.rows.size(), 2u);
+    for (size_t r = 0; r < runs.rows.size(); ++r) {
+      const double best = runs.Number(r, runs.Column("best_fitness"));
+      if (warm) {
+        EXPECT_EQ(best, 0.0) << "seed row " << r;
+      } else {
+        EXPECT_GT(best, 0.0) << "seed row " << r;
+      }
+    }
   }
 }
 
@@ -332,6 +366,12 @@ TEST_F(BenchCliTest, BadConfigsAreOneLineExitTwoAndWriteNothing) {
        "optimizers[1].label: duplicate optimizer 'random'"},
       {"bench: x\nseeds: 2\n" + ok_budget + ok_optimizers, "problems: required"},
       {"bench: x y\nseeds: 2\n" + ok_budget + ok_optimizers + ok_problems, "bench: name must"},
+      {"bench: x\nseeds: 2\n" + ok_budget + ok_optimizers +
+           "problems: [{type: sphere, dimension: 2, start: [1]}]\n",
+       "problems[0].start: has 1 values, the problem has 2 free variables"},
+      {"bench: x\nseeds: 2\n" + ok_budget + ok_optimizers +
+           "problems: [{type: sphere, dimension: 2, start: best.yaml}]\n",
+       "problems[0].start: an individual file needs a walking problem"},
   };
   int i = 0;
   for (const auto& c : cases) {
