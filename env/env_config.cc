@@ -1,6 +1,7 @@
 #include "env/env_config.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace walkopt {
 namespace {
@@ -61,6 +62,14 @@ void ParseEnvKeys(const ConfigReader& r, EnvConfig& c) {
   }
   c.servo_kp_scale = r.GetDouble("servo_kp_scale", c.servo_kp_scale);
   if (c.servo_kp_scale <= 0) r.Fail("servo_kp_scale", "must be > 0");
+  if (r.Has("servo_line")) {
+    const std::string line = r.GetString("servo_line", "cutoff");
+    try {
+      c.servo_line = ParseServoLine(line);
+    } catch (const std::invalid_argument&) {
+      r.Fail("servo_line", "must be cutoff or dc, got '" + line + "'");
+    }
+  }
   c.gravity = r.GetDouble("gravity", c.gravity);
   if (r.Has("contact")) {
     ConfigReader k = r.Child("contact");
@@ -155,10 +164,17 @@ std::string EnvConfig::ResolvedUrdf() const {
   return std::string(WALKOPT_SOURCE_DIR) + "/env/models/nao_h25.urdf";
 }
 
+ServoLine ParseServoLine(const std::string& name) {
+  if (name == "cutoff") return ServoLine::kCutoff;
+  if (name == "dc") return ServoLine::kDc;
+  throw std::invalid_argument("unknown servo line '" + name + "'");
+}
+
 ServoSettings EnvConfig::ServoFor(const std::string& joint) const {
   auto it = servo.find(joint);
   ServoSettings s = it != servo.end() ? it->second : DefaultServo(joint);
   if (it == servo.end()) s.kp *= servo_kp_scale;
+  s.line = servo_line;
   return s;
 }
 

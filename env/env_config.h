@@ -12,11 +12,25 @@ namespace walkopt {
 // Position servo of one joint: tau = clamp(kp (target - q) - kd qdot, +-max_torque), with the
 // torque available in the direction of motion falling linearly to zero at no_load_speed
 // (a DC motor's torque-speed line), so a joint cannot be driven faster than its motor allows.
+enum class ServoLine { kCutoff, kDc };
+// "cutoff", "dc" (the config's names); throws std::invalid_argument.
+ServoLine ParseServoLine(const std::string& name);
+
 struct ServoSettings {
   double kp = 0;             // N m / rad
   double kd = 0;             // N m s / rad
   double max_torque = 0;     // N m (stall torque at the joint)
   double no_load_speed = 0;  // rad/s
+  // How the motor's torque-speed line bounds the PD torque (EnvConfig::servo_line sets it for
+  // every joint):
+  //   "cutoff": the line cut at zero: past the no-load speed the motor neither drives nor
+  //     brakes. Every result before session 4 used it. Measured: applied at the start-of-step
+  //     speed, it chatters on light joints between 0 and stall torque step by step, so a
+  //     saturated joint can run past its no-load speed (docs/environment.md, Actuation).
+  //   "dc": a DC motor at any voltage within the supply: past the no-load speed the line
+  //     brakes (back-EMF), stall x (1 - |u|/w0), capped at the stall torque; the braking part
+  //     is taken at the end-of-step speed (its slope is a damping too stiff for 2 ms steps).
+  ServoLine line = ServoLine::kCutoff;
 };
 
 struct ContactSettings {
@@ -87,6 +101,7 @@ struct EnvConfig {
                                                 {"RShoulderPitch", 1.57}};
   std::map<std::string, ServoSettings> servo;  // per joint; defaults by motor type
   double servo_kp_scale = 1.0;                 // multiplies every default kp
+  ServoLine servo_line = ServoLine::kCutoff;   // ServoSettings::line of every joint
   double gravity = 9.81;
   ContactSettings contact;
   TerrainSettings terrain;

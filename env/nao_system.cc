@@ -164,11 +164,25 @@ void ServoForce::calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::Spat
       tau = (s.kp * (targets_[i] - q) - (s.kp * step_ + s.kd) * u) /
             (1.0 + (s.kp * step_ + s.kd) * step_ / inertia_[i]);
     }
-    // Driving along the motion: the motor's torque-speed line. Braking: full torque.
-    const double limit = tau * u > 0
-                             ? s.max_torque * std::max(0.0, 1.0 - std::abs(u) / s.no_load_speed)
-                             : s.max_torque;
-    tau = std::clamp(tau, -limit, limit);
+    // The motor's torque-speed line bounds the torque (ServoSettings::line), as a fraction of
+    // the stall torque: 1 - u/w0 .. -1 - u/w0, capped at +-1 (full torque for braking).
+    const double w = u / s.no_load_speed;
+    double hi = std::min(1.0, 1.0 - w);
+    double lo = std::max(-1.0, -1.0 - w);
+    if (s.line == ServoLine::kDc) {
+      // Past the no-load speed: back-EMF braking, its slope (stall / w0, a damping) taken at
+      // the end-of-step speed as the PD is: explicit, it is unstable on light joints at 2 ms.
+      const double k =
+          step_ > 0 ? 1.0 + step_ * s.max_torque / (s.no_load_speed * inertia_[i]) : 1.0;
+      if (hi < 0) hi = std::max(-1.0, hi / k);
+      if (lo > 0) lo = std::min(1.0, lo / k);
+    } else {  // cut at zero
+      hi = std::max(hi, 0.0);
+      lo = std::min(lo, 0.0);
+    }
+    hi *= s.max_torque;
+    lo *= s.max_torque;
+    tau = std::clamp(tau, lo, hi);
     torques_[i] = tau;
     // Mechanical stop: 50x the servo's stiffness, near-critical damping.
     const Joint& j = joints_[i];

@@ -1,6 +1,7 @@
 #include "env/walking_env.h"
 
 #include <cmath>
+#include <stdexcept>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -84,6 +85,54 @@ TEST(WalkingEnvTest, ServoReachesAStepTargetWithinItsTorqueLimit) {
   EXPECT_NEAR(env.JointAngles()[i], 0.8, 0.03);
   EXPECT_LE(peak, limit + 1e-9);
   EXPECT_GT(peak, 0.5 * limit);  // a step of 0.77 rad saturates the servo at first
+}
+
+// The gait's first tick: straight knees commanded into a deep crouch, gravity helping. Past the
+// no-load speed the cut-off line lets the knees fall freely; with back-EMF the motor brakes.
+double PeakKneeSpeedIntoACrouch(const std::string& line) {
+  EnvConfig config;
+  config.servo_line = ParseServoLine(line);
+  config.episode.control_tick = 0.004;  // two steps a tick: the speed is sampled finely
+  WalkingEnv env(config);
+  env.Reset(1);
+  std::vector<double> action = env.JointAngles();
+  const int knee = Index(env, "LKneePitch");
+  // The tick's mean speed, from the angle: the end-of-step speed of a chattering joint swings
+  // between ~0 and several times the no-load speed from one step to the next.
+  double peak = 0;
+  double last = action[knee];
+  action[knee] = action[Index(env, "RKneePitch")] = 1.7;
+  for (int k = 0; k < 100 && !env.done(); ++k) {
+    const StepResult r = env.Step(action);
+    EXPECT_FALSE(r.info.blew_up);
+    const double q = r.observation[13 + knee];
+    peak = std::max(peak, std::abs(q - last) / config.episode.control_tick);
+    last = q;
+    const double tau = env.JointTorques()[knee];
+    EXPECT_LE(std::abs(tau), config.ServoFor("LKneePitch").max_torque + 1e-9);
+  }
+  return peak;
+}
+
+// Measured: the cutoff line lets the knees reach ~3x the no-load speed (the explicit line
+// chatters between 0 and stall torque), back-EMF braking ~1.9x. Neither holds the no-load
+// speed: the driving side stays explicit in both (docs/environment.md, Actuation).
+TEST(WalkingEnvTest, BackEmfBrakesAKneePastItsNoLoadSpeed) {
+  const double no_load = EnvConfig{}.ServoFor("LKneePitch").no_load_speed;
+  const double cutoff = PeakKneeSpeedIntoACrouch("cutoff");
+  const double dc = PeakKneeSpeedIntoACrouch("dc");
+  RecordProperty("peak_knee_speed_cutoff", std::to_string(cutoff));
+  RecordProperty("peak_knee_speed_dc", std::to_string(dc));
+  EXPECT_GT(cutoff, 2.5 * no_load);
+  EXPECT_LT(dc, 0.7 * cutoff);
+  EXPECT_GT(dc, no_load);
+}
+
+TEST(WalkingEnvTest, ServoLineNamesParse) {
+  EXPECT_EQ(ParseServoLine("cutoff"), ServoLine::kCutoff);
+  EXPECT_EQ(ParseServoLine("dc"), ServoLine::kDc);
+  EXPECT_THROW(ParseServoLine("DC"), std::invalid_argument);
+  EXPECT_EQ(EnvConfig{}.ServoFor("LKneePitch").line, ServoLine::kCutoff);
 }
 
 TEST(WalkingEnvTest, JointLimitsHoldWhenCommandedFarBeyondThem) {
