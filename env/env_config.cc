@@ -136,6 +136,10 @@ void ParseEpisode(const ConfigReader& k, EpisodeSettings& e) {
   e.ramp_backwards = k.GetDouble("ramp_backwards", e.ramp_backwards);
   e.max_distance = k.GetDouble("max_distance", e.max_distance);
   e.settle_time = k.GetDouble("settle_time", e.settle_time);
+  e.start_pose = k.GetString("start_pose", e.start_pose);
+  if (e.start_pose != "initial" && e.start_pose != "gait") {
+    k.Fail("start_pose", "must be initial or gait, got '" + e.start_pose + "'");
+  }
   if (e.control_tick < 0.001 || e.control_tick > 0.2) {
     k.Fail("control_tick", "must be in [0.001, 0.2] s");
   }

@@ -68,6 +68,10 @@ struct EpisodeSettings {
   double ramp_backwards = 0.3;     // m back down (x below the best x reached) stops a ramp run
   double max_distance = 0;         // m of straight-line travel that ends a run; 0 = none
   double settle_time = 0.5;        // s of standing in the initial pose before each episode
+  // "initial": settle in the initial pose (straight legs), as the authors did; "gait": the
+  // controller (the walking problem) settles the robot in its gait's first targets instead, so
+  // the episode does not start with the drop into the gait's crouch.
+  std::string start_pose = "initial";
 };
 
 struct NoiseSettings {

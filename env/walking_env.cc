@@ -7,6 +7,8 @@
 #include <cstdlib>
 
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "env/nao_system.h"
 #include "env/urdf_model.h"
@@ -75,11 +77,22 @@ class WalkingEnv::Impl {
     n_ = static_cast<int>(nao_.actuated().size());
   }
 
-  std::vector<double> Reset(uint64_t seed) {
+  std::vector<double> Reset(uint64_t seed, const std::vector<double>& start_pose) {
     NoiseSource noise(seed);
     noise_ = std::make_unique<NoiseSource>(seed ^ 0x5bd1e995u);
     const NoiseSettings& ns = config_.noise;
     std::vector<double> pose = nao_.initial_angles();
+    if (!start_pose.empty()) {
+      if (static_cast<int>(start_pose.size()) != n_) {
+        throw std::invalid_argument("Reset: pose has " + std::to_string(start_pose.size()) +
+                                    " angles, the robot " + std::to_string(n_) + " joints");
+      }
+      for (int i = 0; i < n_; ++i) {
+        pose[i] = std::isfinite(start_pose[i])
+                      ? std::clamp(start_pose[i], nao_.lower()[i], nao_.upper()[i])
+                      : pose[i];
+      }
+    }
     if (ns.initial_joint_stddev > 0) {
       for (int i = 0; i < n_; ++i) {
         pose[i] = std::clamp(pose[i] + ns.initial_joint_stddev * noise.Normal(), nao_.lower()[i],
@@ -382,7 +395,9 @@ const std::vector<std::string>& WalkingEnv::ActuatedJoints() const {
 const std::vector<double>& WalkingEnv::LowerLimits() const { return impl_->nao_.lower(); }
 const std::vector<double>& WalkingEnv::UpperLimits() const { return impl_->nao_.upper(); }
 int WalkingEnv::ObservationSize() const { return 13 + 2 * impl_->n_ + 2; }
-std::vector<double> WalkingEnv::Reset(uint64_t seed) { return impl_->Reset(seed); }
+std::vector<double> WalkingEnv::Reset(uint64_t seed, const std::vector<double>& pose) {
+  return impl_->Reset(seed, pose);
+}
 StepResult WalkingEnv::Step(const std::vector<double>& targets) { return impl_->Step(targets); }
 double WalkingEnv::Score() const {
   return PaperScore(impl_->info_.ticks, impl_->dx_, impl_->dy_);

@@ -72,8 +72,9 @@ class WalkingEnv {
   const std::vector<double>& UpperLimits() const;
   int ObservationSize() const;
 
-  // Starts an episode: initial pose (with seeded noise), settled for settle_time.
-  std::vector<double> Reset(uint64_t seed);
+  // Starts an episode: initial pose (with seeded noise), settled for settle_time. A non-empty
+  // `pose` (one angle per actuated joint, clamped to the limits) replaces the initial pose.
+  std::vector<double> Reset(uint64_t seed, const std::vector<double>& pose = {});
   // Holds `targets` (rad, action order; clamped to the joint limits) for one control tick.
   // Never throws: a simulation blow-up ends the episode as a fall with info.blew_up.
   StepResult Step(const std::vector<double>& targets);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <limits>
 
 #include "env/urdf_model.h"
 #include "env/walking_env.h"
@@ -94,7 +95,19 @@ RunRecord WalkingProblem::RunEpisode(const std::map<std::string, double>& genes,
     auto it = std::find(gait_joints.begin(), gait_joints.end(), actuated[a]);
     if (it != gait_joints.end()) source[a] = static_cast<int>(it - gait_joints.begin());
   }
-  std::vector<double> observation = env.Reset(seed);
+  std::vector<double> start_pose;
+  if (env_.episode.start_pose == "gait") {
+    // The gait's first targets (its neutral pose: the ramp-in factor is 0 in the first cycle),
+    // from a copy so the gait itself starts at its first tick; joints it does not drive keep
+    // the initial pose (NaN).
+    SinusoidGait probe(genes, tick);
+    const std::vector<double> first = probe.NextTargets();
+    start_pose.assign(actuated.size(), std::numeric_limits<double>::quiet_NaN());
+    for (size_t a = 0; a < actuated.size(); ++a) {
+      if (source[a] >= 0) start_pose[a] = first[source[a]];
+    }
+  }
+  std::vector<double> observation = env.Reset(seed, start_pose);
   std::vector<double> action = env.JointAngles();
   while (!env.done()) {
     const double t = env.time();

@@ -135,6 +135,26 @@ TEST(WalkingEnvTest, ServoLineNamesParse) {
   EXPECT_EQ(EnvConfig{}.ServoFor("LKneePitch").line, ServoLine::kCutoff);
 }
 
+TEST(WalkingEnvTest, ResetTakesAStartPose) {
+  WalkingEnv env(EnvConfig{});
+  env.Reset(1);
+  const double standing = env.TorsoPosition()[2];
+  std::vector<double> pose = env.JointAngles();
+  const int knee = Index(env, "LKneePitch"), rknee = Index(env, "RKneePitch");
+  const int hip = Index(env, "LHipPitch"), rhip = Index(env, "RHipPitch");
+  const int ankle = Index(env, "LAnklePitch"), rankle = Index(env, "RAnklePitch");
+  pose[knee] = pose[rknee] = 1.0;  // a crouch with the feet parallel to the torso
+  pose[hip] = pose[rhip] = -0.5;
+  pose[ankle] = pose[rankle] = -0.5;
+  env.Reset(1, pose);
+  EXPECT_NEAR(env.JointAngles()[knee], 1.0, 0.05);
+  EXPECT_LT(env.TorsoPosition()[2], standing - 0.02);  // crouched
+  const std::vector<double> hold = env.JointAngles();
+  for (int k = 0; k < 40; ++k) env.Step(hold);
+  EXPECT_FALSE(env.info().fell);
+  EXPECT_THROW(env.Reset(1, std::vector<double>(3, 0.0)), std::invalid_argument);
+}
+
 TEST(WalkingEnvTest, JointLimitsHoldWhenCommandedFarBeyondThem) {
   WalkingEnv env(EnvConfig{});
   env.Reset(1);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -133,6 +134,43 @@ TEST(WalkingProblemTest, ConfigErrorsNameTheKey) {
   EXPECT_THROW(parse("{type: walking, episode: {tick: 0.02}}"), ConfigError);
   EXPECT_THROW(parse("{type: walking, runs: 0}"), ConfigError);
   EXPECT_THROW(parse("{type: walking, env: {contact: {stiffness: -1}}}"), ConfigError);
+}
+
+// `episode.start_pose: gait`: the episode begins in the gait's neutral pose (settled), so the
+// first tick does not drop the legs into the crouch; "initial" starts from straight legs.
+TEST(WalkingProblemTest, StartPoseGaitSettlesInTheGaitsNeutralPose) {
+  const Individual ind = LoadIndividual(std::string(WALKOPT_SOURCE_DIR) +
+                                        "/configs/individuals/cmaes_flat_robust.yaml");
+  const double knee_neutral = ind.genes.at("Oj");
+  ASSERT_GT(knee_neutral, 1.0);
+  for (const std::string pose : {"initial", "gait"}) {
+    EnvConfig env;
+    env.episode.time_limit = 0.5;
+    env.episode.start_pose = pose;
+    WalkingProblem problem(env, GenomeSpec::PaperDefault(), 1, YAML::Node());
+    std::vector<double> knee;
+    double first_speed = 0;
+    problem.RunEpisode(ind.genes, 3, nullptr,
+                       [&](const WalkingEnv& e, const std::vector<double>&, const std::vector<double>& o) {
+                         const auto& names = e.ActuatedJoints();
+                         const size_t k =
+                             std::find(names.begin(), names.end(), "LKneePitch") - names.begin();
+                         if (knee.empty()) first_speed = std::abs(o[13 + names.size() + k]);
+                         knee.push_back(e.JointAngles()[k]);
+                       });
+    ASSERT_FALSE(knee.empty());
+    if (pose == "gait") {
+      EXPECT_NEAR(knee.front(), knee_neutral, 0.1);
+      EXPECT_LT(first_speed, 2.0);
+    } else {
+      EXPECT_LT(knee.front(), knee_neutral - 0.5);  // still on its way down after one tick
+    }
+  }
+  auto parse = [](const std::string& yaml) {
+    return WalkingProblem::FromConfig(ConfigReader(YAML::Load(yaml), "t.yaml", "problem"));
+  };
+  EXPECT_NO_THROW(parse("{type: walking, episode: {start_pose: gait}}"));
+  EXPECT_THROW(parse("{type: walking, episode: {start_pose: crouch}}"), ConfigError);
 }
 
 // The heading loop does what it is for: the robust flat gait, which curves when open loop,
