@@ -9,13 +9,13 @@
 
 namespace walkopt {
 
-// Position servo of one joint: tau = clamp(kp (target - q) - kd qdot, +-max_torque), with the
-// torque available in the direction of motion falling linearly to zero at no_load_speed
-// (a DC motor's torque-speed line), so a joint cannot be driven faster than its motor allows.
 enum class ServoLine { kCutoff, kDc };
 // "cutoff", "dc" (the config's names); throws std::invalid_argument.
 ServoLine ParseServoLine(const std::string& name);
 
+// Position servo of one joint: tau = clamp(kp (target - q) - kd qdot, +-max_torque), with the
+// torque available in the direction of motion falling linearly to zero at no_load_speed
+// (a DC motor's torque-speed line; how it is applied: `line`).
 struct ServoSettings {
   double kp = 0;             // N m / rad
   double kd = 0;             // N m s / rad
@@ -24,7 +24,7 @@ struct ServoSettings {
   // How the motor's torque-speed line bounds the PD torque (EnvConfig::servo_line sets it for
   // every joint):
   //   "cutoff": the line cut at zero: past the no-load speed the motor neither drives nor
-  //     brakes. Every result before session 4 used it. Measured: applied at the start-of-step
+  //     brakes. Every published result here used it. Measured: applied at the start-of-step
   //     speed, it chatters on light joints between 0 and stall torque step by step, so a
   //     saturated joint can run past its no-load speed (docs/environment.md, Actuation).
   //   "dc": a DC motor at any voltage within the supply: past the no-load speed the line
