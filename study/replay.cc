@@ -120,12 +120,50 @@ uint64_t DefaultReplaySeed(const std::string& path) {
   }
 }
 
+namespace {
+
+// One `--set KEY=VALUE` on a problem node: creates the maps on KEY's path as needed.
+void ApplySetting(YAML::Node& problem, const std::string& setting) {
+  const size_t eq = setting.find('=');
+  const std::string key = setting.substr(0, eq);
+  if (eq == std::string::npos || key.empty() || key.front() == '.' || key.back() == '.' ||
+      key.find("..") != std::string::npos) {
+    throw ConfigError("--set: expected KEY=VALUE with KEY a dotted path inside `problem` (e.g. "
+                      "env.servo_line=dc), got '" + setting + "'");
+  }
+  YAML::Node value;
+  try {
+    value = YAML::Load(setting.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("--set " + key + ": cannot read the value: " + e.msg);
+  }
+  std::vector<YAML::Node> path = {problem};
+  size_t begin = 0;
+  while (true) {
+    const size_t dot = key.find('.', begin);
+    const std::string part = key.substr(begin, dot == std::string::npos ? dot : dot - begin);
+    YAML::Node& parent = path.back();
+    if (parent.IsDefined() && !parent.IsMap() && !parent.IsNull()) {
+      throw ConfigError("--set " + key + ": '" + part + "' is inside a value that is not a mapping");
+    }
+    if (dot == std::string::npos) {
+      parent[part] = value;
+      return;
+    }
+    path.push_back(parent[part]);
+    begin = dot + 1;
+  }
+}
+
+}  // namespace
+
 std::unique_ptr<WalkingProblem> ReplayProblem(const Individual& individual,
                                               const ReplayOptions& options) {
   YAML::Node node = individual.problem && individual.problem.IsMap()
                         ? YAML::Clone(individual.problem)
                         : YAML::Node(YAML::NodeType::Map);
   if (!node["type"]) node["type"] = "walking";
+  for (const std::string& setting : options.settings) ApplySetting(node, setting);
   const std::string where = individual.name.empty() ? "individual" : individual.name;
   std::unique_ptr<Problem> problem = MakeProblem(ConfigReader(node, where, "problem"));
   std::unique_ptr<WalkingProblem> walking(dynamic_cast<WalkingProblem*>(problem.get()));

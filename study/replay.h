@@ -26,6 +26,9 @@ struct ReplayOptions {
   std::string trace_file;              // CSV of the gait's targets per tick (first run)
   std::string record_file;             // CSV of every body's pose per tick (first run)
   std::string joints_file;  // CSV of every joint's target, angle, speed, torque (first run)
+  // `--set KEY=VALUE`: KEY a dotted path inside the individual's `problem` (env.servo_line,
+  // episode.start_pose, noise.push_stddev, ...), VALUE a YAML scalar; applied in order.
+  std::vector<std::string> settings;
 };
 
 struct ReplayResult {

@@ -94,6 +94,7 @@ struct ReplayFlags {
   std::optional<double> max_distance;
   int threads = 1;
   bool json = false;
+  std::vector<std::string> settings;
 };
 
 void RegisterReplay(CLI::App& app, int& exit_code) {
@@ -114,6 +115,10 @@ void RegisterReplay(CLI::App& app, int& exit_code) {
   replay->add_option("--max-distance", f->max_distance, "End a run after this distance (m)");
   replay->add_option("--threads", f->threads, "Runs in parallel (0 = all cores)");
   replay->add_flag("--json", f->json, "Print JSON instead of the table");
+  replay->add_option("--set", f->settings,
+                     "KEY=VALUE inside the individual's problem, e.g. env.servo_line=dc, "
+                     "episode.start_pose=gait, noise.push_stddev=1.5 (repeatable)")
+      ->allow_extra_args(false);
   replay->callback([f, &exit_code] {
     const Individual individual = LoadReplayIndividual(f->input);
     ReplayOptions options;
@@ -126,6 +131,7 @@ void RegisterReplay(CLI::App& app, int& exit_code) {
     if (f->no_time_limit) options.time_limit = 0;
     options.max_distance = f->max_distance;
     options.threads = f->threads;
+    options.settings = f->settings;
     const ReplayResult result = Replay(individual, options);
     if (f->json) {
       std::cout << ReplayJson(result).dump(2) << "\n";

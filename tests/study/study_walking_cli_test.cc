@@ -133,6 +133,34 @@ TEST(StudyReplayCliTest, TableAndFlagOverrides) {
   EXPECT_EQ(Lines(missing.err).size(), 1u);
 }
 
+// `--set KEY=VALUE` edits the individual's problem: here a 2 s episode, then the same with the
+// gait-pose start, which changes the run; bad keys and values are one-line errors.
+TEST(StudyReplayCliTest, SetOverridesTheProblem) {
+  const std::string base = "replay " + Quote(SourcePath(kTable4)) + " --runs 1 --json";
+  const CliResult plain = RunStudyCli(base + " --set episode.time_limit=2");
+  const CliResult gait =
+      RunStudyCli(base + " --set episode.time_limit=2 --set episode.start_pose=gait");
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  ASSERT_EQ(gait.code, 0) << gait.err;
+  const auto p = nlohmann::json::parse(plain.out), g = nlohmann::json::parse(gait.out);
+  EXPECT_DOUBLE_EQ(p["time_limit"].get<double>(), 2.0);
+  EXPECT_NE(p["runs"][0]["dx"].get<double>(), g["runs"][0]["dx"].get<double>());
+  const struct {
+    std::string set, expect;
+  } bad[] = {
+      {"env.servo_line=DC", "problem.env.servo_line: must be cutoff or dc, got 'DC'"},
+      {"env.nosuch.key=1", "problem.env.nosuch: unknown key"},
+      {"terrain.type.x=1", "--set terrain.type.x: 'x' is inside a value that is not a mapping"},
+      {"novalue", "--set: expected KEY=VALUE"},
+  };
+  for (const auto& b : bad) {
+    const CliResult r = RunStudyCli(base + " --set " + b.set);
+    EXPECT_EQ(r.code, 2) << b.set;
+    EXPECT_EQ(Lines(r.err).size(), 1u) << r.err;
+    EXPECT_NE(r.err.find(b.expect), std::string::npos) << r.err;
+  }
+}
+
 // A two-individual walking study of 1 s episodes: its files, a replay that repeats the
 // recorded best exactly, and the paper check.
 TEST(StudyWalkingRunCliTest, TinyStudyReplayAndCheck) {
