@@ -1,0 +1,37 @@
+# Cold starts as configs/bench/walking_free.yaml (13 genes, 2 seeds), but every run settles in
+# its gait's neutral pose (episode.start_pose: gait) instead of straight legs: does removing the
+# drop into the crouch make random gaits fall less and the search easier? 300 evaluations, for
+# issue 7's "paper's fitness in < 300 evaluations".
+#   bin/study bench configs/bench/walking_gait_start.yaml
+bench: walking_gait_start
+seeds: 2
+budget:
+  max_evaluations: 300
+optimizers:
+  - label: ga_paper
+    name: ga
+    params:                 # configs/paper_flat.yaml's GA without its generation cap
+      population: 150
+      replacement: 0.8
+      crossover_probability: 0.9
+      blx_alpha: 0.5
+      bound_handling: none
+      mutation_probability: 0.05
+      mutation_stddev: 1.0
+      selection: roulette
+      scaling_multiplier: 1.2
+  - name: cmaes
+    params: {restarts: bipop}
+  - name: nlopt:GN_CRS2_LM
+problems:
+  - label: walking_flat_free_gait_start
+    type: walking
+    runs: 3
+    terrain: {type: flat}
+    episode: {control_tick: 0.025, time_limit: 15.0, fall_drop: 0.15, start_pose: gait}
+    noise: {initial_joint_stddev: 0.01, target_stddev: 0.005, friction_rel_stddev: 0.05}
+    genome:
+      - {name: Cb, lower: 0.0, upper: 1.0}
+      - {name: Eb, lower: 0.0, upper: 0.5}
+      - {name: th, lower: 0.0, upper: 0.5}
+    target: 260
