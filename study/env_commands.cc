@@ -39,6 +39,8 @@ nlohmann::json Settings(const EnvConfig& c) {
           {"mu_static", c.contact.mu_static},
           {"mu_dynamic", c.contact.mu_dynamic},
           {"terrain", c.terrain.type},
+          {"servo_line", c.servo_line == ServoLine::kDc ? "dc" : "cutoff"},
+          {"start_pose", c.episode.start_pose},
           {"actuated_joints", c.actuated.size()}};
 }
 
