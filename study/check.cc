@@ -7,6 +7,7 @@
 
 #include "env/config_reader.h"
 #include "optimizers/rng.h"
+#include "problems/individual.h"
 #include "study/csv_table.h"
 #include "study/results_writer.h"
 
@@ -170,10 +171,16 @@ CheckReport RunCheck(const std::string& results_dir, const CheckOptions& options
   if (!std::filesystem::is_directory(results_dir)) {
     throw ConfigError(results_dir + ": not a results folder");
   }
-  const Individual best = LoadReplayIndividual(results_dir);
+  const std::filesystem::path pick = std::filesystem::path(results_dir) / "best_rescored.yaml";
+  if (options.rescored && !std::filesystem::exists(pick)) {
+    throw ConfigError(results_dir + ": --rescored: no best_rescored.yaml (run `study rescore`)");
+  }
+  const Individual best =
+      options.rescored ? LoadIndividual(pick.string()) : LoadReplayIndividual(results_dir);
   CheckReport report;
   report.results_dir = results_dir;
   report.individual = best.name;
+  report.settings = options.settings;
 
   // The paper's protocol: 3 runs of 15 s on the terrain the individual was evolved on.
   ReplayOptions main;
@@ -182,6 +189,7 @@ CheckReport RunCheck(const std::string& results_dir, const CheckOptions& options
   main.max_distance = 0;
   main.threads = options.threads;
   main.seed = DefaultReplaySeed(results_dir);
+  main.settings = options.settings;
   report.main = Replay(best, main);
   report.terrain = report.main.terrain;
   report.rows = MainRows(report.terrain, report.main);
@@ -218,6 +226,11 @@ std::string CheckMarkdown(const CheckReport& r) {
   std::string md = "# Reproducibility check: " + r.individual + "\n\n";
   md += "Results folder: `" + r.results_dir + "`; terrain: " + r.terrain +
         ". Verdicts: *matches* = within 5% of the paper, else *beats* or *short*.\n\n";
+  if (!r.settings.empty()) {
+    md += "Settings changed from the study's (`--set`):";
+    for (const auto& setting : r.settings) md += " `" + setting + "`";
+    md += ".\n\n";
+  }
   md += "| test | quantity | measured | paper | unit | verdict | source |\n";
   md += "|---|---|---|---|---|---|---|\n";
   for (const auto& row : r.rows) {
@@ -248,6 +261,7 @@ nlohmann::json CheckJson(const CheckReport& r) {
   j["results_dir"] = r.results_dir;
   j["individual"] = r.individual;
   j["terrain"] = r.terrain;
+  j["settings"] = r.settings;
   j["rows"] = nlohmann::json::array();
   for (const auto& row : r.rows) {
     j["rows"].push_back({{"test", row.published.test},

@@ -52,12 +52,18 @@ struct CheckOptions {
   // on): the fresh test walks it again under noise seeds the study never used. 0 skips it.
   int fresh_runs = 10;
   int threads = 0;  // parallel episodes (0 = all cores)
+  // `--set KEY=VALUE` edits of the study's problem for every test (ReplayOptions::settings),
+  // e.g. noise.push_stddev=0 to judge a gait trained under pushes without them.
+  std::vector<std::string> settings;
+  // Check the folder's rescore pick (best_rescored.yaml, `study rescore`) instead of best.yaml.
+  bool rescored = false;
 };
 
 struct CheckReport {
   std::string results_dir;
   std::string individual;
   std::string terrain;  // the study's
+  std::vector<std::string> settings;  // CheckOptions::settings, recorded in the report
   ReplayResult main;    // 3 runs of 15 s on the study's terrain
   bool has_fresh = false;
   ReplayResult fresh;  // fresh_runs runs of 15 s on the study's terrain, new noise seeds

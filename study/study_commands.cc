@@ -166,6 +166,12 @@ void RegisterCheck(CLI::App& app, int& exit_code) {
   check->add_option("--fresh-runs", options->fresh_runs,
                     "Runs of 15 s under new noise seeds (0 skips them)");
   check->add_option("--threads", options->threads, "Episodes in parallel (0 = all cores)");
+  check->add_flag("--rescored", options->rescored,
+                  "Check the rescore pick (best_rescored.yaml) instead of best.yaml");
+  check->add_option("--set", options->settings,
+                    "KEY=VALUE inside the study's problem for every test, e.g. "
+                    "noise.push_stddev=0 (repeatable; recorded in the report)")
+      ->allow_extra_args(false);
   check->callback([dir, json, options, &exit_code] {
     if (options->long_runs < 0) throw ConfigError("--long-runs: must be >= 0");
     if (options->fresh_runs < 0) throw ConfigError("--fresh-runs: must be >= 0");

@@ -239,6 +239,34 @@ TEST(StudyWalkingRunCliTest, TinyStudyReplayAndCheck) {
   EXPECT_NEAR(std::stod(cells[1]), std::hypot(std::stod(cells[3]), std::stod(cells[4])), 1e-9);
   EXPECT_EQ(cells[6], run["fell"].get<bool>() ? "1" : "0");
   EXPECT_FALSE(cells[7].empty());  // why the run ended
+
+  // `check --set` judges the best under other settings and says so in its report.
+  EXPECT_TRUE(c["settings"].empty());
+  const CliResult gait = RunStudyCli("check " + Quote(out) +
+                                     " --long-runs 0 --fresh-runs 0 --json"
+                                     " --set episode.start_pose=gait");
+  ASSERT_EQ(gait.code, 0) << gait.err;
+  const nlohmann::json g = Json(gait.out);
+  EXPECT_EQ(g["settings"], nlohmann::json::array({"episode.start_pose=gait"}));
+  EXPECT_NE(g["main"]["runs"][0]["dx"], c["main"]["runs"][0]["dx"]);
+  EXPECT_NE(ReadFile(dir / "check.md").find("`episode.start_pose=gait`"), std::string::npos);
+  const CliResult bad = RunStudyCli("check " + Quote(out) + " --set episode.start_pose=x");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(Lines(bad.err).size(), 1u) << bad.err;
+
+  // `--rescored` checks the rescore pick; without one it is a one-line error.
+  const std::string quick = " --long-runs 0 --fresh-runs 0 --json --rescored";
+  const CliResult none = RunStudyCli("check " + Quote(out) + quick);
+  EXPECT_EQ(none.code, 2);
+  EXPECT_NE(none.err.find("no best_rescored.yaml"), std::string::npos) << none.err;
+  std::string pick = ReadFile(dir / "best.yaml");
+  const size_t name = pick.find("name: ");
+  ASSERT_NE(name, std::string::npos);
+  pick.insert(name + 6, "the_pick_of_");
+  WriteFile(dir / "best_rescored.yaml", pick);
+  const CliResult rescored = RunStudyCli("check " + Quote(out) + quick);
+  ASSERT_EQ(rescored.code, 0) << rescored.err;
+  EXPECT_EQ(Json(rescored.out)["individual"].get<std::string>().rfind("the_pick_of_", 0), 0u);
 }
 
 }  // namespace
