@@ -1,7 +1,7 @@
 file(GLOB WALKOPT_ENV_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(walkopt_env STATIC ${WALKOPT_ENV_SOURCES})
 target_include_directories(walkopt_env PUBLIC ${WALKOPT_SOURCE_DIR})
-target_link_libraries(walkopt_env PUBLIC ${Simbody_LIBRARIES} yaml-cpp tinyxml2::tinyxml2
+target_link_libraries(walkopt_env PUBLIC ${Simbody_LIBRARIES} Eigen3::Eigen yaml-cpp tinyxml2::tinyxml2
                                          nlohmann_json::nlohmann_json)
 target_include_directories(walkopt_env SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
 # Simbody 3.7's headers do not compile as C++20 (C++20's reversed operator== makes its index

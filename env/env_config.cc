@@ -70,6 +70,14 @@ void ParseEnvKeys(const ConfigReader& r, EnvConfig& c) {
       r.Fail("servo_line", "must be cutoff or dc, got '" + line + "'");
     }
   }
+  if (r.Has("servo_solve")) {
+    const std::string solve = r.GetString("servo_solve", "diagonal");
+    try {
+      c.servo_solve = ParseServoSolve(solve);
+    } catch (const std::invalid_argument&) {
+      r.Fail("servo_solve", "must be diagonal or coupled, got '" + solve + "'");
+    }
+  }
   c.gravity = r.GetDouble("gravity", c.gravity);
   if (r.Has("contact")) {
     ConfigReader k = r.Child("contact");
@@ -113,6 +121,10 @@ void ParseEnvKeys(const ConfigReader& r, EnvConfig& c) {
       k.Fail("step", "must be in (0, 0.01] s");
     }
     k.CheckNoUnknownKeys();
+  }
+  if (c.servo_solve == ServoSolve::kCoupled && c.integrator.method != "semi_implicit_euler") {
+    r.Fail("servo_solve", "coupled needs integrator.method semi_implicit_euler (walkopt's own "
+                          "stepper), got '" + c.integrator.method + "'");
   }
 }
 
@@ -172,6 +184,12 @@ ServoLine ParseServoLine(const std::string& name) {
   if (name == "cutoff") return ServoLine::kCutoff;
   if (name == "dc") return ServoLine::kDc;
   throw std::invalid_argument("unknown servo line '" + name + "'");
+}
+
+ServoSolve ParseServoSolve(const std::string& name) {
+  if (name == "diagonal") return ServoSolve::kDiagonal;
+  if (name == "coupled") return ServoSolve::kCoupled;
+  throw std::invalid_argument("unknown servo solve '" + name + "'");
 }
 
 ServoSettings EnvConfig::ServoFor(const std::string& joint) const {

@@ -13,6 +13,16 @@ enum class ServoLine { kCutoff, kDc };
 // "cutoff", "dc" (the config's names); throws std::invalid_argument.
 ServoLine ParseServoLine(const std::string& name);
 
+// How the servo torques of a step are found (EnvConfig::servo_solve).
+//   diagonal: each joint on its own, the PD at the end-of-step state with the joint's
+//     effective inertia, the torque-speed line at the start-of-step speed. Every result
+//     published before the coupled solve used it.
+//   coupled: all joints at once, the PD and the line both at the end-of-step speeds through
+//     the joints' block of the inverse mass matrix (env/servo_solver.h). Measured: at 2 ms it
+//     matches 0.25 ms steps where diagonal does not (docs/environment.md, Actuation).
+enum class ServoSolve { kDiagonal, kCoupled };
+ServoSolve ParseServoSolve(const std::string& name);  // "diagonal", "coupled"
+
 // Position servo of one joint: tau = clamp(kp (target - q) - kd qdot, +-max_torque), with the
 // torque available in the direction of motion falling linearly to zero at no_load_speed
 // (a DC motor's torque-speed line; how it is applied: `line`).
@@ -106,6 +116,7 @@ struct EnvConfig {
   std::map<std::string, ServoSettings> servo;  // per joint; defaults by motor type
   double servo_kp_scale = 1.0;                 // multiplies every default kp
   ServoLine servo_line = ServoLine::kCutoff;   // ServoSettings::line of every joint
+  ServoSolve servo_solve = ServoSolve::kDiagonal;
   double gravity = 9.81;
   ContactSettings contact;
   TerrainSettings terrain;

@@ -84,14 +84,28 @@ class ServoForce : public SimTK::Force::Custom::Implementation {
   }
   const std::vector<double>& targets() const { return targets_; }
   const std::vector<double>& last_torques() const { return torques_; }
+  // Coupled solve (EnvConfig::servo_solve): the stepper computes the servo torques itself
+  // and hands them in with the stops' torques; the PD, line and stop laws are skipped here.
+  void set_applied_torques(const std::vector<double>& torques, const std::vector<double>& stops) {
+    applied_ = true;
+    torques_ = torques;
+    stops_ = stops;
+  }
+  const std::vector<Joint>& joints() const { return joints_; }
 
  private:
+  // PD at the end-of-step state with the joint's own effective inertia, then the line at the
+  // start-of-step speed (its braking part implicit): servo_solve = diagonal.
+  double DiagonalServoTorque(size_t i, double q, double u) const;
+
   const SimTK::SimbodyMatterSubsystem& matter_;
   std::vector<Joint> joints_;
   std::vector<double> targets_;
   double step_ = 0;
   std::vector<double> inertia_;
+  bool applied_ = false;
   mutable std::vector<double> torques_;
+  std::vector<double> stops_;  // applied stop torques (coupled solve)
 };
 
 // A constant force on the torso for a while (tests' pushes, noise pushes).

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "env/nao_system.h"
+#include "env/servo_solver.h"
 #include "env/urdf_model.h"
 
 namespace walkopt {
@@ -75,6 +76,9 @@ class WalkingEnv::Impl {
     if (!own_stepper_) integ_ = MakeIntegrator(config_.integrator, nao_.system());
     has_constraints_ = nao_.matter().getNumConstraints() > 0;
     n_ = static_cast<int>(nao_.actuated().size());
+    coupled_ = own_stepper_ && config_.servo_solve == ServoSolve::kCoupled;
+    servo_guess_ = Eigen::VectorXd::Zero(n_);
+    zero_torques_.assign(n_, 0.0);
   }
 
   std::vector<double> Reset(uint64_t seed, const std::vector<double>& start_pose) {
@@ -201,6 +205,7 @@ class WalkingEnv::Impl {
 
   void Initialize(const SimTK::State& state) {
     nao_.contact().ResetAnchors();
+    servo_guess_.setZero();  // the episode must not depend on the one before
     if (own_stepper_) {
       state_ = state;
       nao_.system().realize(state_, SimTK::Stage::Position);
@@ -219,10 +224,17 @@ class WalkingEnv::Impl {
     nao_.system().realize(state_, SimTK::Stage::Position);
     nao_.matter().calcMInv(state_, m_inv_);
     joint_inertia_.resize(n_);
+    joint_u_.resize(n_);
     for (int i = 0; i < n_; ++i) {
       const auto& b = nao_.matter().getMobilizedBody(nao_.actuated_body(i));
-      const int u = b.getFirstUIndex(state_);
-      joint_inertia_[i] = 1.0 / m_inv_(u, u);
+      joint_u_[i] = b.getFirstUIndex(state_);
+      joint_inertia_[i] = 1.0 / m_inv_(joint_u_[i], joint_u_[i]);
+    }
+    if (coupled_) {
+      joint_m_inv_.resize(n_, n_);
+      for (int i = 0; i < n_; ++i) {
+        for (int j = 0; j < n_; ++j) joint_m_inv_(i, j) = m_inv_(joint_u_[i], joint_u_[j]);
+      }
     }
     nao_.servos().set_implicit(config_.integrator.step, joint_inertia_);
   }
@@ -263,8 +275,13 @@ class WalkingEnv::Impl {
     SimTK::Vector qdot;
     while (state_.getTime() < t_end - 1e-9) {
       const double dt = std::min(h, t_end - state_.getTime());
+      if (coupled_) {
+        nao_.servos().set_applied_torques(zero_torques_, zero_torques_);
+        state_.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
+      }
       system.realize(state_, SimTK::Stage::Acceleration);
-      const SimTK::Vector udot = state_.getUDot();
+      SimTK::Vector udot = state_.getUDot();
+      if (coupled_) AddCoupledServoTorques(dt, udot);
       state_.updU() += dt * udot;
       matter.multiplyByN(state_, false, state_.getU(), qdot);
       state_.updQ() += dt * qdot;
@@ -279,6 +296,40 @@ class WalkingEnv::Impl {
       system.realize(state_, SimTK::Stage::Position);
       nao_.contact().UpdateAnchors(state_);
     }
+  }
+
+  // servo_solve = coupled: `udot` was realized with no servo torque; find the torques at the
+  // end-of-step speeds (SolveServoStep) and add their accelerations.
+  void AddCoupledServoTorques(double dt, SimTK::Vector& udot) {
+    const std::vector<ServoForce::Joint>& joints = nao_.servos().joints();
+    const std::vector<double>& targets = nao_.servos().targets();
+    std::vector<ServoStepJoint> in(n_);
+    Eigen::VectorXd u_free(n_);
+    for (int i = 0; i < n_; ++i) {
+      in[i].servo = joints[i].servo;
+      in[i].q = state_.getQ()[nao_.matter().getMobilizedBody(joints[i].body).getFirstQIndex(state_)];
+      in[i].target = targets[i];
+      in[i].lower = joints[i].lower;
+      in[i].upper = joints[i].upper;
+      u_free[i] = state_.getU()[joint_u_[i]] + dt * udot[joint_u_[i]];
+    }
+    const ServoStepResult r = SolveServoStep(joint_m_inv_, dt, u_free, in, servo_guess_);
+    servo_guess_ = r.torque;
+    solve_passes_ += r.iterations;
+    solve_failures_ += r.converged ? 0 : 1;
+    nao_.servos().set_applied_torques(std::vector<double>(r.torque.begin(), r.torque.end()),
+                                      std::vector<double>(r.stop.begin(), r.stop.end()));
+    if (has_constraints_) {  // the constraint forces change with the torques: realize again
+      state_.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
+      nao_.system().realize(state_, SimTK::Stage::Acceleration);
+      udot = state_.getUDot();
+      return;
+    }
+    // Accelerations are linear in the applied forces: add M^-1 tau (O(n), no realization).
+    SimTK::Vector f(state_.getNU(), 0.0), du;
+    for (int i = 0; i < n_; ++i) f[joint_u_[i]] = r.torque[i] + r.stop[i];
+    nao_.matter().multiplyByMInv(state_, f, du);
+    udot += du;
   }
 
   std::vector<double> Observation() const {
@@ -374,7 +425,13 @@ class WalkingEnv::Impl {
   bool has_constraints_ = false;
   int quat_ = -1;  // index of the torso quaternion in Q
   std::vector<double> joint_inertia_;
+  std::vector<int> joint_u_;  // each actuated joint's index in U
   SimTK::Matrix m_inv_;
+  bool coupled_ = false;          // EnvConfig::servo_solve == coupled
+  Eigen::MatrixXd joint_m_inv_;   // the actuated joints' block of M^-1, refreshed per tick
+  Eigen::VectorXd servo_guess_;   // last step's servo torques
+  std::vector<double> zero_torques_;
+  long solve_passes_ = 0, solve_failures_ = 0;
   std::unique_ptr<NoiseSource> noise_;
   int n_ = 0;
   StepResult::Info info_;

@@ -89,9 +89,17 @@ TEST(WalkingEnvTest, ServoReachesAStepTargetWithinItsTorqueLimit) {
 
 // The gait's first tick: straight knees commanded into a deep crouch, gravity helping. Past the
 // no-load speed the cut-off line lets the knees fall freely; with back-EMF the motor brakes.
-double PeakKneeSpeedIntoACrouch(const std::string& line) {
+struct Crouch {
+  double peak_speed = 0;  // rad/s, tick mean
+  double time_to_bend = -1;  // s until the knee passes 1.6 rad
+};
+
+Crouch KneesIntoACrouch(const std::string& line, ServoSolve solve = ServoSolve::kDiagonal,
+                        double step = 0.002) {
   EnvConfig config;
   config.servo_line = ParseServoLine(line);
+  config.servo_solve = solve;
+  config.integrator.step = step;
   config.episode.control_tick = 0.004;  // two steps a tick: the speed is sampled finely
   WalkingEnv env(config);
   env.Reset(1);
@@ -99,19 +107,20 @@ double PeakKneeSpeedIntoACrouch(const std::string& line) {
   const int knee = Index(env, "LKneePitch");
   // The tick's mean speed, from the angle: the end-of-step speed of a chattering joint swings
   // between ~0 and several times the no-load speed from one step to the next.
-  double peak = 0;
+  Crouch c;
   double last = action[knee];
   action[knee] = action[Index(env, "RKneePitch")] = 1.7;
   for (int k = 0; k < 100 && !env.done(); ++k) {
     const StepResult r = env.Step(action);
     EXPECT_FALSE(r.info.blew_up);
     const double q = r.observation[13 + knee];
-    peak = std::max(peak, std::abs(q - last) / config.episode.control_tick);
+    c.peak_speed = std::max(c.peak_speed, std::abs(q - last) / config.episode.control_tick);
+    if (c.time_to_bend < 0 && q > 1.6) c.time_to_bend = r.info.time;
     last = q;
     const double tau = env.JointTorques()[knee];
     EXPECT_LE(std::abs(tau), config.ServoFor("LKneePitch").max_torque + 1e-9);
   }
-  return peak;
+  return c;
 }
 
 // Measured: the cutoff line lets the knees reach ~3x the no-load speed (the explicit line
@@ -119,13 +128,57 @@ double PeakKneeSpeedIntoACrouch(const std::string& line) {
 // speed: the driving side stays explicit in both (docs/environment.md, Actuation).
 TEST(WalkingEnvTest, BackEmfBrakesAKneePastItsNoLoadSpeed) {
   const double no_load = EnvConfig{}.ServoFor("LKneePitch").no_load_speed;
-  const double cutoff = PeakKneeSpeedIntoACrouch("cutoff");
-  const double dc = PeakKneeSpeedIntoACrouch("dc");
+  const double cutoff = KneesIntoACrouch("cutoff").peak_speed;
+  const double dc = KneesIntoACrouch("dc").peak_speed;
   RecordProperty("peak_knee_speed_cutoff", std::to_string(cutoff));
   RecordProperty("peak_knee_speed_dc", std::to_string(dc));
   EXPECT_GT(cutoff, 2.5 * no_load);
   EXPECT_LT(dc, 0.7 * cutoff);
   EXPECT_GT(dc, no_load);
+}
+
+// The coupled solve at the default 2 ms step against the converged answer (0.25 ms steps; 0.1
+// ms gives the same to 1%). Measured: knee peak 9.0 / 7.7 rad/s (cutoff / dc) against 9.3 /
+// 7.8 converged, bend time 0.232 / 0.244 s against 0.232 / 0.244; diagonal at 2 ms: 22 / 13
+// rad/s, 0.124 / 0.208 s.
+TEST(WalkingEnvTest, CoupledServoSolveAt2msMatchesFineSteps) {
+  for (const char* line : {"cutoff", "dc"}) {
+    const Crouch coupled = KneesIntoACrouch(line, ServoSolve::kCoupled);
+    const Crouch fine = KneesIntoACrouch(line, ServoSolve::kCoupled, 0.00025);
+    const Crouch diagonal = KneesIntoACrouch(line);
+    RecordProperty(std::string("peak_knee_speed_coupled_") + line, coupled.peak_speed);
+    RecordProperty(std::string("peak_knee_speed_fine_") + line, fine.peak_speed);
+    EXPECT_NEAR(coupled.peak_speed, fine.peak_speed, 0.08 * fine.peak_speed) << line;
+    EXPECT_NEAR(coupled.time_to_bend, fine.time_to_bend, 0.02) << line;
+    EXPECT_GT(std::abs(diagonal.peak_speed - fine.peak_speed), 0.3 * fine.peak_speed) << line;
+  }
+}
+
+// The coupled solve's Newton start (last step's torques) must not carry over episodes.
+TEST(WalkingEnvTest, CoupledServoSolveIsDeterministicAcrossResets) {
+  EnvConfig config;
+  config.servo_solve = ServoSolve::kCoupled;
+  config.noise.target_stddev = 0.005;
+  WalkingEnv env(config);
+  auto walk = [&env] {
+    env.Reset(3);
+    std::vector<double> action = env.JointAngles();
+    std::vector<double> o;
+    for (int k = 0; k < 40; ++k) {
+      action[Index(env, "LKneePitch")] = 0.5 + 0.4 * std::sin(0.3 * k);
+      o = env.Step(action).observation;
+    }
+    return o;
+  };
+  const std::vector<double> first = walk();
+  EXPECT_EQ(walk(), first);
+}
+
+TEST(WalkingEnvTest, ServoSolveNamesParse) {
+  EXPECT_EQ(ParseServoSolve("diagonal"), ServoSolve::kDiagonal);
+  EXPECT_EQ(ParseServoSolve("coupled"), ServoSolve::kCoupled);
+  EXPECT_THROW(ParseServoSolve("full"), std::invalid_argument);
+  EXPECT_EQ(EnvConfig{}.servo_solve, ServoSolve::kDiagonal);
 }
 
 TEST(WalkingEnvTest, ServoLineNamesParse) {

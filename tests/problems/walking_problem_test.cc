@@ -134,6 +134,15 @@ TEST(WalkingProblemTest, ConfigErrorsNameTheKey) {
   EXPECT_THROW(parse("{type: walking, episode: {tick: 0.02}}"), ConfigError);
   EXPECT_THROW(parse("{type: walking, runs: 0}"), ConfigError);
   EXPECT_THROW(parse("{type: walking, env: {contact: {stiffness: -1}}}"), ConfigError);
+  EXPECT_NO_THROW(parse("{type: walking, env: {servo_solve: coupled}}"));
+  EXPECT_THROW(parse("{type: walking, env: {servo_solve: full}}"), ConfigError);
+  try {
+    parse("{type: walking, env: {servo_solve: coupled, integrator: {method: rk2}}}");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.yaml: problem.env.servo_solve"), std::string::npos)
+        << e.what();
+  }
 }
 
 // `episode.start_pose: gait`: the episode begins in the gait's neutral pose (settled), so the
