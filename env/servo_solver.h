@@ -3,9 +3,8 @@
 
 // Internal to env/: the coupled implicit servo step (EnvConfig::servo_solve = coupled).
 
-#include <vector>
-
 #include <Eigen/Dense>
+#include <vector>
 
 #include "env/env_config.h"
 
@@ -43,10 +42,11 @@ struct ServoStepResult {
 // torques through the joints' block of the inverse mass matrix A:
 //   u = u_free + h A tau,  tau = g(u),
 // where u_free is each joint's end-of-step speed with no servo or stop torque (gravity,
-// contact, pushes) and tau includes the stops (JointStop), solved with the servos since a stop
-// is as stiff as the servo and as coupled. g is piecewise linear and non-increasing in u, so Newton on the pieces
-// (one small linear solve each) ends in a few passes; `guess` (last step's torques) starts it.
-// Taking the line at the end-of-step speed is what keeps it from chattering on light joints.
+// contact, pushes) and tau includes the stops (JointStop): a stop is as stiff as a servo and
+// as coupled. g is piecewise linear and non-increasing, so u minimises a strictly convex
+// function; Newton on the pieces with an exact line search finds it in 1-2 passes a step
+// (measured while walking). `guess` (last step's torques) starts it. Taking the line at the
+// end-of-step speed is what keeps a saturated light joint from chattering.
 ServoStepResult SolveServoStep(const Eigen::MatrixXd& A, double h, const Eigen::VectorXd& u_free,
                                const std::vector<ServoStepJoint>& joints,
                                const Eigen::VectorXd& guess);

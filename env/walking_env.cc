@@ -315,8 +315,6 @@ class WalkingEnv::Impl {
     }
     const ServoStepResult r = SolveServoStep(joint_m_inv_, dt, u_free, in, servo_guess_);
     servo_guess_ = r.torque;
-    solve_passes_ += r.iterations;
-    solve_failures_ += r.converged ? 0 : 1;
     nao_.servos().set_applied_torques(std::vector<double>(r.torque.begin(), r.torque.end()),
                                       std::vector<double>(r.stop.begin(), r.stop.end()));
     if (has_constraints_) {  // the constraint forces change with the torques: realize again
@@ -431,7 +429,6 @@ class WalkingEnv::Impl {
   Eigen::MatrixXd joint_m_inv_;   // the actuated joints' block of M^-1, refreshed per tick
   Eigen::VectorXd servo_guess_;   // last step's servo torques
   std::vector<double> zero_torques_;
-  long solve_passes_ = 0, solve_failures_ = 0;
   std::unique_ptr<NoiseSource> noise_;
   int n_ = 0;
   StepResult::Info info_;

@@ -40,6 +40,7 @@ nlohmann::json Settings(const EnvConfig& c) {
           {"mu_dynamic", c.contact.mu_dynamic},
           {"terrain", c.terrain.type},
           {"servo_line", c.servo_line == ServoLine::kDc ? "dc" : "cutoff"},
+          {"servo_solve", c.servo_solve == ServoSolve::kCoupled ? "coupled" : "diagonal"},
           {"start_pose", c.episode.start_pose},
           {"actuated_joints", c.actuated.size()}};
 }

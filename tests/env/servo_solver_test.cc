@@ -27,8 +27,8 @@ TEST(ServoSolverTest, OneUnsaturatedJointIsTheStablePdLaw) {
   const ServoSettings s = LegPitch(ServoLine::kCutoff);
   const double inertia = 0.02, h = 0.002, u0 = 0.3;
   const ServoStepResult r = SolveOne(inertia, h, u0, {s, 0.1, 0.12});
-  const double stable_pd = (s.kp * 0.02 - (s.kp * h + s.kd) * u0) /
-                           (1.0 + (s.kp * h + s.kd) * h / inertia);
+  const double stable_pd =
+      (s.kp * 0.02 - (s.kp * h + s.kd) * u0) / (1.0 + (s.kp * h + s.kd) * h / inertia);
   EXPECT_TRUE(r.converged);
   EXPECT_NEAR(r.torque[0], stable_pd, 1e-12);
 }

@@ -16,19 +16,22 @@ TEST(EnvInfoCliTest, PrintsTheModelAndTheSettingsOfAConfig) {
   EXPECT_EQ(j["bodies"], 13);
   EXPECT_EQ(j["degrees_of_freedom"], 18);
   EXPECT_EQ(j["settings"]["servo_line"], "cutoff");
+  EXPECT_EQ(j["settings"]["servo_solve"], "diagonal");
   EXPECT_EQ(j["settings"]["start_pose"], "initial");
   EXPECT_EQ(j["settings"]["mu_static"], 0.5);
 
   TempDir tmp;
   const std::string file = (tmp.path() / "s.yaml").string();
   WriteFile(file,
-            "study: s\nseed: 1\nproblem: {type: walking, env: {servo_line: dc}, "
+            "study: s\nseed: 1\nproblem: {type: walking, "
+            "env: {servo_line: dc, servo_solve: coupled}, "
             "episode: {start_pose: gait}, terrain: {type: ramp}}\n"
             "optimizer: {name: random}\nbudget: {max_evaluations: 1}\n");
   const CliResult configured = RunStudyCli("env info " + Quote(file));
   ASSERT_EQ(configured.code, 0) << configured.err;
   const nlohmann::json c = nlohmann::json::parse(configured.out);
   EXPECT_EQ(c["settings"]["servo_line"], "dc");
+  EXPECT_EQ(c["settings"]["servo_solve"], "coupled");
   EXPECT_EQ(c["settings"]["start_pose"], "gait");
   EXPECT_EQ(c["settings"]["terrain"], "ramp");
 }
