@@ -211,7 +211,7 @@ CheckReport RunCheck(const std::string& results_dir, const CheckOptions& options
     if (options.long_runs > 0) {
       ReplayOptions long_opts = main;
       long_opts.runs = options.long_runs;
-      long_opts.time_limit = 0;
+      long_opts.time_limit = options.long_time_cap;
       long_opts.max_distance = kLongTestCapMeters;
       report.long_test = Replay(best, long_opts);
       report.has_long = true;
@@ -246,8 +246,9 @@ std::string CheckMarkdown(const CheckReport& r) {
   }
   if (r.has_long) {
     md += "\n## Long test: " + std::to_string(r.long_test.runs.size()) +
-          " runs without time limit, up to 200 m\n\n```\n" + FormatRunTable(r.long_test.runs) +
-          "```\n";
+          " runs up to 200 m, no time limit but a cap of " +
+          FormatDouble(r.long_test.time_limit) + " s simulated\n\n```\n" +
+          FormatRunTable(r.long_test.runs) + "```\n";
   }
   if (r.has_transfer) {
     md += "\n## Transfer: this flat individual on the 5-degree ramp\n\n```\n" +

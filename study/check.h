@@ -45,9 +45,15 @@ CheckRow MakeRow(const PublishedFigure& published, double measured);
 // cap; it counts the runs that pass the mark and those that reach the cap.
 constexpr double kLongTestMarkMeters = 50.0;
 constexpr double kLongTestCapMeters = 200.0;
+// ... and, unlike the paper's, stopped after this much simulated time: 200 m at 0.1 m/s. A gait
+// that neither falls nor gets anywhere (one that turns and wanders) would otherwise run forever;
+// measured: the paper GA's best under the fixed servo, 0.24 m/s for 15 s, is back behind its
+// start after 300 s.
+constexpr double kLongTestDefaultTimeCapSeconds = 2000.0;
 
 struct CheckOptions {
   int long_runs = 10;  // 0 skips the long test
+  double long_time_cap = kLongTestDefaultTimeCapSeconds;  // s of simulated time per long run
   // The best of a noisy search is partly luck (its recorded 3 runs are the ones it was picked
   // on): the fresh test walks it again under noise seeds the study never used. 0 skips it.
   int fresh_runs = 10;

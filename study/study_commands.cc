@@ -163,6 +163,9 @@ void RegisterCheck(CLI::App& app, int& exit_code) {
   check->add_flag("--json", *json, "Print JSON instead of Markdown");
   check->add_option("--long-runs", options->long_runs,
                     "Runs of the flat long test (no time limit, 200 m; 0 skips it)");
+  check->add_option("--long-time-cap", options->long_time_cap,
+                    "Simulated seconds after which a long run that has neither fallen nor "
+                    "reached 200 m ends (default 2000: 200 m at 0.1 m/s)");
   check->add_option("--fresh-runs", options->fresh_runs,
                     "Runs of 15 s under new noise seeds (0 skips them)");
   check->add_option("--threads", options->threads, "Episodes in parallel (0 = all cores)");
@@ -175,6 +178,7 @@ void RegisterCheck(CLI::App& app, int& exit_code) {
   check->callback([dir, json, options, &exit_code] {
     if (options->long_runs < 0) throw ConfigError("--long-runs: must be >= 0");
     if (options->fresh_runs < 0) throw ConfigError("--fresh-runs: must be >= 0");
+    if (!(options->long_time_cap > 0)) throw ConfigError("--long-time-cap: must be > 0");
     const CheckReport report = RunCheck(*dir, *options);
     WriteCheckFiles(report, *dir);
     std::cout << (*json ? CheckJson(report).dump(2) + "\n" : CheckMarkdown(report));

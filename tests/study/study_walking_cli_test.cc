@@ -211,13 +211,16 @@ TEST(StudyWalkingRunCliTest, TinyStudyReplayAndCheck) {
   EXPECT_EQ(j["runs"], summary["best"]["runs"]);
 
   const CliResult check =
-      RunStudyCli("check " + Quote(out) + " --long-runs 1 --fresh-runs 2 --json");
+      RunStudyCli("check " + Quote(out) + " --long-runs 1 --fresh-runs 2 --long-time-cap 4 " +
+                  "--json");
   ASSERT_EQ(check.code, 0) << check.err;
   const nlohmann::json c = Json(check.out);
   EXPECT_EQ(c["terrain"], "flat");
   EXPECT_EQ(c["main"]["runs"].size(), 3u);
   EXPECT_EQ(c["main"]["time_limit"], 15.0);
   EXPECT_EQ(c["long"]["runs"].size(), 1u);
+  EXPECT_EQ(c["long"]["time_limit"], 4.0);  // the cap: a wandering gait's run still ends
+  EXPECT_LE(c["long"]["runs"][0]["duration_s"].get<double>(), 4.0 + 1e-9);
   EXPECT_EQ(c["transfer"]["terrain"], "ramp");
   EXPECT_EQ(c["fresh"]["runs"].size(), 2u);
   EXPECT_EQ(c["fresh"]["time_limit"], 15.0);
