@@ -225,9 +225,11 @@ class WalkingEnv::Impl {
     nao_.matter().calcMInv(state_, m_inv_);
     joint_inertia_.resize(n_);
     joint_u_.resize(n_);
+    joint_q_.resize(n_);
     for (int i = 0; i < n_; ++i) {
       const auto& b = nao_.matter().getMobilizedBody(nao_.actuated_body(i));
       joint_u_[i] = b.getFirstUIndex(state_);
+      joint_q_[i] = b.getFirstQIndex(state_);
       joint_inertia_[i] = 1.0 / m_inv_(joint_u_[i], joint_u_[i]);
     }
     if (coupled_) {
@@ -302,18 +304,22 @@ class WalkingEnv::Impl {
   // end-of-step speeds (SolveServoStep) and add their accelerations.
   void AddCoupledServoTorques(double dt, SimTK::Vector& udot) {
     const std::vector<ServoForce::Joint>& joints = nao_.servos().joints();
-    const std::vector<double>& targets = nao_.servos().targets();
-    std::vector<ServoStepJoint> in(n_);
-    Eigen::VectorXd u_free(n_);
-    for (int i = 0; i < n_; ++i) {
-      in[i].servo = joints[i].servo;
-      in[i].q = state_.getQ()[nao_.matter().getMobilizedBody(joints[i].body).getFirstQIndex(state_)];
-      in[i].target = targets[i];
-      in[i].lower = joints[i].lower;
-      in[i].upper = joints[i].upper;
-      u_free[i] = state_.getU()[joint_u_[i]] + dt * udot[joint_u_[i]];
+    if (servo_step_.empty()) {  // the constant part: settings and limits
+      servo_step_.resize(n_);
+      for (int i = 0; i < n_; ++i) {
+        servo_step_[i].servo = joints[i].servo;
+        servo_step_[i].lower = joints[i].lower;
+        servo_step_[i].upper = joints[i].upper;
+      }
+      u_free_.resize(n_);
     }
-    const ServoStepResult r = SolveServoStep(joint_m_inv_, dt, u_free, in, servo_guess_);
+    const std::vector<double>& targets = nao_.servos().targets();
+    for (int i = 0; i < n_; ++i) {
+      servo_step_[i].q = state_.getQ()[joint_q_[i]];
+      servo_step_[i].target = targets[i];
+      u_free_[i] = state_.getU()[joint_u_[i]] + dt * udot[joint_u_[i]];
+    }
+    const ServoStepResult r = SolveServoStep(joint_m_inv_, dt, u_free_, servo_step_, servo_guess_);
     servo_guess_ = r.torque;
     nao_.servos().set_applied_torques(std::vector<double>(r.torque.begin(), r.torque.end()),
                                       std::vector<double>(r.stop.begin(), r.stop.end()));
@@ -424,11 +430,14 @@ class WalkingEnv::Impl {
   int quat_ = -1;  // index of the torso quaternion in Q
   std::vector<double> joint_inertia_;
   std::vector<int> joint_u_;  // each actuated joint's index in U
+  std::vector<int> joint_q_;  // ... and in Q
   SimTK::Matrix m_inv_;
   bool coupled_ = false;          // EnvConfig::servo_solve == coupled
   Eigen::MatrixXd joint_m_inv_;   // the actuated joints' block of M^-1, refreshed per tick
   Eigen::VectorXd servo_guess_;   // last step's servo torques
   std::vector<double> zero_torques_;
+  std::vector<ServoStepJoint> servo_step_;  // the solve's inputs, reused step to step
+  Eigen::VectorXd u_free_;
   std::unique_ptr<NoiseSource> noise_;
   int n_ = 0;
   StepResult::Info info_;
