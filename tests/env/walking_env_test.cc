@@ -1,10 +1,10 @@
 #include "env/walking_env.h"
 
-#include <cmath>
-#include <stdexcept>
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
 
 namespace walkopt {
 namespace {
@@ -46,8 +46,8 @@ TEST(WalkingEnvTest, ObservationLayoutAndWeightOnTheFeet) {
   const int n = static_cast<int>(env.ActuatedJoints().size());
   ASSERT_EQ(static_cast<int>(obs.size()), env.ObservationSize());
   ASSERT_EQ(env.ObservationSize(), 13 + 2 * n + 2);
-  const double qnorm = std::sqrt(obs[3] * obs[3] + obs[4] * obs[4] + obs[5] * obs[5] +
-                                 obs[6] * obs[6]);
+  const double qnorm =
+      std::sqrt(obs[3] * obs[3] + obs[4] * obs[4] + obs[5] * obs[5] + obs[6] * obs[6]);
   EXPECT_NEAR(qnorm, 1.0, 1e-9);
   EXPECT_NEAR(obs[2], env.TorsoPosition()[2], 1e-12);
   const double feet = obs[13 + 2 * n] + obs[14 + 2 * n];
@@ -90,7 +90,7 @@ TEST(WalkingEnvTest, ServoReachesAStepTargetWithinItsTorqueLimit) {
 // The gait's first tick: straight knees commanded into a deep crouch, gravity helping. Past the
 // no-load speed the cut-off line lets the knees fall freely; with back-EMF the motor brakes.
 struct Crouch {
-  double peak_speed = 0;  // rad/s, tick mean
+  double peak_speed = 0;     // rad/s, tick mean
   double time_to_bend = -1;  // s until the knee passes 1.6 rad
 };
 
@@ -311,6 +311,27 @@ TEST(WalkingEnvTest, BadTargetsAreHeldNotPropagated) {
   const StepResult r = env.Step(action);
   EXPECT_FALSE(r.info.blew_up);
   for (double v : r.observation) EXPECT_TRUE(std::isfinite(v));
+}
+
+// Simbody's own integrators (integrator.method other than semi_implicit_euler) run the same
+// episode; the environment once read their state through itself and recursed forever.
+TEST(WalkingEnvTest, SimbodyIntegratorsStandTheRobot) {
+  for (const char* method : {"semi_explicit_euler", "rk3"}) {
+    SCOPED_TRACE(method);
+    EnvConfig config;
+    config.integrator.method = method;
+    config.integrator.step = 0.0005;
+    config.episode.time_limit = 0.5;
+    WalkingEnv env(config);
+    const std::vector<double> start = env.Reset(1);
+    EXPECT_GT(start[2], 0.3);  // the torso stands after settling
+    const std::vector<double> hold = env.JointAngles();
+    while (!env.done()) env.Step(hold);
+    EXPECT_EQ(env.info().end_reason, "time_limit");
+    EXPECT_FALSE(env.info().fell);
+    EXPECT_NEAR(env.SimulatedSeconds(), config.episode.settle_time + 0.5, 1e-9);
+    EXPECT_NEAR(env.TorsoPosition()[2], start[2], 0.01);
+  }
 }
 
 }  // namespace
