@@ -112,6 +112,12 @@ GenomeSpec GenomeSpec::PaperDefault() {
       Fixed("Kl", 0.0,
             "lateral gain of the heading loop (rad per m): it steers on yaw + Kl dy, dy the "
             "torso's sideways offset from the start, so the robot turns back to its line"),
+      // Beyond the paper (whose ankles only keep the feet parallel to the torso): an ankle
+      // pitch sinusoid added to that compensation.
+      Fixed("Oa", 0.0, "ankle pitch offset added to the foot-parallel angle (rad; > 0 toes down)"),
+      Fixed("F", 0.0, "ankle pitch amplitude, first half-cycle (rad)"),
+      Fixed("Fb", 0.0, "ankle pitch amplitude, second half-cycle (rad)"),
+      Fixed("ta", 0.0, "ankle pitch phase (cycles)"),
   };
   return spec;
 }

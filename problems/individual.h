@@ -1,11 +1,11 @@
 #ifndef WALKOPT_PROBLEMS_INDIVIDUAL_H_
 #define WALKOPT_PROBLEMS_INDIVIDUAL_H_
 
+#include <yaml-cpp/yaml.h>
+
 #include <map>
 #include <optional>
 #include <string>
-
-#include <yaml-cpp/yaml.h>
 
 namespace walkopt {
 
@@ -25,7 +25,7 @@ struct Individual {
   YAML::Node problem;  // may be null: then replay uses the default walking settings
 };
 
-Individual LoadIndividual(const std::string& file);  // throws ConfigError
+Individual LoadIndividual(const std::string& file);                          // throws ConfigError
 void SaveIndividual(const Individual& individual, const std::string& file);  // atomic write
 
 }  // namespace walkopt

@@ -18,9 +18,9 @@ struct RunRecord {
   double distance = 0;    // straight-line displacement sqrt(dx^2 + dy^2)
   double vx = 0;          // dx / duration
   bool fell = false;
-  bool blew_up = false;   // simulation became non-finite or unstable; scored as a fall
+  bool blew_up = false;    // simulation became non-finite or unstable; scored as a fall
   std::string end_reason;  // "time_limit", "fall", "ramp_drift", "ramp_backwards", ...
-  double score = 0;       // paper equation 5
+  double score = 0;        // paper equation 5
 };
 
 // The result of one Evaluate(): fitness in the problem's own sense plus what produced it.

@@ -14,7 +14,7 @@ namespace {
 constexpr double kWrapTolerance = 1e-9;
 
 // Oscillator slots: left joints then right joints.
-enum Slot { kHipRoll = 0, kHipPitch = 1, kKnee = 2, kShoulder = 3, kPerSide = 4 };
+enum Slot { kHipRoll = 0, kHipPitch = 1, kKnee = 2, kShoulder = 3, kAnkle = 4, kPerSide = 5 };
 
 double Gene(const std::map<std::string, double>& genes, const std::string& name) {
   auto it = genes.find(name);
@@ -65,6 +65,18 @@ SinusoidGait::SinusoidGait(const std::map<std::string, double>& genes, double co
   left[kHipPitch] = {Gene(genes, "Oc"), Gene(genes, "A"), Gene(genes, "B"), Gene(genes, "th")};
   left[kKnee] = {Gene(genes, "Oj"), Gene(genes, "C"), Gene(genes, "Cb"), Gene(genes, "tj")};
   left[kShoulder] = {Gene(genes, "Os"), Gene(genes, "Dp"), Gene(genes, "Dn"), Gene(genes, "ts")};
+  // Individual files written before the ankle genes existed keep the paper's ankle.
+  auto later = [&genes](const char* name) {
+    auto it = genes.find(name);
+    return it == genes.end() ? 0.0 : it->second;
+  };
+  left[kAnkle] = {later("Oa"), later("F"), later("Fb"), later("ta")};
+  for (const Joint& j : left) {
+    if (!std::isfinite(j.offset) || !std::isfinite(j.alpha) || !std::isfinite(j.beta) ||
+        !std::isfinite(j.tau)) {
+      throw std::invalid_argument("sinusoid gait: every gene must be finite");
+    }
+  }
   for (int side = 0; side < 2; ++side) {
     for (int j = 0; j < kPerSide; ++j) {
       Joint joint = left[j];
@@ -112,8 +124,9 @@ std::vector<double> SinusoidGait::NextTargets(double torso_yaw, double lateral_o
     targets.push_back(hip_roll);
     targets.push_back(hip_pitch);
     targets.push_back(knee);
-    // Ankles compensate the commanded hip and knee so the foot stays parallel to the torso.
-    targets.push_back(-(hip_pitch + knee));
+    // Ankles compensate the commanded hip and knee so the foot stays parallel to the torso;
+    // beyond the paper, genes Oa, F, Fb, ta add an ankle pitch sinusoid (a push-off).
+    targets.push_back(-(hip_pitch + knee) + o[kAnkle].Angle());
     targets.push_back(-hip_roll);
   }
   targets.push_back(oscillators_[kShoulder].Angle());

@@ -13,6 +13,9 @@ namespace walkopt {
 // beta in the second; f = 0 during the joint's first cycle, +0.25 at each wrap, up to 1.
 // Right joints are half a cycle behind; hip roll is +E left, -E right; ankle pitch =
 // -(hip pitch + knee pitch) and ankle roll = -(hip roll) from the commanded angles.
+// Beyond the paper, genes Oa, F, Fb, ta (default 0, absent = 0) add a fifth sinusoid to the
+// ankle pitch, Oa + f * (F | Fb) * sin(2 pi phase) with phase starting at ta: a forward lean
+// and an ankle push-off, which the paper's foot-parallel ankle cannot make.
 // Beyond the paper, gene Ky (default 0, absent = 0) closes a heading loop: the hip pitch
 // amplitudes become alpha (1 + Ky yaw) on the left and (1 - Ky yaw) on the right, so a robot
 // turned left (yaw > 0) lengthens its left steps and turns back; the factor is kept in [0, 2].
@@ -47,7 +50,7 @@ class SinusoidGait {
     double Angle() const;
     bool Advance(double dphase);  // true when the phase wrapped
   };
-  std::vector<Oscillator> oscillators_;  // hip roll, hip pitch, knee, shoulder; L then R
+  std::vector<Oscillator> oscillators_;  // hip roll, hip pitch, knee, shoulder, ankle; L, R
   double period_s_;
   double tick_s_;
   double heading_gain_ = 0.0;

@@ -111,9 +111,9 @@ RunRecord WalkingProblem::RunEpisode(const std::map<std::string, double>& genes,
   std::vector<double> action = env.JointAngles();
   while (!env.done()) {
     const double t = env.time();
-    const std::vector<double> targets =
-        gait.uses_feedback() ? gait.NextTargets(TorsoYaw(observation), env.dy())
-                             : gait.NextTargets();
+    const std::vector<double> targets = gait.uses_feedback()
+                                            ? gait.NextTargets(TorsoYaw(observation), env.dy())
+                                            : gait.NextTargets();
     if (trace) trace(t, gait_joints, targets);
     for (size_t a = 0; a < actuated.size(); ++a) {
       if (source[a] >= 0) action[a] = targets[source[a]];

@@ -1,13 +1,13 @@
 #ifndef WALKOPT_PROBLEMS_WALKING_PROBLEM_H_
 #define WALKOPT_PROBLEMS_WALKING_PROBLEM_H_
 
+#include <yaml-cpp/yaml.h>
+
 #include <functional>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "env/config_reader.h"
 #include "env/env_config.h"
@@ -19,8 +19,8 @@ namespace walkopt {
 class WalkingEnv;
 
 // Per-tick hook: time (s), joint names, commanded targets before any limit clamp.
-using TraceFn = std::function<void(double, const std::vector<std::string>&,
-                                   const std::vector<double>&)>;
+using TraceFn =
+    std::function<void(double, const std::vector<std::string>&, const std::vector<double>&)>;
 
 // Per-tick hook after each control tick: the env (joint angles, last servo torques), the
 // action sent (targets before the env's limit clamp) and the observation Step() returned.

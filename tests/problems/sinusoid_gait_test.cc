@@ -153,6 +153,36 @@ TEST(SinusoidGaitTest, AnklesCompensateCommandedHipAndKnee) {
   }
 }
 
+// Beyond the paper: genes Oa, F, Fb, ta add a sinusoid to the foot-parallel ankle pitch, with
+// the same phase, ramp and half-cycle rules as the other joints; absent, the ankle is the paper's.
+TEST(SinusoidGaitTest, AnkleGenesAddASinusoidToTheCompensation) {
+  auto genes = Genes();
+  genes["Oa"] = 0.05;
+  genes["F"] = 0.2;
+  genes["Fb"] = 0.1;
+  genes["ta"] = 0.1;
+  SinusoidGait gait(genes, kTick);
+  const auto t = RunTicks(gait, 50);
+  // First cycle: amplitude ramp 0, only the offset.
+  EXPECT_NEAR(t[0][kLAnklePitch], -(t[0][kLHipPitch] + t[0][kLKnee]) + 0.05, kTol);
+  // Tick 42: left ankle phase 0.3 (wraps after ticks 8, 18, 28, 38: f = 1), first half-cycle.
+  EXPECT_NEAR(t[42][kLAnklePitch], -(t[42][kLHipPitch] + t[42][kLKnee]) + 0.05 + 0.2 * S(0.3),
+              kTol);
+  // Right: phase 0.6 at tick 0, 0.8 at tick 42 (wraps after 3, 13, 23, 33), second half-cycle.
+  EXPECT_NEAR(t[42][kRAnklePitch], -(t[42][kRHipPitch] + t[42][kRKnee]) + 0.05 + 0.1 * S(0.8),
+              kTol);
+  // The other joints do not move with the ankle genes.
+  SinusoidGait paper_gait(Genes(), kTick);
+  const auto paper = RunTicks(paper_gait, 50);
+  for (size_t k = 0; k < t.size(); ++k) {
+    EXPECT_EQ(t[k][kLKnee], paper[k][kLKnee]);
+    EXPECT_EQ(t[k][kRHipPitch], paper[k][kRHipPitch]);
+    EXPECT_EQ(t[k][kRAnkleRoll], paper[k][kRAnkleRoll]);
+  }
+  genes["F"] = std::nan("");
+  EXPECT_THROW(SinusoidGait(genes, kTick), std::invalid_argument);
+}
+
 TEST(SinusoidGaitTest, HeadingGainScalesHipPitchAmplitudesAgainstTheYaw) {
   SinusoidGait open(Genes(), kTick);
   std::map<std::string, double> genes = Genes();
