@@ -1,0 +1,39 @@
+bench: walking_envelope
+seeds: 3
+budget:
+  max_evaluations: 300
+optimizers:
+  - label: ga_paper
+    name: ga
+    params:
+      population: 150
+      replacement: 0.8
+      crossover_probability: 0.9
+      blx_alpha: 0.5
+      bound_handling: none
+      mutation_probability: 0.05
+      mutation_stddev: 1.0
+      selection: roulette
+      scaling_multiplier: 1.2
+  - name: cmaes
+    params: {restarts: bipop}
+  - name: random
+  - name: nlopt:GN_CRS2_LM
+problems:
+  - label: walking_envelope
+    type: walking
+    runs: 3
+    terrain: {type: flat}
+    episode: {control_tick: 0.025, time_limit: 15.0, fall_drop: 0.15}
+    noise: {initial_joint_stddev: 0.01, target_stddev: 0.005, friction_rel_stddev: 0.05}
+    genome:
+      - {name: A, lower: -0.665, upper: -0.2}
+      - {name: B, lower: -0.4, upper: 0.0}
+      - {name: C, lower: 0.2, upper: 0.665}
+      - {name: Cb, lower: 0.0, upper: 0.665}
+      - {name: Dp, lower: 0.0, upper: 0.759}
+      - {name: Dn, lower: 0.0, upper: 0.759}
+      - {name: E, lower: 0.0, upper: 0.432}
+      - {name: Eb, lower: 0.0, upper: 0.432}
+      - {name: th, lower: 0.0, upper: 0.5}
+    target: 260
