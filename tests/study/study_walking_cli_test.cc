@@ -211,8 +211,7 @@ TEST(StudyWalkingRunCliTest, TinyStudyReplayAndCheck) {
   EXPECT_EQ(j["runs"], summary["best"]["runs"]);
 
   const CliResult check =
-      RunStudyCli("check " + Quote(out) + " --long-runs 1 --fresh-runs 2 --long-time-cap 4 " +
-                  "--json");
+      RunStudyCli("check " + Quote(out) + " --long-runs 1 --fresh-runs 2 --long-time-cap 4 --json");
   ASSERT_EQ(check.code, 0) << check.err;
   const nlohmann::json c = Json(check.out);
   EXPECT_EQ(c["terrain"], "flat");
