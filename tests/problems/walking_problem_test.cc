@@ -159,14 +159,14 @@ TEST(WalkingProblemTest, StartPoseGaitSettlesInTheGaitsNeutralPose) {
     WalkingProblem problem(env, GenomeSpec::PaperDefault(), 1, YAML::Node());
     std::vector<double> knee;
     double first_speed = 0;
-    problem.RunEpisode(ind.genes, 3, nullptr,
-                       [&](const WalkingEnv& e, const std::vector<double>&, const std::vector<double>& o) {
-                         const auto& names = e.ActuatedJoints();
-                         const size_t k =
-                             std::find(names.begin(), names.end(), "LKneePitch") - names.begin();
-                         if (knee.empty()) first_speed = std::abs(o[13 + names.size() + k]);
-                         knee.push_back(e.JointAngles()[k]);
-                       });
+    problem.RunEpisode(
+        ind.genes, 3, nullptr,
+        [&](const WalkingEnv& e, const std::vector<double>&, const std::vector<double>& o) {
+          const auto& names = e.ActuatedJoints();
+          const size_t k = std::find(names.begin(), names.end(), "LKneePitch") - names.begin();
+          if (knee.empty()) first_speed = std::abs(o[13 + names.size() + k]);
+          knee.push_back(e.JointAngles()[k]);
+        });
     ASSERT_FALSE(knee.empty());
     if (pose == "gait") {
       EXPECT_NEAR(knee.front(), knee_neutral, 0.1);
@@ -213,6 +213,28 @@ TEST(WalkingProblemTest, HeadingLoopStraightensTheRobustFlatGait) {
   const double closed_loop = mean_dx(0.1);
   EXPECT_GT(closed_loop, open_loop + 1.0);
   EXPECT_GT(closed_loop, 19.0);
+}
+
+// The project's flat result under the converged physics (servo_solve coupled, 1 ms) walks:
+// guards the servo solve, the stepper and the gait together. Measured: 0/20 unseen 15 s runs
+// fall, 0.667 m/s (README, "Session 6"); here 2 runs, ~1 s of CPU.
+TEST(WalkingProblemTest, CoupledServoFlatRecordWalksWithoutFalling) {
+  const Individual ind = LoadIndividual(std::string(WALKOPT_SOURCE_DIR) +
+                                        "/configs/individuals/cmaes_flat_coupled_many.yaml");
+  EnvConfig env;
+  env.servo_solve = ServoSolve::kCoupled;
+  env.integrator.step = 0.001;
+  env.noise.initial_joint_stddev = 0.01;
+  env.noise.target_stddev = 0.005;
+  env.noise.friction_rel_stddev = 0.05;
+  WalkingProblem problem(env, GenomeSpec::PaperDefault(), 1, YAML::Node());
+  for (int r = 0; r < 2; ++r) {
+    const RunRecord run = problem.RunEpisode(ind.genes, WalkingProblem::RunSeed(21, r));
+    EXPECT_FALSE(run.fell) << "run " << r;
+    EXPECT_NEAR(run.duration_s, 15.0, 1e-9);
+    EXPECT_GT(run.vx, 0.6) << "run " << r;
+    EXPECT_LT(std::abs(run.dy), 1.5) << "run " << r;
+  }
 }
 
 TEST(WalkingProblemTest, ClonesEvaluateIdentically) {
