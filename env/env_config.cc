@@ -7,8 +7,8 @@ namespace walkopt {
 namespace {
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(),
-                                                suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 // Joint-side stall torque and no-load speed of the NAO's motors, derived from the NAO6
@@ -108,9 +108,12 @@ void ParseEnvKeys(const ConfigReader& r, EnvConfig& c) {
     ConfigReader k = r.Child("integrator");
     c.integrator.method = k.GetString("method", c.integrator.method);
     c.integrator.step = k.GetDouble("step", c.integrator.step);
-    const std::vector<std::string> methods = {"semi_implicit_euler",  "semi_explicit_euler",
-                                              "semi_explicit_euler2", "explicit_euler",
-                                              "rk2",                  "rk3",
+    const std::vector<std::string> methods = {"semi_implicit_euler",
+                                              "semi_explicit_euler",
+                                              "semi_explicit_euler2",
+                                              "explicit_euler",
+                                              "rk2",
+                                              "rk3",
                                               "rkm"};
     if (std::find(methods.begin(), methods.end(), c.integrator.method) == methods.end()) {
       const std::string s = SuggestKey(c.integrator.method, methods);
@@ -122,9 +125,16 @@ void ParseEnvKeys(const ConfigReader& r, EnvConfig& c) {
     }
     k.CheckNoUnknownKeys();
   }
+  // The coupled solve lives in walkopt's stepper: Simbody's integrators get the diagonal one
+  // unless the config asks for coupled, which is then an error.
+  if (!r.Has("servo_solve") && c.integrator.method != "semi_implicit_euler") {
+    c.servo_solve = ServoSolve::kDiagonal;
+  }
   if (c.servo_solve == ServoSolve::kCoupled && c.integrator.method != "semi_implicit_euler") {
-    r.Fail("servo_solve", "coupled needs integrator.method semi_implicit_euler (walkopt's own "
-                          "stepper), got '" + c.integrator.method + "'");
+    r.Fail("servo_solve",
+           "coupled needs integrator.method semi_implicit_euler (walkopt's own "
+           "stepper), got '" +
+               c.integrator.method + "'");
   }
 }
 
@@ -190,6 +200,10 @@ ServoSolve ParseServoSolve(const std::string& name) {
   if (name == "diagonal") return ServoSolve::kDiagonal;
   if (name == "coupled") return ServoSolve::kCoupled;
   throw std::invalid_argument("unknown servo solve '" + name + "'");
+}
+
+std::string ServoSolveName(ServoSolve solve) {
+  return solve == ServoSolve::kCoupled ? "coupled" : "diagonal";
 }
 
 ServoSettings EnvConfig::ServoFor(const std::string& joint) const {

@@ -14,14 +14,17 @@ enum class ServoLine { kCutoff, kDc };
 ServoLine ParseServoLine(const std::string& name);
 
 // How the servo torques of a step are found (EnvConfig::servo_solve).
+//   coupled (default since session 7): all joints at once, the PD and the line both at the
+//     end-of-step speeds through the joints' block of the inverse mass matrix
+//     (env/servo_solver.h). Measured: at 1 ms it matches 0.25 ms steps where diagonal does not
+//     (docs/environment.md, Actuation).
 //   diagonal: each joint on its own, the PD at the end-of-step state with the joint's
-//     effective inertia, the torque-speed line at the start-of-step speed. Every result
-//     published before the coupled solve used it.
-//   coupled: all joints at once, the PD and the line both at the end-of-step speeds through
-//     the joints' block of the inverse mass matrix (env/servo_solver.h). Measured: at 2 ms it
-//     matches 0.25 ms steps where diagonal does not (docs/environment.md, Actuation).
+//     effective inertia, the torque-speed line at the start-of-step speed. At 2 ms it lets a
+//     saturated hip run at 3x its no-load speed. Every result of sessions 1-6 that does not
+//     say "coupled" used it (their configs pin it); Simbody's integrators always use it.
 enum class ServoSolve { kDiagonal, kCoupled };
 ServoSolve ParseServoSolve(const std::string& name);  // "diagonal", "coupled"
+std::string ServoSolveName(ServoSolve solve);         // the inverse
 
 // Position servo of one joint: tau = clamp(kp (target - q) - kd qdot, +-max_torque), with the
 // torque available in the direction of motion falling linearly to zero at no_load_speed
@@ -45,8 +48,8 @@ struct ServoSettings {
 
 struct ContactSettings {
   // Soft enough for stable 2 ms steps: the robot sinks ~1.3 mm standing on its 8 spheres.
-  double stiffness = 5.0e3;           // N/m per contact sphere (linear spring)
-  double damping = 10.0;              // N s/m per contact sphere
+  double stiffness = 5.0e3;  // N/m per contact sphere (linear spring)
+  double damping = 10.0;     // N s/m per contact sphere
   // Coulomb friction: Gazebo's NAO value (naoGazebo.xacro mu1 = mu2 = 0.5, facts sheet S3).
   // No friction figure of the real sole is published, and the walking results depend on it
   // strongly (docs/environment.md, "Friction").
@@ -60,24 +63,24 @@ struct ContactSettings {
   double tangential_stiffness = 5.0e3;  // N/m per sphere (anchor model)
   double tangential_damping = 5.0;      // N s/m per sphere (anchor model)
   double transition_velocity = 0.05;    // m/s (regularized model)
-  double sphere_radius = 0.005;       // m, sole contact spheres
-  int spheres_per_sole_side = 2;      // 2 -> 4 corner spheres per sole, 3 -> 9 (grid)
+  double sphere_radius = 0.005;         // m, sole contact spheres
+  int spheres_per_sole_side = 2;        // 2 -> 4 corner spheres per sole, 3 -> 9 (grid)
 };
 
 struct TerrainSettings {
-  std::string type = "flat";      // flat | ramp
-  double ramp_angle_deg = 5.0;    // uphill along +x
-  double ramp_start_x = 0.5;      // m ahead of the start, flat before
+  std::string type = "flat";    // flat | ramp
+  double ramp_angle_deg = 5.0;  // uphill along +x
+  double ramp_start_x = 0.5;    // m ahead of the start, flat before
 };
 
 struct EpisodeSettings {
-  double control_tick = 0.025;     // s: targets set once per tick, held between
-  double time_limit = 15.0;        // s; <= 0 means no limit
-  double fall_drop = 0.15;         // m below the running maximum torso height
-  double ramp_max_drift = 1.0;     // m sideways (|dy|) before a ramp run stops
-  double ramp_backwards = 0.3;     // m back down (x below the best x reached) stops a ramp run
-  double max_distance = 0;         // m of straight-line travel that ends a run; 0 = none
-  double settle_time = 0.5;        // s of standing in the initial pose before each episode
+  double control_tick = 0.025;  // s: targets set once per tick, held between
+  double time_limit = 15.0;     // s; <= 0 means no limit
+  double fall_drop = 0.15;      // m below the running maximum torso height
+  double ramp_max_drift = 1.0;  // m sideways (|dy|) before a ramp run stops
+  double ramp_backwards = 0.3;  // m back down (x below the best x reached) stops a ramp run
+  double max_distance = 0;      // m of straight-line travel that ends a run; 0 = none
+  double settle_time = 0.5;     // s of standing in the initial pose before each episode
   // "initial": settle in the initial pose (straight legs), as the authors did; "gait": the
   // controller (the walking problem) settles the robot in its gait's first targets instead, so
   // the episode does not start with the drop into the gait's crouch.
@@ -100,7 +103,9 @@ struct IntegratorSettings {
   // friction updated after each step). Others are Simbody's integrators at a fixed step:
   // semi_explicit_euler, semi_explicit_euler2, explicit_euler, rk2, rk3, rkm.
   std::string method = "semi_implicit_euler";
-  double step = 0.002;  // s (measured stable for stance and gait; see docs/environment.md)
+  // s: with the coupled solve, 1 ms agrees with 0.25 ms on every committed gait's speed
+  // (scripts/step-convergence); sessions 1-6 used 2 ms with the diagonal solve.
+  double step = 0.001;
 };
 
 struct EnvConfig {
@@ -108,15 +113,14 @@ struct EnvConfig {
   // Joints driven by servos, in action order. Every other joint is locked at its initial
   // angle and its body merged into the parent. RHipYawPitch is coupled to LHipYawPitch.
   std::vector<std::string> actuated = {
-      "LHipRoll",  "LHipPitch",  "LKneePitch",  "LAnklePitch",  "LAnkleRoll",     "RHipRoll",
-      "RHipPitch", "RKneePitch", "RAnklePitch", "RAnkleRoll",   "LShoulderPitch", "RShoulderPitch"};
+      "LHipRoll",  "LHipPitch",  "LKneePitch",  "LAnklePitch", "LAnkleRoll",     "RHipRoll",
+      "RHipPitch", "RKneePitch", "RAnklePitch", "RAnkleRoll",  "LShoulderPitch", "RShoulderPitch"};
   // Initial joint angles (rad); joints not named start at 0.
-  std::map<std::string, double> initial_pose = {{"LShoulderPitch", 1.57},
-                                                {"RShoulderPitch", 1.57}};
+  std::map<std::string, double> initial_pose = {{"LShoulderPitch", 1.57}, {"RShoulderPitch", 1.57}};
   std::map<std::string, ServoSettings> servo;  // per joint; defaults by motor type
   double servo_kp_scale = 1.0;                 // multiplies every default kp
   ServoLine servo_line = ServoLine::kCutoff;   // ServoSettings::line of every joint
-  ServoSolve servo_solve = ServoSolve::kDiagonal;
+  ServoSolve servo_solve = ServoSolve::kCoupled;
   double gravity = 9.81;
   ContactSettings contact;
   TerrainSettings terrain;

@@ -34,7 +34,12 @@ Rotation AxisFrame(const Vec3d& axis) {
 
 Mat33 Skew2(const Vec3& c) {
   // c.c I - c c^T: the parallel-axis term per unit mass.
-  Mat33 m = (~c * c) * Mat33(1) - c * ~c;
+  // Element by element: Simbody's Mat expression here trips GCC 12's -Warray-bounds.
+  const double cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+  Mat33 m;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m(i, j) = (i == j ? cc : 0.0) - c[i] * c[j];
+  }
   return m;
 }
 
@@ -57,8 +62,7 @@ struct NaoSystem::BodyBuild {
 };
 
 SphereContactForce::SphereContactForce(const SimTK::SimbodyMatterSubsystem& matter,
-                                       const Terrain& terrain,
-                                       std::vector<ContactSphere> spheres,
+                                       const Terrain& terrain, std::vector<ContactSphere> spheres,
                                        ContactSettings settings)
     : matter_(matter), terrain_(terrain), spheres_(std::move(spheres)), settings_(settings) {
   ResetAnchors();
@@ -168,8 +172,7 @@ double ServoForce::DiagonalServoTorque(size_t i, double q, double u) const {
   if (s.line == ServoLine::kDc) {
     // Past the no-load speed: back-EMF braking, its slope (stall / w0, a damping) taken at
     // the end-of-step speed as the PD is: explicit, it is unstable on light joints at 2 ms.
-    const double k =
-        step_ > 0 ? 1.0 + step_ * s.max_torque / (s.no_load_speed * inertia_[i]) : 1.0;
+    const double k = step_ > 0 ? 1.0 + step_ * s.max_torque / (s.no_load_speed * inertia_[i]) : 1.0;
     if (hi < 0) hi = std::max(-1.0, hi / k);
     if (lo > 0) lo = std::min(1.0, lo / k);
   } else {  // cut at zero
@@ -197,18 +200,17 @@ void ServoForce::calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::Spat
     // Mechanical stop, at the end-of-step state with the joint's own effective inertia.
     const Joint& j = joints_[i];
     const StopLaw law = JointStop(s, q, j.lower, j.upper, step_);
-    const double stop = step_ > 0 ? (law.c + law.d * u) / (1.0 - law.d * step_ / inertia_[i])
-                                  : law.c + law.d * u;
+    const double stop =
+        step_ > 0 ? (law.c + law.d * u) / (1.0 - law.d * step_ / inertia_[i]) : law.c + law.d * u;
     body.applyOneMobilityForce(state, SimTK::MobilizerUIndex(0), tau + stop, mobility_forces);
   }
 }
 
-void PushForce::calcForce(const SimTK::State& state,
-                          SimTK::Vector_<SimTK::SpatialVec>& body_forces, SimTK::Vector_<Vec3>&,
-                          SimTK::Vector&) const {
+void PushForce::calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                          SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
   if (state.getTime() > until_) return;
-  matter_.getMobilizedBody(torso_).applyBodyForce(
-      state, SimTK::SpatialVec(Vec3(0), force_), body_forces);
+  matter_.getMobilizedBody(torso_).applyBodyForce(state, SimTK::SpatialVec(Vec3(0), force_),
+                                                  body_forces);
 }
 
 NaoSystem::NaoSystem(const UrdfModel& urdf, const EnvConfig& config)
@@ -221,7 +223,8 @@ NaoSystem::NaoSystem(const UrdfModel& urdf, const EnvConfig& config)
                         "]: actuated joint is not a movable joint of the URDF");
     }
     if (name == "RHipYawPitch") {
-      throw ConfigError(urdf.file + ": robot.joint[RHipYawPitch]: coupled to LHipYawPitch "
+      throw ConfigError(urdf.file +
+                        ": robot.joint[RHipYawPitch]: coupled to LHipYawPitch "
                         "(one motor); actuate LHipYawPitch instead");
     }
   }
@@ -265,8 +268,8 @@ NaoSystem::NaoSystem(const UrdfModel& urdf, const EnvConfig& config)
     lower_.push_back(j->lower);
     upper_.push_back(j->upper);
     auto it = config.initial_pose.find(name);
-    initial_.push_back(std::clamp(it == config.initial_pose.end() ? 0.0 : it->second, j->lower,
-                                  j->upper));
+    initial_.push_back(
+        std::clamp(it == config.initial_pose.end() ? 0.0 : it->second, j->lower, j->upper));
     servo_joints.push_back({joint_body.at(name), config.ServoFor(name), j->lower, j->upper});
   }
   if (joint_body.count("RHipYawPitch")) {
@@ -277,8 +280,7 @@ NaoSystem::NaoSystem(const UrdfModel& urdf, const EnvConfig& config)
     coefficients[2] = 0;
     std::vector<MobilizedBodyIndex> coupled = {joint_body.at("RHipYawPitch"),
                                                joint_body.at("LHipYawPitch")};
-    std::vector<SimTK::MobilizerQIndex> qs = {SimTK::MobilizerQIndex(0),
-                                              SimTK::MobilizerQIndex(0)};
+    std::vector<SimTK::MobilizerQIndex> qs = {SimTK::MobilizerQIndex(0), SimTK::MobilizerQIndex(0)};
     SimTK::Constraint::CoordinateCoupler(matter_, new SimTK::Function::Linear(coefficients),
                                          coupled, qs);
   }
@@ -320,18 +322,16 @@ void NaoSystem::AddSubtree(const UrdfModel& urdf, const std::string& link_name, 
       int foot = -1;
       if (link_name == "l_ankle") foot = 0;
       if (link_name == "r_ankle") foot = 1;
-      bb.spheres.push_back({MobilizedBodyIndex(), X_body_link * ToVec3(s.center), s.radius,
-                            foot});
+      bb.spheres.push_back({MobilizedBodyIndex(), X_body_link * ToVec3(s.center), s.radius, foot});
     }
   }
   for (const UrdfJoint* j : urdf.ChildJoints(link_name)) {
     const Transform X_link_joint(FromRpy(j->origin_rpy), ToVec3(j->origin_xyz));
     const Transform X_body_joint = X_body_link * X_link_joint;
     const bool movable = j->type != "fixed";
-    const bool actuated =
-        movable && (std::find(config_.actuated.begin(), config_.actuated.end(), j->name) !=
-                        config_.actuated.end() ||
-                    IsCoupledPartner(j->name, config_.actuated));
+    const bool actuated = movable && (std::find(config_.actuated.begin(), config_.actuated.end(),
+                                                j->name) != config_.actuated.end() ||
+                                      IsCoupledPartner(j->name, config_.actuated));
     if (actuated) {
       BodyBuild child;
       child.name = j->child;

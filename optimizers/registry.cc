@@ -5,6 +5,7 @@
 #include "optimizers/ga.h"
 #include "optimizers/nlopt_optimizer.h"
 #include "optimizers/random_search.h"
+#include "optimizers/trust_region_bo.h"
 
 namespace walkopt {
 namespace {
@@ -16,7 +17,7 @@ bool IsNlopt(const std::string& name) { return name.rfind(kNloptPrefix, 0) == 0;
 }  // namespace
 
 std::vector<std::string> OptimizerNames() {
-  std::vector<std::string> names = {"ga", "cmaes", "random"};
+  std::vector<std::string> names = {"ga", "cmaes", "turbo", "random"};
   for (const std::string& a : NloptOptimizer::Algorithms()) names.push_back(kNloptPrefix + a);
   names.push_back("ceres:lsq");
   names.push_back("ceres:lbfgs");
@@ -33,6 +34,10 @@ std::string DescribeOptimizer(const std::string& name) {
            "re-evaluation for noise";
   }
   if (name == "random") return "uniform random search in the bounds (baseline)";
+  if (name == "turbo") {
+    return "trust-region Bayesian optimization (TuRBO-1): Matern-5/2 GP, Thompson-sampled "
+           "batches in a box around the best point, restarts when the box collapses";
+  }
   if (name == "ceres:lsq") {
     return "Ceres trust-region least squares on the objective's residuals, central "
            "differences, bounds as parameter bounds";
@@ -51,6 +56,9 @@ std::string DescribeOptimizer(const std::string& name) {
 std::unique_ptr<Optimizer> MakeOptimizer(const std::string& name, const nlohmann::json& params) {
   if (name == "ga") return std::make_unique<SteadyStateGa>(GaOptions::FromJson(params));
   if (name == "cmaes") return std::make_unique<Cmaes>(CmaesOptions::FromJson(params));
+  if (name == "turbo") {
+    return std::make_unique<TrustRegionBo>(TrustRegionBoOptions::FromJson(params));
+  }
   if (name == "random") {
     return std::make_unique<RandomSearch>(RandomSearchOptions::FromJson(params));
   }

@@ -1,6 +1,7 @@
 #include "problems/walking_problem.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -10,6 +11,16 @@
 #include "problems/sinusoid_gait.h"
 
 namespace walkopt {
+namespace {
+
+// The shortest text that reads back as the same double (0.001, not 0.00100000000000000002).
+std::string ShortestDouble(double v) {
+  char buf[32];
+  const auto result = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, result.ptr);
+}
+
+}  // namespace
 
 WalkingProblem::WalkingProblem(EnvConfig env, GenomeSpec genome, int runs, YAML::Node settings)
     : env_(std::move(env)), genome_(std::move(genome)), runs_(runs), settings_(settings) {}
@@ -48,6 +59,10 @@ std::unique_ptr<WalkingProblem> WalkingProblem::FromConfig(const ConfigReader& p
   }
   YAML::Node settings = YAML::Clone(problem.node());
   settings["type"] = "walking";
+  // The physics the result depends on most, written out even when left to the defaults, so a
+  // saved individual or results folder keeps its meaning if a default changes.
+  settings["env"]["servo_solve"] = ServoSolveName(env.servo_solve);
+  settings["env"]["integrator"]["step"] = ShortestDouble(env.integrator.step);
   return std::make_unique<WalkingProblem>(std::move(env), std::move(genome), static_cast<int>(runs),
                                           settings);
 }

@@ -89,6 +89,11 @@ void ReadProblem(const ConfigReader& root, StudyConfig& config) {
   } catch (const std::exception& e) {
     problem.Fail("type", e.what());
   }
+  // The walking problem's settings name its physics explicitly (WalkingProblem::FromConfig):
+  // config.yaml records them too.
+  if (const auto* walking = dynamic_cast<const WalkingProblem*>(config.problem.get())) {
+    config.problem_node = YAML::Clone(walking->settings());
+  }
   problem.CheckNoUnknownKeys();
 }
 
@@ -148,7 +153,7 @@ Vector ReadStartPoint(const ConfigReader& parent, const Problem& problem) {
   }
   if (x.size() != dim) {
     parent.Fail("start", "has " + std::to_string(x.size()) + " values, the problem has " +
-                                std::to_string(dim) + " free variables");
+                             std::to_string(dim) + " free variables");
   }
   for (double v : x) {
     if (!std::isfinite(v)) parent.Fail("start", "values must be finite");

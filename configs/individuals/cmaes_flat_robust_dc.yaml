@@ -53,4 +53,6 @@ problem:
     lower: 0.0
     upper: 0.5
   env:
+    servo_solve: diagonal
+    integrator: {step: 0.002}
     servo_line: dc

@@ -178,7 +178,7 @@ TEST(WalkingEnvTest, ServoSolveNamesParse) {
   EXPECT_EQ(ParseServoSolve("diagonal"), ServoSolve::kDiagonal);
   EXPECT_EQ(ParseServoSolve("coupled"), ServoSolve::kCoupled);
   EXPECT_THROW(ParseServoSolve("full"), std::invalid_argument);
-  EXPECT_EQ(EnvConfig{}.servo_solve, ServoSolve::kDiagonal);
+  EXPECT_EQ(EnvConfig{}.servo_solve, ServoSolve::kCoupled);  // more: env_config_test.cc
 }
 
 TEST(WalkingEnvTest, ServoLineNamesParse) {

@@ -25,7 +25,9 @@ constexpr int kDim = 5;
 // DIRECT, CRS2 and MLSL within the budget. Looser by nature:
 //  * random: 5000 uniform points in [-5, 5]^5 bring the best only to f ~ 1 (expected 1.7);
 //  * ga: the paper's GA has no step-size adaptation (mutation stddev 1.0 absolute);
-//  * ISRES, ESCH: NLopt's evolution strategies converge slowly (0.16 and 4e-3 seen).
+//  * ISRES, ESCH: NLopt's evolution strategies converge slowly (0.16 and 4e-3 seen);
+//  * turbo: built for a few hundred expensive evaluations, its GP costs grow with the data:
+//    a small model and candidate set keep these tests fast.
 struct Case {
   nlohmann::json params = nlohmann::json::object();
   int64_t budget = 5000;
@@ -38,6 +40,7 @@ Case CaseFor(const std::string& name) {
       {"ga", {{{"bound_handling", "clip"}}, 5000, 1e-3}},
       {"cmaes", {{}, 5000, 1e-8}},
       {"random", {{}, 5000, 5.0}},
+      {"turbo", {{{"candidates", 200}, {"max_model_points", 100}, {"batch_size", 10}}, 1000, 1e-3}},
       {"nlopt:GN_ISRES", {{}, 5000, 0.5}},
       {"nlopt:GN_ESCH", {{}, 5000, 0.1}},
       {"nlopt:GN_AGS", {{}, 5000, 1e-1}},  // only where libnlopt was built with AGS

@@ -76,6 +76,9 @@ INSTANTIATE_TEST_SUITE_P(
                     {"bound_handling", "reflect"},
                     {"evaluate_copies", true}}},
         ResumeCase{"cmaes", "cmaes", nlohmann::json::object()},
+        // Several trust-region restarts within the budget; a small model keeps it fast.
+        ResumeCase{
+            "turbo", "turbo", {{"candidates", 100}, {"max_model_points", 40}, {"batch_size", 7}}},
         // Restarts within the budget (tolfun is loose), re-evaluation and mirrored bounds.
         ResumeCase{"cmaes_bipop",
                    "cmaes",

@@ -46,7 +46,7 @@ TEST_P(StartPointEvaluatedTest, EvaluatesTheStartPoint) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, StartPointEvaluatedTest,
-                         ::testing::Values("ga", "random", "nlopt:LN_BOBYQA", "nlopt:LN_NELDERMEAD",
+                         ::testing::Values("ga", "random", "turbo", "nlopt:LN_BOBYQA", "nlopt:LN_NELDERMEAD",
                                            "nlopt:LN_SBPLX", "ceres:lsq", "ceres:lbfgs"),
                          [](const auto& info) {
                            std::string s = info.param;

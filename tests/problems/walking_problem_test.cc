@@ -145,6 +145,28 @@ TEST(WalkingProblemTest, ConfigErrorsNameTheKey) {
   }
 }
 
+// The problem's settings (what best.yaml and config.yaml record) name the servo solve and the
+// step even when the config leaves them to the defaults, so a later change of defaults cannot
+// change what a saved individual means.
+TEST(WalkingProblemTest, SettingsRecordThePhysicsExplicitly) {
+  auto settings = [](const std::string& yaml) {
+    return WalkingProblem::FromConfig(ConfigReader(YAML::Load(yaml), "t.yaml", "problem"))
+        ->settings();
+  };
+  const YAML::Node plain = settings("{type: walking, runs: 2}");
+  EXPECT_EQ(plain["env"]["servo_solve"].as<std::string>(), "coupled");
+  EXPECT_EQ(plain["env"]["integrator"]["step"].as<std::string>(), "0.001");
+  EXPECT_EQ(plain["runs"].as<int>(), 2);
+  const YAML::Node pinned = settings(
+      "{type: walking, env: {servo_line: dc, servo_solve: diagonal, integrator: {step: 0.002}}}");
+  EXPECT_EQ(pinned["env"]["servo_solve"].as<std::string>(), "diagonal");
+  EXPECT_EQ(pinned["env"]["integrator"]["step"].as<std::string>(), "0.002");
+  EXPECT_EQ(pinned["env"]["servo_line"].as<std::string>(), "dc");
+  const YAML::Node simbody = settings("{type: walking, env: {integrator: {method: rk3}}}");
+  EXPECT_EQ(simbody["env"]["servo_solve"].as<std::string>(), "diagonal");
+  EXPECT_EQ(simbody["env"]["integrator"]["method"].as<std::string>(), "rk3");
+}
+
 // `episode.start_pose: gait`: the episode begins in the gait's neutral pose (settled), so the
 // first tick does not drop the legs into the crouch; "initial" starts from straight legs.
 TEST(WalkingProblemTest, StartPoseGaitSettlesInTheGaitsNeutralPose) {
@@ -188,6 +210,8 @@ TEST(WalkingProblemTest, StartPoseGaitSettlesInTheGaitsNeutralPose) {
 // 19.0-20.0 m with the loop.
 TEST(WalkingProblemTest, HeadingLoopStraightensTheRobustFlatGait) {
   EnvConfig env;
+  env.servo_solve = ServoSolve::kDiagonal;  // the physics the gait was found under
+  env.integrator.step = 0.002;
   env.episode.time_limit = 0;  // until the distance cap
   env.episode.max_distance = 20.0;
   env.noise.initial_joint_stddev = 0.01;

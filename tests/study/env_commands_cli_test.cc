@@ -16,7 +16,7 @@ TEST(EnvInfoCliTest, PrintsTheModelAndTheSettingsOfAConfig) {
   EXPECT_EQ(j["bodies"], 13);
   EXPECT_EQ(j["degrees_of_freedom"], 18);
   EXPECT_EQ(j["settings"]["servo_line"], "cutoff");
-  EXPECT_EQ(j["settings"]["servo_solve"], "diagonal");
+  EXPECT_EQ(j["settings"]["servo_solve"], "coupled");
   EXPECT_EQ(j["settings"]["start_pose"], "initial");
   EXPECT_EQ(j["settings"]["mu_static"], 0.5);
 

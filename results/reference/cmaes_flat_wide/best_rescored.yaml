@@ -21,6 +21,7 @@ genes:
   Ky: 0
 problem:
   type: walking
+  env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the physics of sessions 1-6
   runs: 3
   terrain: {type: flat}
   episode:

@@ -22,6 +22,7 @@ genes:
   Kl: -0.008760111974440932
 problem:
   type: walking
+  env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the physics of sessions 1-6
   runs: 3
   terrain: {type: ramp, ramp_angle_deg: 5.0}
   episode:

@@ -5,6 +5,7 @@ output: results/crs2_flat
 checkpoint_every: 1
 problem:
   type: walking
+  env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the physics of sessions 1-6
   runs: 3
   terrain:
     type: flat

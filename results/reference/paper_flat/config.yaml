@@ -16,6 +16,10 @@ problem:
     initial_joint_stddev: 0.01
     target_stddev: 0.005
     friction_rel_stddev: 0.05
+  env:
+    servo_solve: coupled
+    integrator:
+      step: 0.001
 optimizer:
   name: ga
   params:
@@ -33,3 +37,6 @@ budget:
   max_evaluations: 0
   max_generations: 21
   max_wall_seconds: 0
+rescore:
+  top: 10
+  runs: 10

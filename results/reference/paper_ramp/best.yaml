@@ -1,23 +1,29 @@
 name: paper_ramp_best
-source: study paper_ramp, evaluation 2013 (generation 18)
-fitness: 34.79828801976807
+source: study paper_ramp, evaluation 1345 (generation 12)
+fitness: 41.777523127412366
 genes:
-  T: 424.3589413690295
-  A: -0.6951470349916348
-  B: -0.10997394190716284
-  Oc: -0.30237728381653706
-  C: 0.6633153287835294
-  Oj: 1.5229868603450476
-  tj: 0.061881817486559694
-  Dp: 0.8901659069465512
-  Dn: 1.0215413271856235
-  E: 0.28453789371836086
+  T: 146.9834469646185
+  A: -0.24386411491169563
+  B: 0.021676738348079982
+  Oc: -0.33590386854494514
+  C: 0.3226060871195511
+  Oj: 1.6587321500670897
+  tj: 0.28712521456204504
+  Dp: 0.37159189600507636
+  Dn: 0.14831767901574072
+  E: -0.06303841405116987
   th: 0
   Os: 1.57
   ts: 0
   Or: 0
   Cb: 0
   Eb: 0
+  Ky: 0
+  Kl: 0
+  Oa: 0
+  F: 0
+  Fb: 0
+  ta: 0
 problem:
   type: walking
   runs: 3
@@ -27,3 +33,7 @@ problem:
     time_limit: 15.0
     fall_drop: 0.15
   noise: {initial_joint_stddev: 0.01, target_stddev: 0.005, friction_rel_stddev: 0.05}
+  env:
+    servo_solve: coupled
+    integrator:
+      step: 0.001

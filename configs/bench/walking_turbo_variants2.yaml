@@ -1,0 +1,24 @@
+# More variants of `turbo` on configs/bench/walking_turbo.yaml's problem, seeds and budget, both
+# from walking_turbo_variants.yaml's best (rank transform, 60-point design): the trust region
+# centred on the lowest posterior mean instead of the best evaluation, and batches of 2.
+#   bin/study bench configs/bench/walking_turbo_variants2.yaml
+bench: walking_turbo_variants2
+seeds: 3
+budget:
+  max_evaluations: 300
+optimizers:
+  - label: turbo_rank_design60_mean
+    name: turbo
+    params: {output_transform: rank, initial_points: 60, center: best_mean}
+  - label: turbo_rank_design60_batch2
+    name: turbo
+    params: {output_transform: rank, initial_points: 60, batch_size: 2}
+problems:
+  - label: walking_flat_coupled
+    type: walking
+    runs: 3
+    terrain: {type: flat}
+    env: {servo_solve: coupled, integrator: {step: 0.001}}
+    episode: {control_tick: 0.025, time_limit: 15.0, fall_drop: 0.15}
+    noise: {initial_joint_stddev: 0.01, target_stddev: 0.005, friction_rel_stddev: 0.05}
+    target: 260
