@@ -9,62 +9,62 @@
 namespace walkopt {
 namespace {
 
-// 40 points of a smooth 2-D function, with or without noise.
-void Sample(double noise, Eigen::MatrixXd* x, Eigen::VectorXd* y) {
+// A GP fitted to 40 points of a smooth 2-D function, with or without noise.
+struct Fitted {
+  Eigen::MatrixXd x{40, 2};
+  Eigen::VectorXd y{40};
+  GaussianProcess gp;
+};
+
+Fitted FitSample(double noise) {
+  Fitted f;
   Rng rng(3);
-  *x = Eigen::MatrixXd(40, 2);
-  *y = Eigen::VectorXd(40);
   for (int k = 0; k < 40; ++k) {
-    (*x)(k, 0) = rng.Uniform();
-    (*x)(k, 1) = rng.Uniform();
-    (*y)[k] = std::sin(3 * (*x)(k, 0)) + (*x)(k, 1) * (*x)(k, 1) + noise * rng.Normal();
+    f.x(k, 0) = rng.Uniform();
+    f.x(k, 1) = rng.Uniform();
+    f.y[k] = std::sin(3 * f.x(k, 0)) + f.x(k, 1) * f.x(k, 1) + noise * rng.Normal();
   }
+  f.gp.Fit(f.x, f.y);
+  return f;
+}
+
+struct Prediction {
+  Eigen::VectorXd mean;
+  Eigen::MatrixXd cov;
+};
+
+Prediction Predict(const GaussianProcess& gp, const Eigen::MatrixXd& points) {
+  Prediction p;
+  gp.Posterior(points, &p.mean, &p.cov);
+  return p;
 }
 
 TEST(GaussianProcessTest, InterpolatesASmoothFunction) {
-  Eigen::MatrixXd x;
-  Eigen::VectorXd y;
-  Sample(0.0, &x, &y);
-  GaussianProcess gp;
-  gp.Fit(x, y);
+  const Fitted f = FitSample(0.0);
   Eigen::MatrixXd probe(2, 2);
-  probe << 0.5, 0.5, x(0, 0), x(0, 1);
-  Eigen::VectorXd mean;
-  Eigen::MatrixXd cov;
-  gp.Posterior(probe, &mean, &cov);
-  EXPECT_NEAR(mean[0], std::sin(1.5) + 0.25, 0.02);  // between the data
-  EXPECT_NEAR(mean[1], y[0], 1e-3);                  // at a data point
-  EXPECT_LT(cov(1, 1), 1e-4);
-  EXPECT_GT(cov(0, 0), cov(1, 1));
-  EXPECT_LE(gp.noise_ratio(), 1e-3);  // exact data: the smallest noise on the grid wins
+  probe << 0.5, 0.5, f.x(0, 0), f.x(0, 1);
+  const Prediction p = Predict(f.gp, probe);
+  EXPECT_NEAR(p.mean[0], std::sin(1.5) + 0.25, 0.02);  // between the data
+  EXPECT_NEAR(p.mean[1], f.y[0], 1e-3);                // at a data point
+  EXPECT_LT(p.cov(1, 1), 1e-4);
+  EXPECT_GT(p.cov(0, 0), p.cov(1, 1));
+  EXPECT_LE(f.gp.noise_ratio(), 1e-3);  // exact data: the smallest noise on the grid wins
 }
 
 TEST(GaussianProcessTest, NoisyDataGetAGreaterNoiseRatioAndWiderPosterior) {
-  Eigen::MatrixXd x;
-  Eigen::VectorXd y;
-  Sample(0.3, &x, &y);
-  GaussianProcess gp;
-  gp.Fit(x, y);
-  EXPECT_GE(gp.noise_ratio(), 0.05);
-  Eigen::VectorXd mean;
-  Eigen::MatrixXd cov;
-  gp.Posterior(x.topRows(1), &mean, &cov);
-  EXPECT_GT(cov(0, 0), 1e-3);  // the data point's own value is not trusted exactly
+  const Fitted f = FitSample(0.3);
+  EXPECT_GE(f.gp.noise_ratio(), 0.05);
+  // The data point's own value is not trusted exactly.
+  EXPECT_GT(Predict(f.gp, f.x.topRows(1)).cov(0, 0), 1e-3);
 }
 
 TEST(GaussianProcessTest, FarFromTheDataThePosteriorIsThePrior) {
-  Eigen::MatrixXd x;
-  Eigen::VectorXd y;
-  Sample(0.0, &x, &y);
-  GaussianProcess gp;
-  gp.Fit(x, y);
+  const Fitted f = FitSample(0.0);
   Eigen::MatrixXd far(1, 2);
   far << 50.0, 50.0;
-  Eigen::VectorXd mean;
-  Eigen::MatrixXd cov;
-  gp.Posterior(far, &mean, &cov);
-  EXPECT_NEAR(mean[0], y.mean(), 1e-6);
-  EXPECT_GT(cov(0, 0), 0.1 * (y.array() - y.mean()).square().mean());
+  const Prediction p = Predict(f.gp, far);
+  EXPECT_NEAR(p.mean[0], f.y.mean(), 1e-6);
+  EXPECT_GT(p.cov(0, 0), 0.1 * (f.y.array() - f.y.mean()).square().mean());
 }
 
 }  // namespace

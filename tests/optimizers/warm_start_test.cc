@@ -46,8 +46,9 @@ TEST_P(StartPointEvaluatedTest, EvaluatesTheStartPoint) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, StartPointEvaluatedTest,
-                         ::testing::Values("ga", "random", "turbo", "nlopt:LN_BOBYQA", "nlopt:LN_NELDERMEAD",
-                                           "nlopt:LN_SBPLX", "ceres:lsq", "ceres:lbfgs"),
+                         ::testing::Values("ga", "random", "turbo", "nlopt:LN_BOBYQA",
+                                           "nlopt:LN_NELDERMEAD", "nlopt:LN_SBPLX", "ceres:lsq",
+                                           "ceres:lbfgs"),
                          [](const auto& info) {
                            std::string s = info.param;
                            for (char& c : s) {
