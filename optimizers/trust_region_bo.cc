@@ -84,6 +84,7 @@ TrustRegionBoOptions TrustRegionBoOptions::FromJson(const nlohmann::json& params
   o.failure_tolerance = static_cast<int>(r.Int("failure_tolerance", o.failure_tolerance, 0, 1000));
   o.output_transform = r.Choice("output_transform", o.output_transform, {"standardize", "rank"});
   o.center = r.Choice("center", o.center, {"best", "best_mean"});
+  o.kernel = r.Choice("kernel", o.kernel, {"isotropic", "ard"});
   r.Finish();
   if (o.length_min > o.length_init || o.length_init > o.length_max) {
     throw OptimizerConfigError("length_init", "needs length_min <= length_init <= length_max");
@@ -186,7 +187,7 @@ std::vector<Vector> TrustRegionBo::ProposeInRegion(int count) {
     y[k] = std::isfinite(v) ? v : worst;  // a failed evaluation counts as the worst seen
   }
   if (options_.output_transform == "rank") y = RankTransform(y);
-  GaussianProcess gp;
+  GaussianProcess gp(options_.kernel == "ard");
   gp.Fit(x, y);
 
   Vector center = start_best_.x.empty() ? unit_x_.back() : start_best_.x;
@@ -198,11 +199,17 @@ std::vector<Vector> TrustRegionBo::ProposeInRegion(int count) {
     fitted.minCoeff(&at);
     center = unit_x_[first + at];
   }
+  // Box sides: the cube's, or stretched by the ARD length scales at the cube's volume.
+  Eigen::VectorXd side = Eigen::VectorXd::Constant(d, length_);
+  if (options_.kernel == "ard") {
+    const Eigen::VectorXd log_l = gp.length_scales().array().log();
+    side = length_ * (log_l.array() - log_l.mean()).exp();
+  }
   const int m = options_.candidates;
   Eigen::MatrixXd candidates(m, d);
   for (int i = 0; i < d; ++i) {
-    const double lo = std::max(0.0, center[i] - length_ / 2);
-    const double hi = std::min(1.0, center[i] + length_ / 2);
+    const double lo = std::max(0.0, center[i] - side[i] / 2);
+    const double hi = std::min(1.0, center[i] + side[i] / 2);
     for (int k = 0; k < m; ++k) candidates(k, i) = rng_.Uniform(lo, hi);
   }
   Eigen::VectorXd mean;

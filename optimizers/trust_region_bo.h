@@ -31,6 +31,10 @@ struct TrustRegionBoOptions {
   // "best_mean" (the evaluated point of lowest GP posterior mean: on a noisy objective the best
   // evaluation is partly luck).
   std::string center = "best";
+  // The GP's kernel: "isotropic" (one length scale) or "ard" (one per coordinate, fitted by
+  // L-BFGS). With ard the trust region is stretched along the long length scales, as in TuRBO:
+  // side_i = length * l_i / geometric mean(l), so its volume is that of the cube.
+  std::string kernel = "isotropic";
   static TrustRegionBoOptions FromJson(const nlohmann::json& params);
 };
 

@@ -79,6 +79,14 @@ INSTANTIATE_TEST_SUITE_P(
         // Several trust-region restarts within the budget; a small model keeps it fast.
         ResumeCase{
             "turbo", "turbo", {{"candidates", 100}, {"max_model_points", 40}, {"batch_size", 7}}},
+        // The ARD fit is refitted from the data after a resume: it must not depend on history.
+        ResumeCase{"turbo_ard",
+                   "turbo",
+                   {{"candidates", 100},
+                    {"max_model_points", 40},
+                    {"batch_size", 7},
+                    {"kernel", "ard"},
+                    {"output_transform", "rank"}}},
         // Restarts within the budget (tolfun is loose), re-evaluation and mirrored bounds.
         ResumeCase{"cmaes_bipop",
                    "cmaes",

@@ -52,6 +52,31 @@ TEST(TrustRegionBoTest, BeatsRandomSearchOnASmallBudget) {
   }
 }
 
+// What ard is for: coordinates that matter differently. On a 10-D function of which 3
+// coordinates matter (a shifted sphere in them), ard ends below the isotropic kernel on each of
+// 3 seeds at 120 evaluations.
+TEST(TrustRegionBoTest, ArdBeatsIsotropicWhenFewCoordinatesMatter) {
+  Budget budget;
+  budget.max_evaluations = 120;
+  auto f = [](const Vector& x) {
+    return std::pow(x[0] - 0.3, 2) + std::pow(x[4] + 0.2, 2) + 10 * std::pow(x[7] - 0.5, 2);
+  };
+  for (uint64_t seed : {1, 2, 3}) {
+    double result[2];
+    for (int ard = 0; ard < 2; ++ard) {
+      TrustRegionBoOptions o = Small();
+      o.kernel = ard ? "ard" : "isotropic";
+      TrustRegionBo turbo(o);
+      turbo.Initialize(testing::Box(10, -1, 1), seed);
+      testing::RecordingObjective objective(f);
+      result[ard] = RunAskTell(turbo, objective, budget, nullptr).best_objective;
+    }
+    std::printf("seed %d: isotropic %.3g, ard %.3g\n", static_cast<int>(seed), result[0],
+                result[1]);
+    EXPECT_LT(result[1], result[0]) << "seed " << seed;
+  }
+}
+
 // On a flat objective no batch improves: the trust region halves until it is below
 // length_min, then the search starts again from a fresh design.
 TEST(TrustRegionBoTest, ACollapsedTrustRegionRestarts) {

@@ -1,0 +1,36 @@
+# Session 8: the paper's 10 genes with the amplitude bounds cut to what the NAO's motors can
+# follow (as configs/bench/walking_envelope.yaml did for 13 genes under the old physics; the cut
+# comes from the facts sheet's no-load speeds at the slowest period the genome allows, T = 600
+# ms: a sinusoid of amplitude a peaks at a 2 pi / T rad/s, so leg pitch a <= 0.665 rad, shoulder
+# pitch 0.759, hip roll 0.432), default physics, 300 evaluations, target 260: turbo (ARD and
+# isotropic kernels), CRS2 and CMA-ES, the same 3 seeds.
+#   bin/study bench configs/bench/walking_envelope_turbo.yaml
+bench: walking_envelope_turbo
+seeds: [1, 2, 3]
+budget:
+  max_evaluations: 300
+optimizers:
+  - label: turbo_ard
+    name: turbo
+    params: {output_transform: rank, initial_points: 60, kernel: ard}
+  - label: turbo_isotropic
+    name: turbo
+    params: {output_transform: rank, initial_points: 60}
+  - name: nlopt:GN_CRS2_LM
+  - name: cmaes
+    params: {restarts: bipop}
+problems:
+  - label: walking_envelope10
+    type: walking
+    runs: 3
+    terrain: {type: flat}
+    env: {servo_solve: coupled, integrator: {step: 0.001}}
+    episode: {control_tick: 0.025, time_limit: 15.0, fall_drop: 0.15}
+    noise: {initial_joint_stddev: 0.01, target_stddev: 0.005, friction_rel_stddev: 0.05}
+    genome:
+      - {name: A, lower: -0.665, upper: -0.2}   # paper: [-1, -0.2]
+      - {name: C, lower: 0.2, upper: 0.665}     # paper: [0.2, 3.1]
+      - {name: Dp, lower: 0.0, upper: 0.759}    # paper: [0, 1]
+      - {name: Dn, lower: 0.0, upper: 0.759}    # paper: [0, 1]
+      - {name: E, lower: 0.0, upper: 0.432}     # paper: [0, 0.5]
+    target: 260
