@@ -112,6 +112,11 @@ GenomeSpec GenomeSpec::PaperDefault() {
       Fixed("Kl", 0.0,
             "lateral gain of the heading loop (rad per m): it steers on yaw + Kl dy, dy the "
             "torso's sideways offset from the start, so the robot turns back to its line"),
+      // Beyond the paper: a balance loop on the torso's pitch through the ankles.
+      Fixed("Kp", 0.0,
+            "pitch feedback gain: both ankle pitch targets + Kp (pitch - Pr), pitch = torso "
+            "pitch (rad, > 0 forward) filtered over a gait cycle; 0 = no pitch loop"),
+      Fixed("Pr", 0.0, "reference torso pitch of the pitch loop (rad)"),
       // Beyond the paper (whose ankles only keep the feet parallel to the torso): an ankle
       // pitch sinusoid added to that compensation.
       Fixed("Oa", 0.0, "ankle pitch offset added to the foot-parallel angle (rad; > 0 toes down)"),

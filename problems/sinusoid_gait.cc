@@ -48,8 +48,11 @@ SinusoidGait::SinusoidGait(const std::map<std::string, double>& genes, double co
   // Individual files written before Ky existed have no Ky: they are open-loop gaits.
   if (auto it = genes.find("Ky"); it != genes.end()) heading_gain_ = it->second;
   if (auto it = genes.find("Kl"); it != genes.end()) lateral_gain_ = it->second;
-  if (!std::isfinite(heading_gain_) || !std::isfinite(lateral_gain_)) {
-    throw std::invalid_argument("sinusoid gait: genes Ky and Kl must be finite");
+  if (auto it = genes.find("Kp"); it != genes.end()) pitch_gain_ = it->second;
+  if (auto it = genes.find("Pr"); it != genes.end()) pitch_reference_ = it->second;
+  if (!std::isfinite(heading_gain_) || !std::isfinite(lateral_gain_) ||
+      !std::isfinite(pitch_gain_) || !std::isfinite(pitch_reference_)) {
+    throw std::invalid_argument("sinusoid gait: genes Ky, Kl, Kp and Pr must be finite");
   }
   if (!(period_s_ > 0) || !std::isfinite(period_s_)) {
     throw std::invalid_argument("sinusoid gait: gene T must be a positive period in ms");
@@ -106,12 +109,26 @@ void SinusoidGait::Reset() {
   tick_ = 0;
   steer_ = yaw_sum_ = 0.0;
   yaw_count_ = 0;
+  pitch_filtered_ = 0.0;
+  pitch_started_ = false;
 }
 
-std::vector<double> SinusoidGait::NextTargets(double torso_yaw, double lateral_offset) {
+std::vector<double> SinusoidGait::NextTargets(double torso_yaw, double lateral_offset,
+                                              double torso_pitch) {
   std::vector<double> targets;
   targets.reserve(JointNames().size());
   const double steer = steer_;
+  double ankle_correction = 0.0;
+  if (pitch_gain_ != 0.0) {
+    if (!pitch_started_) {
+      pitch_filtered_ = torso_pitch;
+      pitch_started_ = true;
+    } else {
+      pitch_filtered_ += std::min(1.0, tick_s_ / period_s_) * (torso_pitch - pitch_filtered_);
+    }
+    ankle_correction = std::clamp(pitch_gain_ * (pitch_filtered_ - pitch_reference_),
+                                  -kMaxPitchCorrection, kMaxPitchCorrection);
+  }
   for (int side = 0; side < 2; ++side) {
     const Oscillator* o = &oscillators_[side * kPerSide];
     const double hip_roll = o[kHipRoll].Angle();
@@ -126,7 +143,7 @@ std::vector<double> SinusoidGait::NextTargets(double torso_yaw, double lateral_o
     targets.push_back(knee);
     // Ankles compensate the commanded hip and knee so the foot stays parallel to the torso;
     // beyond the paper, genes Oa, F, Fb, ta add an ankle pitch sinusoid (a push-off).
-    targets.push_back(-(hip_pitch + knee) + o[kAnkle].Angle());
+    targets.push_back(-(hip_pitch + knee) + o[kAnkle].Angle() + ankle_correction);
     targets.push_back(-hip_roll);
   }
   targets.push_back(oscillators_[kShoulder].Angle());

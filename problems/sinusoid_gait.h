@@ -21,6 +21,10 @@ namespace walkopt {
 // turned left (yaw > 0) lengthens its left steps and turns back; the factor is kept in [0, 2].
 // Gene Kl (default 0) adds the sideways offset: the loop steers on yaw + Kl dy, so a robot
 // that has crabbed left of its start line (dy > 0) heads back to it.
+// Beyond the paper, genes Kp and Pr (default 0) close a pitch loop: both ankle pitch targets
+// get Kp (pitch - Pr), pitch the torso pitch (rad, > 0 leaning forward) low-pass filtered with
+// a time constant of one gait cycle, so a robot tipping back as it meets a slope leans its
+// feet against it; the correction is kept within +-kMaxPitchCorrection.
 // yaw is the torso yaw averaged over the last gait cycle, taken when the left hip's phase wraps
 // (the torso sways in yaw within every step; feeding that back would shake the gait), so a
 // factor changes only where both hips' sines are zero and the targets never jump.
@@ -37,10 +41,12 @@ class SinusoidGait {
   void Reset();
   // Targets for the current tick (before any joint-limit clamp), then advances the phases.
   // `torso_yaw` (rad, about the vertical) and `lateral_offset` (m, the torso's dy since the
-  // start) are only read when Ky != 0.
-  std::vector<double> NextTargets(double torso_yaw = 0.0, double lateral_offset = 0.0);
-  bool uses_feedback() const { return heading_gain_ != 0.0; }
-  double time() const;  // time of the next tick (s)
+  // start) are only read when Ky != 0, `torso_pitch` (rad) only when Kp != 0.
+  std::vector<double> NextTargets(double torso_yaw = 0.0, double lateral_offset = 0.0,
+                                  double torso_pitch = 0.0);
+  bool uses_feedback() const { return heading_gain_ != 0.0 || pitch_gain_ != 0.0; }
+  static constexpr double kMaxPitchCorrection = 0.3;  // rad
+  double time() const;                                // time of the next tick (s)
 
  private:
   struct Oscillator {
@@ -58,6 +64,10 @@ class SinusoidGait {
   double steer_ = 0.0;  // Ky x the last cycle's mean yaw
   double yaw_sum_ = 0.0;
   int yaw_count_ = 0;
+  double pitch_gain_ = 0.0;
+  double pitch_reference_ = 0.0;
+  double pitch_filtered_ = 0.0;
+  bool pitch_started_ = false;  // the filter starts at the first pitch read
   int tick_ = 0;
 };
 

@@ -92,6 +92,13 @@ double TorsoYaw(const std::vector<double>& observation) {
   return std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
 }
 
+// Pitch (rad, about the torso's own left-right axis after yaw; > 0 leaning forward) of the
+// same quaternion: the middle angle of the z-y-x Euler sequence.
+double TorsoPitch(const std::vector<double>& observation) {
+  const double w = observation[3], x = observation[4], y = observation[5], z = observation[6];
+  return std::asin(std::clamp(2.0 * (w * y - z * x), -1.0, 1.0));
+}
+
 }  // namespace
 
 WalkingEnv* WalkingProblem::env() { return walking_env_.get(); }
@@ -126,9 +133,10 @@ RunRecord WalkingProblem::RunEpisode(const std::map<std::string, double>& genes,
   std::vector<double> action = env.JointAngles();
   while (!env.done()) {
     const double t = env.time();
-    const std::vector<double> targets = gait.uses_feedback()
-                                            ? gait.NextTargets(TorsoYaw(observation), env.dy())
-                                            : gait.NextTargets();
+    const std::vector<double> targets =
+        gait.uses_feedback()
+            ? gait.NextTargets(TorsoYaw(observation), env.dy(), TorsoPitch(observation))
+            : gait.NextTargets();
     if (trace) trace(t, gait_joints, targets);
     for (size_t a = 0; a < actuated.size(); ++a) {
       if (source[a] >= 0) action[a] = targets[source[a]];

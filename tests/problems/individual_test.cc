@@ -142,6 +142,9 @@ TEST_F(IndividualTest, NameDefaultsToFileStem) {
   // Written before the heading gene existed: read as the open-loop gait it always was.
   EXPECT_EQ(ind.genes.at("Ky"), 0.0);
   EXPECT_EQ(ind.genes.at("Kl"), 0.0);
+  // And before the pitch loop: no pitch loop.
+  EXPECT_EQ(ind.genes.at("Kp"), 0.0);
+  EXPECT_EQ(ind.genes.at("Pr"), 0.0);
 }
 
 TEST_F(IndividualTest, LoadErrorsNameFileAndKey) {

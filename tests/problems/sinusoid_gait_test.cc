@@ -228,6 +228,40 @@ TEST(SinusoidGaitTest, HeadingGainScalesHipPitchAmplitudesAgainstTheYaw) {
   EXPECT_THROW(SinusoidGait(genes, kTick), std::invalid_argument);
 }
 
+TEST(SinusoidGaitTest, PitchLoopAddsAFilteredCorrectionToBothAnkles) {
+  std::map<std::string, double> genes = Genes();
+  genes["Kp"] = 0.5;
+  genes["Pr"] = 0.1;
+  SinusoidGait loop(genes, kTick);
+  EXPECT_TRUE(loop.uses_feedback());
+  SinusoidGait reference(Genes(), kTick);
+  const auto plain = RunTicks(reference, 30);
+  // Pitch 0.1 (= Pr) for the first tick starts the filter there: no correction; then a step to
+  // 0.3 rad: the filtered pitch moves a tenth of the way per tick (T = 10 ticks), 0.1 + 0.2
+  // (1 - 0.9^k) after k ticks, times Kp.
+  for (int k = 0; k < 30; ++k) {
+    const auto t = loop.NextTargets(0.0, 0.0, k == 0 ? 0.1 : 0.3);
+    const double correction = 0.5 * 0.2 * (1 - std::pow(0.9, k));
+    EXPECT_NEAR(t[kLAnklePitch], plain[k][kLAnklePitch] + correction, kTol) << k;
+    EXPECT_NEAR(t[kRAnklePitch], plain[k][kRAnklePitch] + correction, kTol) << k;
+    EXPECT_EQ(t[kLHipPitch], plain[k][kLHipPitch]);  // nothing else moves
+    EXPECT_EQ(t[kLKnee], plain[k][kLKnee]);
+  }
+  // The correction is bounded.
+  genes["Kp"] = 100.0;
+  SinusoidGait strong(genes, kTick);
+  std::vector<double> t;
+  for (int k = 0; k < 30; ++k) t = strong.NextTargets(0.0, 0.0, k == 0 ? 0.1 : -1.0);
+  SinusoidGait reference2(Genes(), kTick);
+  const auto plain2 = RunTicks(reference2, 30);
+  EXPECT_NEAR(t[kLAnklePitch], plain2[29][kLAnklePitch] - SinusoidGait::kMaxPitchCorrection, kTol);
+  // Reset restarts the filter at the next pitch read: at Pr, no correction.
+  strong.Reset();
+  EXPECT_EQ(strong.NextTargets(0.0, 0.0, 0.1)[kLAnklePitch], plain2[0][kLAnklePitch]);
+  genes["Pr"] = std::nan("");
+  EXPECT_THROW(SinusoidGait(genes, kTick), std::invalid_argument);
+}
+
 TEST(SinusoidGaitTest, HipRollMirroredOnTheRight) {
   SinusoidGait gait(Genes(), kTick);
   const auto t = RunTicks(gait, 50);
