@@ -261,6 +261,28 @@ TEST(WalkingProblemTest, CoupledServoFlatRecordWalksWithoutFalling) {
   }
 }
 
+// The project's ramp result with the pitch loop (genes Kp, Pr) climbs the 5-degree ramp under
+// the default physics: guards the loop's wiring (torso pitch from the observation) with the
+// ramp terrain. Measured: 0/110 unseen 15 s runs stopped, 0.385 m/s (README, "Session 8");
+// here 2 runs, ~1 s of CPU.
+TEST(WalkingProblemTest, RampPitchLoopRecordClimbsWithoutStopping) {
+  const Individual ind = LoadIndividual(std::string(WALKOPT_SOURCE_DIR) +
+                                        "/configs/individuals/cmaes_ramp_pitch.yaml");
+  ASSERT_NE(ind.genes.at("Kp"), 0.0);
+  EnvConfig env;  // the defaults are the physics it was tuned under
+  env.terrain.type = "ramp";
+  env.noise.initial_joint_stddev = 0.01;
+  env.noise.target_stddev = 0.005;
+  env.noise.friction_rel_stddev = 0.05;
+  WalkingProblem problem(env, GenomeSpec::PaperDefault(), 1, YAML::Node());
+  for (int r = 0; r < 2; ++r) {
+    const RunRecord run = problem.RunEpisode(ind.genes, WalkingProblem::RunSeed(21, r));
+    EXPECT_FALSE(run.fell) << "run " << r;
+    EXPECT_NEAR(run.duration_s, 15.0, 1e-9);
+    EXPECT_GT(run.vx, 0.35) << "run " << r;
+  }
+}
+
 TEST(WalkingProblemTest, ClonesEvaluateIdentically) {
   auto p = ShortProblem(1, 1.0, false);
   auto q = p->Clone();
