@@ -6,6 +6,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "problems/genome.h"
 #include "problems/individual.h"
 #include "problems/sinusoid_gait.h"
 #include "tests/study/study_test_util.h"
@@ -191,7 +192,8 @@ TEST(StudyWalkingRunCliTest, TinyStudyReplayAndCheck) {
   const nlohmann::json summary = Json(ReadFile(dir / "summary.json"));
   EXPECT_EQ(summary["evaluations"], 6);
   ASSERT_EQ(summary["best"]["runs"].size(), 2u);
-  EXPECT_EQ(summary["best"]["genome"].size(), 22u);  // free and fixed genes
+  const size_t all_genes = GenomeSpec::PaperDefault().genes().size();
+  EXPECT_EQ(summary["best"]["genome"].size(), all_genes);  // free and fixed genes
   EXPECT_TRUE(fs::exists(dir / "trajectories/gen_1.csv"));
   EXPECT_TRUE(fs::exists(dir / "trajectories/gen_2.csv"));
   const auto traj = Lines(ReadFile(dir / "trajectories/gen_1.csv"));
@@ -199,7 +201,7 @@ TEST(StudyWalkingRunCliTest, TinyStudyReplayAndCheck) {
   EXPECT_GE(traj.size(), 2u);
 
   const Individual best = LoadIndividual((dir / "best.yaml").string());
-  EXPECT_EQ(best.genes.size(), 22u);
+  EXPECT_EQ(best.genes.size(), all_genes);
   ASSERT_TRUE(best.problem.IsMap());
   EXPECT_EQ(best.problem["runs"].as<int>(), 2);
 
