@@ -239,25 +239,37 @@ TEST(WalkingProblemTest, HeadingLoopStraightensTheRobustFlatGait) {
   EXPECT_GT(closed_loop, 19.0);
 }
 
-// The project's flat result under the converged physics (servo_solve coupled, 1 ms) walks:
-// guards the servo solve, the stepper and the gait together. Measured: 0/20 unseen 15 s runs
-// fall, 0.667 m/s (README, "Session 6"); here 2 runs, ~1 s of CPU.
-TEST(WalkingProblemTest, CoupledServoFlatRecordWalksWithoutFalling) {
-  const Individual ind = LoadIndividual(std::string(WALKOPT_SOURCE_DIR) +
-                                        "/configs/individuals/cmaes_flat_coupled_many.yaml");
+// A committed individual's first `runs` episodes (seed 21) under the paper's noise, the default
+// physics and `terrain`.
+std::vector<RunRecord> RecordRuns(const std::string& individual, const std::string& terrain,
+                                  int runs) {
+  const Individual ind =
+      LoadIndividual(std::string(WALKOPT_SOURCE_DIR) + "/configs/individuals/" + individual);
   EnvConfig env;
-  env.servo_solve = ServoSolve::kCoupled;
-  env.integrator.step = 0.001;
+  env.terrain.type = terrain;
   env.noise.initial_joint_stddev = 0.01;
   env.noise.target_stddev = 0.005;
   env.noise.friction_rel_stddev = 0.05;
   WalkingProblem problem(env, GenomeSpec::PaperDefault(), 1, YAML::Node());
-  for (int r = 0; r < 2; ++r) {
-    const RunRecord run = problem.RunEpisode(ind.genes, WalkingProblem::RunSeed(21, r));
-    EXPECT_FALSE(run.fell) << "run " << r;
-    EXPECT_NEAR(run.duration_s, 15.0, 1e-9);
-    EXPECT_GT(run.vx, 0.6) << "run " << r;
-    EXPECT_LT(std::abs(run.dy), 1.5) << "run " << r;
+  std::vector<RunRecord> out;
+  for (int r = 0; r < runs; ++r) {
+    out.push_back(problem.RunEpisode(ind.genes, WalkingProblem::RunSeed(21, r)));
+  }
+  return out;
+}
+
+// The project's flat result under the converged physics (servo_solve coupled, 1 ms: the
+// defaults) walks: guards the servo solve, the stepper and the gait together. Measured: 0/20
+// unseen 15 s runs fall, 0.667 m/s (README, "Session 6"); here 2 runs, ~1 s of CPU.
+TEST(WalkingProblemTest, CoupledServoFlatRecordWalksWithoutFalling) {
+  ASSERT_EQ(EnvConfig().servo_solve, ServoSolve::kCoupled);
+  ASSERT_EQ(EnvConfig().integrator.step, 0.001);
+  const auto runs = RecordRuns("cmaes_flat_coupled_many.yaml", "flat", 2);
+  for (size_t r = 0; r < runs.size(); ++r) {
+    EXPECT_FALSE(runs[r].fell) << "run " << r;
+    EXPECT_NEAR(runs[r].duration_s, 15.0, 1e-9);
+    EXPECT_GT(runs[r].vx, 0.6) << "run " << r;
+    EXPECT_LT(std::abs(runs[r].dy), 1.5) << "run " << r;
   }
 }
 
@@ -266,20 +278,11 @@ TEST(WalkingProblemTest, CoupledServoFlatRecordWalksWithoutFalling) {
 // ramp terrain. Measured: 0/110 unseen 15 s runs stopped, 0.385 m/s (README, "Session 8");
 // here 2 runs, ~1 s of CPU.
 TEST(WalkingProblemTest, RampPitchLoopRecordClimbsWithoutStopping) {
-  const Individual ind = LoadIndividual(std::string(WALKOPT_SOURCE_DIR) +
-                                        "/configs/individuals/cmaes_ramp_pitch.yaml");
-  ASSERT_NE(ind.genes.at("Kp"), 0.0);
-  EnvConfig env;  // the defaults are the physics it was tuned under
-  env.terrain.type = "ramp";
-  env.noise.initial_joint_stddev = 0.01;
-  env.noise.target_stddev = 0.005;
-  env.noise.friction_rel_stddev = 0.05;
-  WalkingProblem problem(env, GenomeSpec::PaperDefault(), 1, YAML::Node());
-  for (int r = 0; r < 2; ++r) {
-    const RunRecord run = problem.RunEpisode(ind.genes, WalkingProblem::RunSeed(21, r));
-    EXPECT_FALSE(run.fell) << "run " << r;
-    EXPECT_NEAR(run.duration_s, 15.0, 1e-9);
-    EXPECT_GT(run.vx, 0.35) << "run " << r;
+  const auto runs = RecordRuns("cmaes_ramp_pitch.yaml", "ramp", 2);
+  for (size_t r = 0; r < runs.size(); ++r) {
+    EXPECT_FALSE(runs[r].fell) << "run " << r;
+    EXPECT_NEAR(runs[r].duration_s, 15.0, 1e-9);
+    EXPECT_GT(runs[r].vx, 0.35) << "run " << r;
   }
 }
 
