@@ -223,7 +223,9 @@ class WalkingEnv::Impl {
     }
     try {
       const Vec3 p = TorsoP();
-      if (!(p[2] > -1.0 && p[2] < 10.0)) return false;
+      // Measured from the ground under the torso: a long ramp run climbs past 10 m of height.
+      const double height = p[2] - nao_.terrain().HeightAt(p[0]);
+      if (!(height > -1.0 && height < 10.0)) return false;
       // Runaway energy: a NAO's torso never moves at 5 m/s (a fall from standing height lands
       // at ~2.5 m/s); faster means the contact or a stop has thrown the robot, not a gait.
       nao_.system().realize(s, SimTK::Stage::Velocity);

@@ -242,7 +242,7 @@ TEST(WalkingProblemTest, HeadingLoopStraightensTheRobustFlatGait) {
 // A committed individual's first `runs` episodes (seed 21) under the paper's noise, the default
 // physics and `terrain`.
 std::vector<RunRecord> RecordRuns(const std::string& individual, const std::string& terrain,
-                                  int runs) {
+                                  int runs, double max_distance = 0) {
   const Individual ind =
       LoadIndividual(std::string(WALKOPT_SOURCE_DIR) + "/configs/individuals/" + individual);
   EnvConfig env;
@@ -250,6 +250,10 @@ std::vector<RunRecord> RecordRuns(const std::string& individual, const std::stri
   env.noise.initial_joint_stddev = 0.01;
   env.noise.target_stddev = 0.005;
   env.noise.friction_rel_stddev = 0.05;
+  if (max_distance > 0) {
+    env.episode.time_limit = 0;
+    env.episode.max_distance = max_distance;
+  }
   WalkingProblem problem(env, GenomeSpec::PaperDefault(), 1, YAML::Node());
   std::vector<RunRecord> out;
   for (int r = 0; r < runs; ++r) {
@@ -284,6 +288,16 @@ TEST(WalkingProblemTest, RampPitchLoopRecordClimbsWithoutStopping) {
     EXPECT_NEAR(runs[r].duration_s, 15.0, 1e-9);
     EXPECT_GT(runs[r].vx, 0.35) << "run " << r;
   }
+}
+
+// A long ramp run climbs past 10 m of height (at x = 115 m on the 5-degree ramp), where the
+// blow-up guard once measured the torso's height from z = 0 and ended every run as a blow-up
+// at 111.8 m. The fastest ramp record walks 120 m (~8 s of CPU).
+TEST(WalkingProblemTest, LongRampRunIsNotABlowUp) {
+  const auto runs = RecordRuns("cmaes_ramp_pitch3.yaml", "ramp", 1, 120.0);
+  EXPECT_FALSE(runs[0].blew_up) << runs[0].end_reason << " at dx " << runs[0].dx;
+  EXPECT_FALSE(runs[0].fell) << runs[0].end_reason;
+  EXPECT_GE(runs[0].dx, 119.0);
 }
 
 TEST(WalkingProblemTest, ClonesEvaluateIdentically) {
