@@ -33,18 +33,35 @@ ServoSettings DefaultServo(const std::string& joint) {
 }
 
 void ParseServo(const ConfigReader& r, ServoSettings& s) {
+  if (r.Has("law")) {
+    const std::string law = r.GetString("law", "position");
+    try {
+      s.law = ParseServoLaw(law);
+    } catch (const std::invalid_argument&) {
+      r.Fail("law", "must be position or velocity, got '" + law + "'");
+    }
+  }
   s.kp = r.GetDouble("kp", s.kp);
   s.kd = r.GetDouble("kd", s.kd);
   s.max_torque = r.GetDouble("max_torque", s.max_torque);
   s.no_load_speed = r.GetDouble("no_load_speed", s.no_load_speed);
-  if (s.kp < 0) r.Fail("kp", "must be >= 0");
-  if (s.kd < 0) r.Fail("kd", "must be >= 0");
-  if (s.max_torque <= 0) r.Fail("max_torque", "must be > 0");
-  if (s.no_load_speed <= 0) r.Fail("no_load_speed", "must be > 0");
+  s.speed_gain = r.GetDouble("speed_gain", s.speed_gain);
+  s.max_speed = r.GetDouble("max_speed", s.max_speed);
+  if (!(s.kp >= 0)) r.Fail("kp", "must be >= 0");
+  if (!(s.kd >= 0)) r.Fail("kd", "must be >= 0");
+  if (!(s.max_torque > 0)) r.Fail("max_torque", "must be > 0");
+  if (s.law == ServoLaw::kPosition && !(s.no_load_speed > 0)) {
+    r.Fail("no_load_speed", "must be > 0");
+  }
+  if (s.law == ServoLaw::kVelocity) {
+    if (!(s.speed_gain > 0)) r.Fail("speed_gain", "must be > 0 for a velocity servo");
+    if (!(s.max_speed > 0)) r.Fail("max_speed", "must be > 0 for a velocity servo");
+  }
   r.CheckNoUnknownKeys();
 }
 
 void ParseEnvKeys(const ConfigReader& r, EnvConfig& c) {
+  c.profile = ParseRobotProfile(r);
   c.urdf = r.GetString("urdf", c.urdf);
   c.actuated = r.GetStringList("actuated", c.actuated);
   if (r.Has("initial_pose")) {
@@ -136,6 +153,11 @@ void ParseEnvKeys(const ConfigReader& r, EnvConfig& c) {
            "stepper), got '" +
                c.integrator.method + "'");
   }
+  for (const auto& [joint, servo] : c.servo) {
+    if (servo.law == ServoLaw::kVelocity && c.servo_solve != ServoSolve::kCoupled) {
+      r.Child("servo").Child(joint).Fail("law", "velocity needs servo_solve coupled");
+    }
+  }
 }
 
 void ParseTerrain(const ConfigReader& k, TerrainSettings& t) {
@@ -157,6 +179,14 @@ void ParseEpisode(const ConfigReader& k, EpisodeSettings& e) {
   e.ramp_max_drift = k.GetDouble("ramp_max_drift", e.ramp_max_drift);
   e.ramp_backwards = k.GetDouble("ramp_backwards", e.ramp_backwards);
   e.max_distance = k.GetDouble("max_distance", e.max_distance);
+  e.ramp_backwards_rule = k.GetString("ramp_backwards_rule", e.ramp_backwards_rule);
+  if (e.ramp_backwards_rule != "anywhere" && e.ramp_backwards_rule != "on_ramp" &&
+      e.ramp_backwards_rule != "off") {
+    k.Fail("ramp_backwards_rule",
+           "must be anywhere, on_ramp or off, got '" + e.ramp_backwards_rule + "'");
+  }
+  if (!(e.ramp_backwards > 0)) k.Fail("ramp_backwards", "must be > 0");
+  if (!(e.ramp_max_drift > 0)) k.Fail("ramp_max_drift", "must be > 0");
   e.settle_time = k.GetDouble("settle_time", e.settle_time);
   e.start_pose = k.GetString("start_pose", e.start_pose);
   if (e.start_pose != "initial" && e.start_pose != "gait") {
@@ -196,6 +226,16 @@ ServoLine ParseServoLine(const std::string& name) {
   throw std::invalid_argument("unknown servo line '" + name + "'");
 }
 
+ServoLaw ParseServoLaw(const std::string& name) {
+  if (name == "position") return ServoLaw::kPosition;
+  if (name == "velocity") return ServoLaw::kVelocity;
+  throw std::invalid_argument("unknown servo law '" + name + "'");
+}
+
+std::string ServoLawName(ServoLaw law) {
+  return law == ServoLaw::kVelocity ? "velocity" : "position";
+}
+
 ServoSolve ParseServoSolve(const std::string& name) {
   if (name == "diagonal") return ServoSolve::kDiagonal;
   if (name == "coupled") return ServoSolve::kCoupled;
@@ -207,6 +247,7 @@ std::string ServoSolveName(ServoSolve solve) {
 }
 
 ServoSettings EnvConfig::ServoFor(const std::string& joint) const {
+  if (profile.is_vrep()) return VrepServo(profile.vrep, joint);
   auto it = servo.find(joint);
   ServoSettings s = it != servo.end() ? it->second : DefaultServo(joint);
   if (it == servo.end()) s.kp *= servo_kp_scale;
@@ -218,8 +259,10 @@ EnvConfig ParseEnvConfig(const ConfigReader& env) {
   EnvConfig c;
   ParseEnvKeys(env, c);
   if (env.Has("terrain")) ParseTerrain(env.Child("terrain"), c.terrain);
-  if (env.Has("episode")) ParseEpisode(env.Child("episode"), c.episode);
+  const ConfigReader episode = env.Child("episode");
+  ParseEpisode(episode, c.episode);
   if (env.Has("noise")) ParseNoise(env.Child("noise"), c.noise);
+  ApplyRobotProfile(env, episode, c);
   env.CheckNoUnknownKeys();
   return c;
 }
@@ -230,8 +273,10 @@ EnvConfig ParseEnvConfigSections(const ConfigReader& problem) {
   ParseEnvKeys(env, c);
   env.CheckNoUnknownKeys();
   ParseTerrain(problem.Child("terrain"), c.terrain);
-  ParseEpisode(problem.Child("episode"), c.episode);
+  const ConfigReader episode = problem.Child("episode");
+  ParseEpisode(episode, c.episode);
   ParseNoise(problem.Child("noise"), c.noise);
+  ApplyRobotProfile(env, episode, c);
   return c;
 }
 

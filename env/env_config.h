@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "env/config_reader.h"
+#include "env/robot_profile.h"
 
 namespace walkopt {
 
@@ -26,9 +27,20 @@ enum class ServoSolve { kDiagonal, kCoupled };
 ServoSolve ParseServoSolve(const std::string& name);  // "diagonal", "coupled"
 std::string ServoSolveName(ServoSolve solve);         // the inverse
 
+// How a servo turns its target into torque (ServoSettings::law).
+//   position: a PD law bounded by a DC motor's torque-speed line (the datasheet NAO).
+//   velocity: V-REP's joint controller, as the paper's authors ran it: commanded speed
+//     clamp(speed_gain (target - q), +-max_speed), held with up to max_torque at any speed (a
+//     motor constraint in Bullet). walkopt solves it as a very stiff velocity servo at the
+//     end-of-step speed inside the coupled solve (env/servo_solver.h), which is stable at any
+//     step; the commanded speed is taken at the start of the step, as V-REP does each step.
+enum class ServoLaw { kPosition, kVelocity };
+ServoLaw ParseServoLaw(const std::string& name);  // "position", "velocity"; invalid_argument
+std::string ServoLawName(ServoLaw law);
+
 // Position servo of one joint: tau = clamp(kp (target - q) - kd qdot, +-max_torque), with the
 // torque available in the direction of motion falling linearly to zero at no_load_speed
-// (a DC motor's torque-speed line; how it is applied: `line`).
+// (a DC motor's torque-speed line; how it is applied: `line`). law = velocity: see ServoLaw.
 struct ServoSettings {
   double kp = 0;             // N m / rad
   double kd = 0;             // N m s / rad
@@ -44,6 +56,9 @@ struct ServoSettings {
   //     brakes (back-EMF), stall x (1 - |u|/w0), capped at the stall torque; the braking part
   //     is taken at the end-of-step speed (its slope is a damping too stiff for 2 ms steps).
   ServoLine line = ServoLine::kCutoff;
+  ServoLaw law = ServoLaw::kPosition;
+  double speed_gain = 0;  // 1/s, velocity law: V-REP's P over its dynamics step
+  double max_speed = 0;   // rad/s, velocity law: the commanded speed's cap
 };
 
 struct ContactSettings {
@@ -63,8 +78,6 @@ struct ContactSettings {
   double tangential_stiffness = 5.0e3;  // N/m per sphere (anchor model)
   double tangential_damping = 5.0;      // N s/m per sphere (anchor model)
   double transition_velocity = 0.05;    // m/s (regularized model)
-  double sphere_radius = 0.005;         // m, sole contact spheres
-  int spheres_per_sole_side = 2;        // 2 -> 4 corner spheres per sole, 3 -> 9 (grid)
 };
 
 struct TerrainSettings {
@@ -78,9 +91,16 @@ struct EpisodeSettings {
   double time_limit = 15.0;     // s; <= 0 means no limit
   double fall_drop = 0.15;      // m below the running maximum torso height
   double ramp_max_drift = 1.0;  // m sideways (|dy|) before a ramp run stops
-  double ramp_backwards = 0.3;  // m back down (x below the best x reached) stops a ramp run
-  double max_distance = 0;      // m of straight-line travel that ends a run; 0 = none
-  double settle_time = 0.5;     // s of standing in the initial pose before each episode
+  double ramp_backwards = 0.3;  // m behind the best x reached that stops a ramp run
+  // Where that rule applies (a ramp study exists to climb):
+  //   anywhere (default): on the flat approach too, so walking away from the ramp backwards
+  //     stops the run after 0.3 m and scores below standing still;
+  //   on_ramp: only with the torso past the ramp's start ("goes back down", the paper's text);
+  //   off: no such stop, as in the authors' client (only the fall rule; equation 5 then credits
+  //     the straight-line distance whichever way the robot walks).
+  std::string ramp_backwards_rule = "anywhere";
+  double max_distance = 0;   // m of straight-line travel that ends a run; 0 = none
+  double settle_time = 0.5;  // s of standing in the initial pose before each episode
   // "initial": settle in the initial pose (straight legs), as the authors did; "gait": the
   // controller (the walking problem) settles the robot in its gait's first targets instead, so
   // the episode does not start with the drop into the gait's crouch.
@@ -109,6 +129,9 @@ struct IntegratorSettings {
 };
 
 struct EnvConfig {
+  // The robot: body, servos and contact (env/robot_profile.h). Settings the profile fixes are
+  // filled in by ParseEnvConfig*; the config may not set them itself.
+  RobotProfile profile;
   std::string urdf;  // empty -> env/models/nao_h25.urdf
   // Joints driven by servos, in action order. Every other joint is locked at its initial
   // angle and its body merged into the parent. RHipYawPitch is coupled to LHipYawPitch.

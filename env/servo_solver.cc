@@ -32,8 +32,23 @@ Piece LowerLine(const ServoSettings& s, double u) {
   return {-p.c, p.d, p.id + 3};
 }
 
+// Velocity law: the torque that brings the joint to the commanded speed within a step, so stiff
+// that V-REP's motor constraint is matched to 0.1% of the speed; implicit at the end-of-step
+// speed, so stable however light the joint.
+constexpr double kVelocityTracking = 1000.0;  // N m s/rad
+
+Piece VelocityPiece(const ServoStepJoint& j, double u) {
+  const ServoSettings& s = j.servo;
+  const double command = std::clamp(s.speed_gain * (j.target - j.q), -s.max_speed, s.max_speed);
+  const Piece track{kVelocityTracking * command, -kVelocityTracking, 0};
+  if (track.At(u) > s.max_torque) return {s.max_torque, 0, 1};
+  if (track.At(u) < -s.max_torque) return {-s.max_torque, 0, 2};
+  return track;
+}
+
 Piece PieceAt(const ServoStepJoint& j, double h, double u) {
   const ServoSettings& s = j.servo;
+  if (s.law == ServoLaw::kVelocity) return VelocityPiece(j, u);
   const Piece pd{s.kp * (j.target - j.q), -(s.kp * h + s.kd), 0};
   const Piece hi = UpperLine(s, u);
   if (pd.At(u) > hi.At(u)) return hi;
@@ -47,7 +62,10 @@ Piece PieceAt(const ServoStepJoint& j, double h, double u) {
 StopLaw JointStop(const ServoSettings& servo, double q, double lower, double upper, double h) {
   const double over = q < lower ? lower - q : (q > upper ? upper - q : 0.0);
   if (over == 0) return {};
-  const double k = 50.0 * std::max(servo.kp, 10.0);
+  // A velocity servo has no kp: its stop holds the full torque 2 mrad past the limit, as stiff
+  // as Bullet's hinge limit is rigid.
+  const double k =
+      servo.law == ServoLaw::kVelocity ? servo.max_torque / 0.002 : 50.0 * std::max(servo.kp, 10.0);
   const double c = 2.0 * servo.kd + 0.05 * std::sqrt(k);
   return {k * over, -(k * h + c)};
 }

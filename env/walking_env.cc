@@ -51,7 +51,8 @@ class WalkingEnv::Impl {
         urdf_(LoadUrdf(config.ResolvedUrdf())),
         nao_(urdf_, config_),
         stepper_(config_, nao_),
-        n_(static_cast<int>(nao_.actuated().size())) {}
+        n_(static_cast<int>(nao_.actuated().size())),
+        clamp_targets_(!config_.profile.is_vrep() || config_.profile.vrep.clamp_targets) {}
 
   std::vector<double> Reset(uint64_t seed, const std::vector<double>& start_pose) {
     NoiseSource noise(seed);
@@ -121,7 +122,7 @@ class WalkingEnv::Impl {
                      ? targets[i]
                      : nao_.servos().targets()[i];
       if (target_noise > 0) t += target_noise * noise_->Normal();
-      clamped[i] = std::clamp(t, nao_.lower()[i], nao_.upper()[i]);
+      clamped[i] = clamp_targets_ ? std::clamp(t, nao_.lower()[i], nao_.upper()[i]) : t;
     }
     nao_.servos().set_targets(clamped);
     const double tick = config_.episode.control_tick;
@@ -154,8 +155,7 @@ class WalkingEnv::Impl {
         End(true, "fall");
       } else if (nao_.terrain().is_ramp() && std::abs(dy_) > e.ramp_max_drift) {
         End(true, "ramp_drift");
-      } else if (nao_.terrain().is_ramp() && p[0] > nao_.terrain().ramp_start_x() &&
-                 p[0] < x_best_ - e.ramp_backwards) {
+      } else if (WentBackwards(p[0])) {
         End(true, "ramp_backwards");
       } else if (e.max_distance > 0 && std::hypot(dx_, dy_) >= e.max_distance) {
         End(false, "max_distance");
@@ -170,6 +170,14 @@ class WalkingEnv::Impl {
     r.truncated = done_ && !info_.fell;
     r.info = info_;
     return r;
+  }
+
+  // EpisodeSettings::ramp_backwards_rule.
+  bool WentBackwards(double x) const {
+    const EpisodeSettings& e = config_.episode;
+    if (!nao_.terrain().is_ramp() || e.ramp_backwards_rule == "off") return false;
+    if (e.ramp_backwards_rule == "on_ramp" && x <= nao_.terrain().ramp_start_x()) return false;
+    return x < x_best_ - e.ramp_backwards;
   }
 
   const SimTK::State& State() const { return stepper_.state(); }
@@ -269,6 +277,7 @@ class WalkingEnv::Impl {
   Stepper stepper_;
   std::unique_ptr<NoiseSource> noise_;
   int n_ = 0;
+  bool clamp_targets_ = true;  // false: V-REP hands targets past a limit to its controller
   StepResult::Info info_;
   bool done_ = true;
   double t0_ = 0, x0_ = 0, y0_ = 0, z_max_ = 0, x_best_ = 0, dx_ = 0, dy_ = 0;

@@ -61,6 +61,7 @@ std::unique_ptr<WalkingProblem> WalkingProblem::FromConfig(const ConfigReader& p
   settings["type"] = "walking";
   // The physics the result depends on most, written out even when left to the defaults, so a
   // saved individual or results folder keeps its meaning if a default changes.
+  if (!settings["env"]["profile"]) settings["env"]["profile"] = env.profile.name;
   settings["env"]["servo_solve"] = ServoSolveName(env.servo_solve);
   settings["env"]["integrator"]["step"] = ShortestDouble(env.integrator.step);
   return std::make_unique<WalkingProblem>(std::move(env), std::move(genome), static_cast<int>(runs),

@@ -224,8 +224,16 @@ CheckReport RunCheck(const std::string& results_dir, const CheckOptions& options
 
 std::string CheckMarkdown(const CheckReport& r) {
   std::string md = "# Reproducibility check: " + r.individual + "\n\n";
-  md += "Results folder: `" + r.results_dir + "`; terrain: " + r.terrain +
+  md += "Results folder: `" + r.results_dir + "`; robot: " + r.main.robot +
+        "; terrain: " + r.terrain +
         ". Verdicts: *matches* = within 5% of the paper, else *beats* or *short*.\n\n";
+  for (const auto& [label, runs] :
+       {std::pair{"3 runs", &r.main.runs}, {"fresh runs", &r.fresh.runs}}) {
+    const double dx = Mean(*runs, &RunRecord::dx);
+    if (!runs->empty() && dx < 0) {
+      md += "**This gait walks backwards**: mean dx " + Num(dx) + " m over its " + label + ".\n\n";
+    }
+  }
   if (!r.settings.empty()) {
     md += "Settings changed from the study's (`--set`):";
     for (const auto& setting : r.settings) md += " `" + setting + "`";
@@ -246,9 +254,8 @@ std::string CheckMarkdown(const CheckReport& r) {
   }
   if (r.has_long) {
     md += "\n## Long test: " + std::to_string(r.long_test.runs.size()) +
-          " runs up to 200 m, no time limit but a cap of " +
-          FormatDouble(r.long_test.time_limit) + " s simulated\n\n```\n" +
-          FormatRunTable(r.long_test.runs) + "```\n";
+          " runs up to 200 m, no time limit but a cap of " + FormatDouble(r.long_test.time_limit) +
+          " s simulated\n\n```\n" + FormatRunTable(r.long_test.runs) + "```\n";
   }
   if (r.has_transfer) {
     md += "\n## Transfer: this flat individual on the 5-degree ramp\n\n```\n" +
@@ -261,7 +268,9 @@ nlohmann::json CheckJson(const CheckReport& r) {
   nlohmann::json j;
   j["results_dir"] = r.results_dir;
   j["individual"] = r.individual;
+  j["robot"] = r.main.robot;
   j["terrain"] = r.terrain;
+  j["walks_backwards"] = Mean(r.main.runs, &RunRecord::dx) < 0;
   j["settings"] = r.settings;
   j["rows"] = nlohmann::json::array();
   for (const auto& row : r.rows) {

@@ -1,10 +1,9 @@
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "env/config_reader.h"
 #include "env/walking_env.h"
@@ -18,8 +17,7 @@ namespace {
 // The walking problem of a study config (its problem: mapping), or the defaults.
 std::unique_ptr<WalkingProblem> ProblemFrom(const std::string& config) {
   if (config.empty()) {
-    return WalkingProblem::FromConfig(
-        ConfigReader(YAML::Load("{type: walking}"), "(defaults)"));
+    return WalkingProblem::FromConfig(ConfigReader(YAML::Load("{type: walking}"), "(defaults)"));
   }
   ConfigReader root = ConfigReader::FromFile(config);
   ConfigReader problem = root.Child("problem");
@@ -30,7 +28,9 @@ std::unique_ptr<WalkingProblem> ProblemFrom(const std::string& config) {
 }
 
 nlohmann::json Settings(const EnvConfig& c) {
-  return {{"integrator", c.integrator.method},
+  return {{"profile", DescribeProfile(c.profile)},
+          {"servo_law", ServoLawName(c.ServoFor(c.actuated.front()).law)},
+          {"integrator", c.integrator.method},
           {"step_s", c.integrator.step},
           {"control_tick_s", c.episode.control_tick},
           {"contact_stiffness_n_per_m", c.contact.stiffness},
@@ -42,6 +42,7 @@ nlohmann::json Settings(const EnvConfig& c) {
           {"servo_line", c.servo_line == ServoLine::kDc ? "dc" : "cutoff"},
           {"servo_solve", c.servo_solve == ServoSolve::kCoupled ? "coupled" : "diagonal"},
           {"start_pose", c.episode.start_pose},
+          {"settle_time_s", c.episode.settle_time},
           {"actuated_joints", c.actuated.size()}};
 }
 
@@ -151,8 +152,9 @@ void RegisterEnvCommands(CLI::App& app, int& exit_code) {
   CLI::App* bench = env->add_subcommand("bench", "Real-time factor of standing and gait (JSON)");
   bench->add_option("config", args->config, "Study config whose problem settings to use");
   bench->add_option("--individual", args->individual, "Individual file for the gait run");
-  bench->add_option("--random-gaits", args->random_gaits,
-                    "Also run N random gaits (counts blow-ups)")
+  bench
+      ->add_option("--random-gaits", args->random_gaits,
+                   "Also run N random gaits (counts blow-ups)")
       ->check(CLI::Range(0, 1000000));
   bench->add_option("--seed", args->seed, "Seed");
   bench->callback([&exit_code, args] {

@@ -128,8 +128,10 @@ void ApplySetting(YAML::Node& problem, const std::string& setting) {
   const std::string key = setting.substr(0, eq);
   if (eq == std::string::npos || key.empty() || key.front() == '.' || key.back() == '.' ||
       key.find("..") != std::string::npos) {
-    throw ConfigError("--set: expected KEY=VALUE with KEY a dotted path inside `problem` (e.g. "
-                      "env.servo_line=dc), got '" + setting + "'");
+    throw ConfigError(
+        "--set: expected KEY=VALUE with KEY a dotted path inside `problem` (e.g. "
+        "env.servo_line=dc), got '" +
+        setting + "'");
   }
   YAML::Node value;
   try {
@@ -144,7 +146,8 @@ void ApplySetting(YAML::Node& problem, const std::string& setting) {
     const std::string part = key.substr(begin, dot == std::string::npos ? dot : dot - begin);
     YAML::Node& parent = path.back();
     if (parent.IsDefined() && !parent.IsMap() && !parent.IsNull()) {
-      throw ConfigError("--set " + key + ": '" + part + "' is inside a value that is not a mapping");
+      throw ConfigError("--set " + key + ": '" + part +
+                        "' is inside a value that is not a mapping");
     }
     if (dot == std::string::npos) {
       parent[part] = value;
@@ -192,6 +195,7 @@ ReplayResult Replay(const Individual& individual, const ReplayOptions& options) 
   std::unique_ptr<WalkingProblem> prototype = ReplayProblem(individual, options);
   ReplayResult result;
   result.individual = individual.name;
+  result.robot = DescribeProfile(prototype->env_config().profile);
   result.terrain = prototype->env_config().terrain.type;
   result.time_limit = prototype->env_config().episode.time_limit;
   result.max_distance = prototype->env_config().episode.max_distance;
@@ -272,6 +276,7 @@ std::string FormatRunTable(const std::vector<RunRecord>& runs) {
 nlohmann::json ReplayJson(const ReplayResult& result) {
   nlohmann::json j;
   j["individual"] = result.individual;
+  j["robot"] = result.robot;
   j["terrain"] = result.terrain;
   j["time_limit"] = result.time_limit;
   j["max_distance"] = result.max_distance;

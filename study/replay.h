@@ -33,6 +33,7 @@ struct ReplayOptions {
 
 struct ReplayResult {
   std::string individual;  // name
+  std::string robot;       // the robot profile (DescribeProfile)
   std::string terrain;
   double time_limit = 0;
   double max_distance = 0;

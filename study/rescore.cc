@@ -149,7 +149,9 @@ std::string RescoreMarkdown(const RescoreReport& r) {
   }
   md += "\n## Validation of evaluation " + std::to_string(chosen.index) + " (seed " +
         std::to_string(r.validation_seed) + ")\n\n```\n" + FormatRunTable(r.validation.runs) +
-        "```\n\nWritten: best_rescored.yaml (replay it with `study replay`).\n";
+        "```\n\n" +
+        (MeanVx(r.validation.runs) < 0 ? "**The chosen gait walks backwards.**\n\n" : "") +
+        "Written: best_rescored.yaml (replay it with `study replay`).\n";
   return md;
 }
 
@@ -162,7 +164,8 @@ std::string RescoreSummaryLine(const RescoreReport& r) {
          std::to_string(first.selection.runs.size()) + " unseen runs; chosen evaluation " +
          std::to_string(chosen.index) + " validates at " + Num(r.validation.fitness, 1) + ", " +
          std::to_string(CountStopped(r.validation.runs)) + "/" + std::to_string(n) + " stopped, " +
-         Num(MeanVx(r.validation.runs), 3) + " m/s -> best_rescored.yaml";
+         Num(MeanVx(r.validation.runs), 3) + " m/s" +
+         (MeanVx(r.validation.runs) < 0 ? " (WALKS BACKWARDS)" : "") + " -> best_rescored.yaml";
 }
 
 nlohmann::json RescoreJson(const RescoreReport& r) {

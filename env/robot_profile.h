@@ -1,0 +1,61 @@
+#ifndef WALKOPT_ENV_ROBOT_PROFILE_H_
+#define WALKOPT_ENV_ROBOT_PROFILE_H_
+
+#include <string>
+#include <vector>
+
+namespace walkopt {
+
+class ConfigReader;
+struct EnvConfig;
+struct ServoSettings;
+
+// The robot an episode simulates, chosen by one config key, `env.profile`:
+//   datasheet (default): the NAO H25 of its published facts (env/models/nao_h25.urdf), position
+//     servos bounded by the motors' torque-speed lines, 4 sphere contacts per sole, mu 0.5.
+//   vrep_nao: the robot the paper's authors simulated, from their V-REP scenes
+//     (shared/paper/implementation-facts.md): V-REP's body, joint ranges and sole contact boxes
+//     (env/models/nao_h25_vrep.urdf), every leg and arm joint a speed-capped velocity servo of
+//     V-REP's joint controller (ServoLaw::kVelocity), sole friction 1.0, near-rigid contact, and
+//     the authors' reset (0.75 s of settling).
+// The vrep_nao parameters below default to the facts sheet's values (contact stiffness and
+// damping, which the facts leave open, to walkopt's choice); `env.profile` may be a mapping
+// {name: vrep_nao, <parameter>: value} to vary one of them, and the value is then recorded.
+struct VrepNaoProfile {
+  double servo_gain = 20.0;        // 1/s: V-REP's P = 0.1 over its 5 ms dynamics step
+  double servo_max_speed = 3.0;    // rad/s: the joints' upper velocity limit
+  double servo_max_torque = 30.0;  // N m: the joints' maximum torque
+  double head_servo_gain = 200.0;  // 1/s: the head joints' P = 1.0 (only if actuated)
+  double friction = 1.0;           // sole and floor Bullet friction, static = dynamic
+  // Bullet's contacts are close to rigid; a sphere spring this stiff sinks 0.1 mm standing on
+  // 32 sole spheres and stays stable at 1 ms steps (docs/physics-fidelity.md measures the
+  // results' dependence on it).
+  double contact_stiffness = 2.0e4;  // N/m per sphere
+  double contact_damping = 20.0;     // N s/m per sphere
+  double settle_time = 0.75;         // s: 30 synchronous 25 ms steps after re-placing the base
+  std::string body = "vrep";         // vrep | datasheet: the URDF (links, ranges, feet)
+  // V-REP's controller takes the target as given (the published gait's knee target reaches
+  // 3.91 rad); the joint limit stops the joint. true: targets clamped to the range first, as
+  // the datasheet robot's are.
+  bool clamp_targets = false;
+};
+
+struct RobotProfile {
+  std::string name = "datasheet";  // datasheet | vrep_nao
+  VrepNaoProfile vrep;
+  bool is_vrep() const { return name == "vrep_nao"; }
+};
+
+// Reads `env.profile` (absent -> datasheet). Fails on an unknown name or parameter.
+RobotProfile ParseRobotProfile(const ConfigReader& env);
+// Fills in the settings a non-default profile fixes; fails, naming the key, when `env` or
+// `episode` sets one of them itself.
+void ApplyRobotProfile(const ConfigReader& env, const ConfigReader& episode, EnvConfig& config);
+// The profile's servo for a joint (vrep_nao only).
+ServoSettings VrepServo(const VrepNaoProfile& profile, const std::string& joint);
+// "name" or "name (param=value, ...)" for the parameters that differ from the facts.
+std::string DescribeProfile(const RobotProfile& profile);
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_ENV_ROBOT_PROFILE_H_
