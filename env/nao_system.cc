@@ -59,6 +59,12 @@ struct NaoSystem::BodyBuild {
   Vec3 first_moment{0};
   Mat33 inertia_origin{0};  // about the body origin, body axes
   std::vector<ContactSphere> spheres;
+  struct PlacedLink {
+    const UrdfLink* link;
+    Transform X_body_link;
+    std::vector<Vec3> child_joints;  // in the body frame
+  };
+  std::vector<PlacedLink> links;  // the URDF links merged into this body (for drawing)
 };
 
 SphereContactForce::SphereContactForce(const SimTK::SimbodyMatterSubsystem& matter,
@@ -259,6 +265,14 @@ NaoSystem::NaoSystem(const UrdfModel& urdf, const EnvConfig& config)
     }
   }
   torso_index_ = index[0];
+  AddGeometry(bodies);
+  for (const ContactSphere& c : spheres) {
+    // Mobilized bodies were added in `bodies` order after Ground: body b has index b + 1.
+    geometry_.spheres.push_back({static_cast<int>(c.body) - 1,
+                                 {c.station[0], c.station[1], c.station[2]},
+                                 c.radius,
+                                 c.foot});
+  }
 
   std::vector<ServoForce::Joint> servo_joints;
   for (const auto& name : config.actuated) {
@@ -308,6 +322,7 @@ NaoSystem::NaoSystem(const UrdfModel& urdf, const EnvConfig& config)
 void NaoSystem::AddSubtree(const UrdfModel& urdf, const std::string& link_name, int body,
                            const Transform& X_body_link, std::vector<BodyBuild>& bodies) const {
   const UrdfLink* link = urdf.FindLink(link_name);
+  const size_t placed = bodies[body].links.size();
   {
     BodyBuild& bb = bodies[body];
     const Rotation& R = X_body_link.R();
@@ -318,6 +333,7 @@ void NaoSystem::AddSubtree(const UrdfModel& urdf, const std::string& link_name, 
     bb.mass += link->mass;
     bb.first_moment += link->mass * com;
     bb.inertia_origin += R * I_link * ~R + link->mass * Skew2(com);
+    bb.links.push_back({link, X_body_link, {}});
     for (const UrdfSphere& s : link->spheres) {
       int foot = -1;
       if (link_name == "l_ankle") foot = 0;
@@ -328,6 +344,7 @@ void NaoSystem::AddSubtree(const UrdfModel& urdf, const std::string& link_name, 
   for (const UrdfJoint* j : urdf.ChildJoints(link_name)) {
     const Transform X_link_joint(FromRpy(j->origin_rpy), ToVec3(j->origin_xyz));
     const Transform X_body_joint = X_body_link * X_link_joint;
+    bodies[body].links[placed].child_joints.push_back(X_body_joint.p());
     const bool movable = j->type != "fixed";
     const bool actuated = movable && (std::find(config_.actuated.begin(), config_.actuated.end(),
                                                 j->name) != config_.actuated.end() ||
@@ -350,6 +367,37 @@ void NaoSystem::AddSubtree(const UrdfModel& urdf, const std::string& link_name, 
       const Rotation R_axis = AxisFrame(j->axis);
       const Transform X_locked(R_axis * Rotation(angle, SimTK::ZAxis) * ~R_axis, Vec3(0));
       AddSubtree(urdf, j->child, body, X_body_joint * X_locked, bodies);
+    }
+  }
+}
+
+void NaoSystem::AddGeometry(const std::vector<BodyBuild>& bodies) {
+  for (size_t b = 0; b < bodies.size(); ++b) {
+    const int body = static_cast<int>(b);
+    geometry_.bodies.push_back(bodies[b].name);
+    for (const BodyBuild::PlacedLink& placed : bodies[b].links) {
+      const UrdfLink& link = *placed.link;
+      const Vec3 origin = placed.X_body_link.p();
+      for (const Vec3& joint : placed.child_joints) {
+        geometry_.segments.push_back(
+            {body, {origin[0], origin[1], origin[2]}, {joint[0], joint[1], joint[2]}});
+      }
+      if (link.mass < 1e-3) continue;  // massless dummy links have no size
+      // A solid box of mass m has I_xx = m (y^2 + z^2) / 12, so y^2 + z^2 = 12 I_xx / m and
+      // x^2 = 6 (I_yy + I_zz - I_xx) / m; the link's products of inertia are ignored.
+      const auto& ic = link.inertia_com;
+      const double k = 6.0 / link.mass;
+      auto edge = [&](double a, double b, double c) {
+        return std::clamp(std::sqrt(std::max(0.0, k * (b + c - a))), 0.01, 0.3);
+      };
+      const Vec3 center = placed.X_body_link * ToVec3(link.com);
+      const SimTK::Quaternion q = placed.X_body_link.R().convertRotationToQuaternion();
+      geometry_.boxes.push_back(
+          {body,
+           link.name,
+           {center[0], center[1], center[2]},
+           {q[0], q[1], q[2], q[3]},
+           {edge(ic[0], ic[1], ic[2]), edge(ic[1], ic[0], ic[2]), edge(ic[2], ic[0], ic[1])}});
     }
   }
 }

@@ -12,6 +12,7 @@
 #include "env/env_config.h"
 #include "env/terrain.h"
 #include "env/urdf_model.h"
+#include "env/walking_env.h"
 
 namespace walkopt {
 
@@ -156,6 +157,7 @@ class NaoSystem {
   int body_count() const { return static_cast<int>(body_names_.size()); }
   double total_mass() const { return total_mass_; }
   double zero_pose_torso_height() const { return zero_pose_height_; }
+  const ModelGeometry& Geometry() const { return geometry_; }
 
   // Sets the actuated joints to `angles`, zero velocities, and places the torso upright at
   // x = y = 0 so that the lowest sole point touches the ground.
@@ -163,6 +165,7 @@ class NaoSystem {
 
  private:
   struct BodyBuild;
+  void AddGeometry(const std::vector<BodyBuild>& bodies);
   void AddSubtree(const UrdfModel& urdf, const std::string& link, int body,
                   const SimTK::Transform& X_body_link, std::vector<BodyBuild>& bodies) const;
 
@@ -181,6 +184,7 @@ class NaoSystem {
   std::vector<SimTK::MobilizedBodyIndex> sole_bodies_;
   double total_mass_ = 0;
   double zero_pose_height_ = 0;
+  ModelGeometry geometry_;
   const EnvConfig& config_;
 };
 

@@ -260,6 +260,12 @@ class WalkingEnv::Impl {
       const SimTK::Quaternion q = X.R().convertRotationToQuaternion();
       poses.poses.push_back({X.p()[0], X.p()[1], X.p()[2], q[0], q[1], q[2], q[3]});
     }
+    for (const ContactSphere& c : nao_.contact().spheres()) {
+      const Vec3 p = nao_.matter().getMobilizedBody(c.body).getBodyTransform(s) * c.station;
+      std::array<double, 3> normal;
+      poses.contacts.push_back(nao_.terrain().Penetration({p[0], p[1], p[2]}, c.radius, normal) >
+                               0);
+    }
     bodies_.push_back(std::move(poses));
   }
 
@@ -315,6 +321,8 @@ ModelFacts WalkingEnv::Facts() {
   f.stand_torso_height_m = TorsoPosition()[2];
   return f;
 }
+
+ModelGeometry WalkingEnv::Geometry() const { return impl_->nao_.Geometry(); }
 
 std::vector<double> WalkingEnv::JointAngles() const {
   std::vector<double> q;

@@ -42,6 +42,34 @@ struct TorsoSample {
 struct BodyPoses {
   double t;
   std::vector<std::array<double, 7>> poses;  // x, y, z, qw, qx, qy, qz per body
+  std::vector<uint8_t> contacts;  // 1 where ModelGeometry::spheres[i] touches the terrain
+};
+
+// Shapes to draw the simulated bodies with, each in its body's frame (m). The URDF has no
+// visual geometry, so every link is drawn as its inertia-equivalent box (the solid box of the
+// link's mass and principal moments) joined to its child joints by segments.
+struct ModelGeometry {
+  struct Box {
+    int body;
+    std::string link;
+    std::array<double, 3> center;
+    std::array<double, 4> quaternion;  // w, x, y, z: the link's axes in the body frame
+    std::array<double, 3> size;        // edge lengths along the link's axes
+  };
+  struct Segment {
+    int body;
+    std::array<double, 3> from, to;  // a link origin and one of its child joints
+  };
+  struct Sphere {
+    int body;
+    std::array<double, 3> center;
+    double radius;
+    int foot;  // 0 left sole, 1 right sole, -1 elsewhere
+  };
+  std::vector<std::string> bodies;  // BodyPoses::poses order
+  std::vector<Box> boxes;
+  std::vector<Segment> segments;
+  std::vector<Sphere> spheres;  // the contact spheres, BodyPoses::contacts order
 };
 
 struct ModelFacts {
@@ -94,6 +122,7 @@ class WalkingEnv {
 
   // Physics-level access used by tests and the benchmark.
   ModelFacts Facts();
+  ModelGeometry Geometry() const;  // does not reset the env, unlike Facts()
   std::vector<double> JointAngles() const;          // actuated joints
   std::vector<double> JointTorques() const;         // last applied servo torques
   std::array<double, 3> TorsoPosition() const;

@@ -11,6 +11,7 @@ void RegisterEnvCommands(CLI::App& app, int& exit_code);       // study env info
 void RegisterOptimizeCommand(CLI::App& app, int& exit_code);   // study optimize
 void RegisterStudyCommands(CLI::App& app, int& exit_code);     // run, validate, replay, check
 void RegisterAnalysisCommands(CLI::App& app, int& exit_code);  // bench, plot
+void RegisterViewCommand(CLI::App& app, int& exit_code);       // view
 
 }  // namespace walkopt
 

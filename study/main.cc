@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   walkopt::RegisterStudyCommands(app, exit_code);
   walkopt::RegisterAnalysisCommands(app, exit_code);
+  walkopt::RegisterViewCommand(app, exit_code);
   walkopt::RegisterOptimizeCommand(app, exit_code);
   walkopt::RegisterEnvCommands(app, exit_code);
   try {

@@ -35,3 +35,15 @@ if(TARGET study_tests)
   target_compile_definitions(study_tests PRIVATE WALKOPT_STUDY_BIN="$<TARGET_FILE:study>")
   add_dependencies(study_tests study)
 endif()
+# The study view page in Debian's chromium (headless, driven by playwright-core from npm, both
+# installed by scripts/install-deps); exits 77, a skip, only when chromium is not installed.
+find_program(WALKOPT_NODE node)
+if(WALKOPT_NODE)
+  add_test(NAME ViewBrowserTest
+           COMMAND ${WALKOPT_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/view_test.mjs
+                   $<TARGET_FILE:study> ${WALKOPT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser)
+else()
+  add_test(NAME ViewBrowserTest COMMAND sh -c "echo 'node is missing: run scripts/install-deps'; exit 1")
+endif()
+set_tests_properties(ViewBrowserTest PROPERTIES LABELS "fast;study;browser" SKIP_RETURN_CODE 77
+                                                TIMEOUT 300)
