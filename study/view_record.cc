@@ -119,22 +119,29 @@ std::vector<ViewEpisode> RecordEpisodes(const std::vector<ViewJob>& jobs,
   for (size_t j = 0; j < jobs.size(); ++j) {
     for (int r = 0; r < jobs[j].runs; ++r) tasks.push_back({j, r});
   }
-  // One prototype per job, built before any thread starts: bad settings fail here.
+  // One prototype per distinct problem (a results folder's generations share one), built
+  // before any thread starts so bad settings fail here; each worker clones it once and walks
+  // its first episode there to get an env to record with.
   std::vector<std::unique_ptr<WalkingProblem>> prototypes;
-  for (const ViewJob& job : jobs) {
-    prototypes.push_back(ReplayProblem(job.individual, ProblemOptions(options)));
+  std::vector<size_t> group(jobs.size());
+  std::map<std::string, size_t> groups;
+  for (size_t j = 0; j < jobs.size(); ++j) {
+    const YAML::Node& problem = jobs[j].individual.problem;
+    const auto [it, added] = groups.emplace(problem ? EmitYaml(problem) : "", prototypes.size());
+    if (added) prototypes.push_back(ReplayProblem(jobs[j].individual, ProblemOptions(options)));
+    group[j] = it->second;
   }
   std::vector<ViewEpisode> episodes(tasks.size());
   std::atomic<size_t> next{0};
   std::exception_ptr error;
   std::mutex mutex;
   auto work = [&]() {
-    std::map<size_t, std::unique_ptr<Problem>> own;  // per job, with recording switched on
+    std::map<size_t, std::unique_ptr<Problem>> own;  // per group, with recording switched on
     for (size_t i = next++; i < tasks.size(); i = next++) {
       try {
         const ViewJob& job = jobs[tasks[i].job];
-        std::unique_ptr<Problem>& slot = own[tasks[i].job];
-        if (!slot) slot = prototypes[tasks[i].job]->Clone();
+        std::unique_ptr<Problem>& slot = own[group[tasks[i].job]];
+        if (!slot) slot = prototypes[group[tasks[i].job]]->Clone();
         auto& problem = static_cast<WalkingProblem&>(*slot);
         const uint64_t seed = WalkingProblem::RunSeed(job.seed, tasks[i].run);
         // Body recording is switched on through the env, which exists after a first episode.

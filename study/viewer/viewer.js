@@ -377,8 +377,20 @@
     status.dataset.rendered = state.rendered;
   }
 
+  // The address may pick the start: view.html#t=6&follow=2&layout=sequence&play
+  function applyHash() {
+    const params = new URLSearchParams(window.location.hash.slice(1));
+    if (params.get('layout') === 'sequence') ui.layout.value = 'sequence';
+    const follow = parseInt(params.get('follow'), 10);
+    if (follow >= 1 && follow <= episodes.length) state.followed = state.current = follow - 1;
+    layout();
+    const t = parseFloat(params.get('t'));
+    if (isFinite(t)) state.time = t;
+    if (params.has('play')) setPlaying(true);
+  }
+
   const totalFrames = episodes.reduce(function (n, e) { return n + e.frames; }, 0);
-  layout();
+  applyHash();
   status.dataset.episodes = episodes.length;
   status.dataset.bodies = episodes.reduce(function (n, e) { return n + e.bodies; }, 0);
   status.dataset.frames = totalFrames;
