@@ -103,10 +103,14 @@ double TorsoPitch(const std::vector<double>& observation) {
 
 WalkingEnv* WalkingProblem::env() { return walking_env_.get(); }
 
+WalkingEnv& WalkingProblem::Env() {
+  if (!walking_env_) walking_env_ = std::make_unique<WalkingEnv>(env_);
+  return *walking_env_;
+}
+
 RunRecord WalkingProblem::RunEpisode(const std::map<std::string, double>& genes, uint64_t seed,
                                      const TraceFn& trace, const StepFn& after_step) {
-  if (!walking_env_) walking_env_ = std::make_unique<WalkingEnv>(env_);
-  WalkingEnv& env = *walking_env_;
+  WalkingEnv& env = Env();
   const double tick = env_.episode.control_tick;
   SinusoidGait gait(genes, tick);
   const std::vector<std::string>& gait_joints = SinusoidGait::JointNames();

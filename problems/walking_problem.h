@@ -62,6 +62,9 @@ class WalkingProblem : public Problem {
                        const TraceFn& trace = nullptr, const StepFn& after_step = nullptr);
   // The environment of the last episode (its torso / body trajectories), or null.
   WalkingEnv* env();
+  // The environment, built now if no episode has run yet (e.g. to switch on body recording
+  // before the first episode).
+  WalkingEnv& Env();
 
  protected:
   EvaluationRecord DoEvaluate(const std::vector<double>& x, uint64_t seed) override;

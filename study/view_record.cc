@@ -120,8 +120,7 @@ std::vector<ViewEpisode> RecordEpisodes(const std::vector<ViewJob>& jobs,
     for (int r = 0; r < jobs[j].runs; ++r) tasks.push_back({j, r});
   }
   // One prototype per distinct problem (a results folder's generations share one), built
-  // before any thread starts so bad settings fail here; each worker clones it once and walks
-  // its first episode there to get an env to record with.
+  // before any thread starts so bad settings fail here; each worker clones it once.
   std::vector<std::unique_ptr<WalkingProblem>> prototypes;
   std::vector<size_t> group(jobs.size());
   std::map<std::string, size_t> groups;
@@ -144,9 +143,7 @@ std::vector<ViewEpisode> RecordEpisodes(const std::vector<ViewJob>& jobs,
         if (!slot) slot = prototypes[group[tasks[i].job]]->Clone();
         auto& problem = static_cast<WalkingProblem&>(*slot);
         const uint64_t seed = WalkingProblem::RunSeed(job.seed, tasks[i].run);
-        // Body recording is switched on through the env, which exists after a first episode.
-        if (!problem.env()) problem.RunEpisode(job.individual.genes, seed);
-        problem.env()->set_record_bodies(true);
+        problem.Env().set_record_bodies(true);
         ViewEpisode& e = episodes[i];
         e.run = problem.RunEpisode(job.individual.genes, seed);
         e.label =

@@ -320,6 +320,9 @@
     state.time = parseFloat(ui.scrubber.value);
     update();
   });
+  document.getElementById('title').addEventListener('click', function () {
+    document.getElementById('panel').classList.toggle('collapsed');
+  });
   ui.layout.addEventListener('change', function () {
     state.current = state.followed;
     layout();
