@@ -63,8 +63,10 @@
 
   const palette = [0xd1495b, 0x00798c, 0xedae49, 0x30638e, 0x66a182, 0x8d5a97, 0xe07a5f, 0x3d405b];
 
-  function checkerTexture(repeatX, repeatY) {
-    const light = [214, 219, 206, 255], dark = [178, 186, 170, 255];
+  // Green-grey checker on flat ground, sand on a ramp.
+  function checkerTexture(repeatX, repeatY, sloped) {
+    const light = sloped ? [236, 222, 196, 255] : [214, 219, 206, 255];
+    const dark = sloped ? [206, 184, 146, 255] : [178, 186, 170, 255];
     const pixels = new Uint8Array(light.concat(dark, dark, light));
     const t = new THREE.DataTexture(pixels, 2, 2, THREE.RGBAFormat);
     t.wrapS = t.wrapT = THREE.RepeatWrapping;
@@ -83,7 +85,7 @@
       if (run <= 0) return;
       const length = run / Math.cos(angle);
       const mesh = new THREE.Mesh(new THREE.PlaneBufferGeometry(length, width),
-        new THREE.MeshLambertMaterial({ map: checkerTexture(length / cell, width / cell) }));
+        new THREE.MeshLambertMaterial({ map: checkerTexture(length / cell, width / cell, angle > 0) }));
       const z0 = terrain.type === 'ramp' ? Math.max(0, from - terrain.ramp_start_x) * Math.tan(angle) : 0;
       mesh.position.set(from + run / 2, 0, z0 + run / 2 * Math.tan(angle));
       mesh.rotation.y = -angle;
