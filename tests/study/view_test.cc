@@ -209,5 +209,22 @@ TEST(ViewCliTest, ARecordingWrittenByDataMakesTheSamePage) {
   EXPECT_EQ(ReadFile(first), ReadFile(second));
 }
 
+TEST(ViewCliTest, CompareShowsOneRunOfEachOnItsOwnTerrain) {
+  TempDir tmp;
+  const std::string page = tmp / "c.html", data = tmp / "c.json";
+  const CliResult r =
+      RunStudyCli("view --compare " + Quote(SourcePath(kTable4)) + " " +
+                  Quote(SourcePath("configs/individuals/paper_table6_ramp.yaml")) +
+                  " --set episode.time_limit=1 --out " + Quote(page) + " --data " + Quote(data));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::vector<ViewEpisode> episodes = LoadViewJson(data);
+  ASSERT_EQ(episodes.size(), 2u);
+  EXPECT_EQ(episodes[0].label, "paper_table4_flat");
+  EXPECT_EQ(episodes[0].terrain.type, "flat");
+  EXPECT_EQ(episodes[1].label, "paper_table6_ramp");
+  EXPECT_EQ(episodes[1].terrain.type, "ramp");
+  EXPECT_TRUE(fs::exists(page));
+}
+
 }  // namespace
 }  // namespace walkopt::study_test
