@@ -47,7 +47,7 @@ struct BodyPoses {
 
 // Shapes to draw the simulated bodies with, each in its body's frame (m). The URDF has no
 // visual geometry, so every link is drawn as its inertia-equivalent box (the solid box of the
-// link's mass and principal moments) joined to its child joints by segments.
+// link's mass and moments about its axes) joined to its child joints by segments.
 struct ModelGeometry {
   struct Box {
     int body;

@@ -231,9 +231,10 @@ void ParseFrames(const Reader& in, const json& j, const std::string& path, doubl
   const long long frames = in.Integer(in.Field(j, path, "frames"), path + ".frames");
   const json& poses = in.Array(j, path, "poses");
   const size_t width = 7 * e.model.bodies.size();
-  if (frames < 0 || poses.size() != static_cast<size_t>(frames) * width) {
+  if (frames < 1) in.Fail(path + ".frames", "must be >= 1");
+  if (poses.size() != static_cast<size_t>(frames) * width) {
     in.Fail(path + ".poses",
-            "expected frames x bodies x 7 = " + std::to_string(std::max(0LL, frames) * width) +
+            "expected frames x bodies x 7 = " + std::to_string(frames * width) +
                 " numbers, got " + std::to_string(poses.size()));
   }
   std::vector<long long> value(width, 0);

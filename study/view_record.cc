@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 #include "env/config_reader.h"
@@ -154,6 +155,9 @@ std::vector<ViewEpisode> RecordEpisodes(const std::vector<ViewJob>& jobs,
         e.terrain = TerrainOf(problem.env_config());
         e.model = problem.env()->Geometry();
         e.frames = problem.env()->body_trajectory();
+        if (e.frames.empty()) {  // the only way: a blow-up while settling, before frame 0
+          throw std::runtime_error(e.label + ": the simulation blew up before the first tick");
+        }
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!error) error = std::current_exception();

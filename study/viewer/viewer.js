@@ -173,7 +173,7 @@
       xmin = Math.min(xmin, x);
       xmax = Math.max(xmax, x);
     }
-    const y0 = ep.frames ? ep.torso(0)[1] : 0;
+    const y0 = ep.torso(0)[1];
     const strip = terrainStrip(ep.meta.terrain, Math.floor(xmin - 1), Math.ceil(xmax + 1.5),
       laneSpacing - 0.05);
     strip.position.y = y0;
@@ -296,7 +296,11 @@
   function update() {
     state.time = Math.min(Math.max(state.time, 0), span());
     episodes.forEach(function (ep, i) {
-      if (!sequence() || i === state.current) pose(ep, state.time);
+      if (!sequence() || i === state.current) {
+        pose(ep, state.time);
+      } else {
+        ep.frame = i < state.current ? ep.frames - 1 : 0;  // played already, or still to come
+      }
       updateRow(ep, i);
     });
     ui.scrubber.value = state.time;
