@@ -26,10 +26,18 @@ bool IsRecording(const std::string& input) {
   return fs::path(input).extension() == ".json" && !fs::is_directory(input);
 }
 
+// A results folder's page goes into it; the others into results/views/, beside the studies'
+// own outputs.
 std::string DefaultOut(const ViewFlags& f) {
-  if (!f.compare.empty()) return "compare_view.html";
-  if (fs::is_directory(f.input)) return (fs::path(f.input) / "view.html").string();
-  return fs::path(f.input).stem().string() + "_view.html";
+  if (f.compare.empty() && fs::is_directory(f.input)) {
+    return (fs::path(f.input) / "view.html").string();
+  }
+  auto name = [](const std::string& input) {
+    return fs::path(input).filename().replace_extension().string();
+  };
+  const std::string file =
+      f.compare.empty() ? name(f.input) : name(f.compare[0]) + "_vs_" + name(f.compare[1]);
+  return (fs::path("results") / "views" / (file + ".html")).string();
 }
 
 std::vector<ViewEpisode> Episodes(const ViewFlags& f) {
@@ -83,7 +91,8 @@ void RegisterViewCommand(CLI::App& app, int& exit_code) {
                  "A results folder's best.yaml instead of each generation's best");
   view->add_option("--threads", f->options.threads, "Episodes in parallel (0 = all cores)");
   view->add_option("--out", f->out,
-                   "Page to write (default: FOLDER/view.html, NAME_view.html, compare_view.html)");
+                   "Page to write (default: FOLDER/view.html, else results/views/NAME.html or "
+                   "A_vs_B.html)");
   view->add_option("--data", f->data, "Also write the recording as JSON (input of a later view)");
   view->add_option("--title", f->title, "Page title (default: the input)");
   view->callback([f, &exit_code] {
@@ -97,6 +106,7 @@ void RegisterViewCommand(CLI::App& app, int& exit_code) {
     }
     const std::string page = ViewPage(data, title);
     const std::string out = f->out.empty() ? DefaultOut(*f) : f->out;
+    if (f->out.empty()) fs::create_directories(fs::path(out).parent_path());
     WriteFileAtomic(out, page);
     if (!f->data.empty()) WriteFileAtomic(f->data, data.dump() + "\n");
     size_t frames = 0;
