@@ -233,9 +233,8 @@ void ParseFrames(const Reader& in, const json& j, const std::string& path, doubl
   const size_t width = 7 * e.model.bodies.size();
   if (frames < 1) in.Fail(path + ".frames", "must be >= 1");
   if (poses.size() != static_cast<size_t>(frames) * width) {
-    in.Fail(path + ".poses",
-            "expected frames x bodies x 7 = " + std::to_string(frames * width) +
-                " numbers, got " + std::to_string(poses.size()));
+    in.Fail(path + ".poses", "expected frames x bodies x 7 = " + std::to_string(frames * width) +
+                                 " numbers, got " + std::to_string(poses.size()));
   }
   std::vector<long long> value(width, 0);
   e.frames.resize(static_cast<size_t>(frames));
