@@ -51,11 +51,12 @@ set(WALKOPT_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_compile_definitions(WALKOPT_VERSION="${PROJECT_VERSION}"
                         WALKOPT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-# Dependency direction: study -> optimizers, problems -> env. Never back.
+# Dependency direction: study, python -> optimizers, problems -> env. Never back.
 add_subdirectory(env)
 add_subdirectory(problems)
 add_subdirectory(optimizers)
 add_subdirectory(study)
+add_subdirectory(python)  # -> optimizers, problems; not study
 
 enable_testing()
 add_subdirectory(tests)

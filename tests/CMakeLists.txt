@@ -35,3 +35,16 @@ if(TARGET study_tests)
   target_compile_definitions(study_tests PRIVATE WALKOPT_STUDY_BIN="$<TARGET_FILE:study>")
   add_dependencies(study_tests study)
 endif()
+# The Python package's tests: pytest under the interpreter the module was built for, one
+# CTest test per file so they run in parallel.
+if(TARGET _walkopt)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(test ${python_tests})
+    get_filename_component(name ${test} NAME_WE)
+    add_test(NAME python.${name}
+             COMMAND ${WALKOPT_PYTHON} -m pytest -q -p no:cacheprovider ${test}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python.${name} PROPERTIES LABELS "fast;python" TIMEOUT 600
+      ENVIRONMENT "PYTHONPATH=${WALKOPT_PYTHONPATH};PYTHONDONTWRITEBYTECODE=1;WALKOPT_STUDY=$<TARGET_FILE:study>")
+  endforeach()
+endif()

@@ -1,0 +1,138 @@
+// Problems as callables: problem(x, seed) -> EvaluationRecord, the GIL released while it runs.
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+
+#include "optimizers/rng.h"
+#include "problems/registry.h"
+#include "problems/sinusoid_gait.h"
+#include "problems/walking_problem.h"
+#include "python/src/bindings.h"
+
+namespace walkopt::python {
+namespace {
+
+std::vector<double> Point(const py::handle& x, int dimension) {
+  py::array_t<double, py::array::c_style | py::array::forcecast> a;
+  try {
+    a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(x);
+  } catch (const py::error_already_set&) {
+  }
+  if (!a) throw py::type_error("x: expected a sequence of numbers");
+  if (a.ndim() != 1 || a.shape(0) != dimension) {
+    throw py::value_error("x: expected " + std::to_string(dimension) + " numbers, got shape " +
+                          py::str(py::getattr(a, "shape")).cast<std::string>());
+  }
+  return std::vector<double>(a.data(), a.data() + dimension);
+}
+
+EvaluationRecord Evaluate(Problem& p, const py::handle& x, uint64_t seed) {
+  const std::vector<double> point = Point(x, p.Dimension());
+  py::gil_scoped_release release;
+  return p.Evaluate(point, seed);
+}
+
+}  // namespace
+
+void BindProblems(py::module_& m) {
+  py::class_<RunRecord>(m, "RunRecord", "One walking episode (the paper's Table 3 columns)")
+      .def_readonly("seed", &RunRecord::seed)
+      .def_readonly("duration_s", &RunRecord::duration_s)
+      .def_readonly("dx", &RunRecord::dx)
+      .def_readonly("dy", &RunRecord::dy)
+      .def_readonly("distance", &RunRecord::distance)
+      .def_readonly("vx", &RunRecord::vx)
+      .def_readonly("fell", &RunRecord::fell)
+      .def_readonly("blew_up", &RunRecord::blew_up)
+      .def_readonly("end_reason", &RunRecord::end_reason)
+      .def_readonly("score", &RunRecord::score)
+      .def("__repr__", [](const RunRecord& r) {
+        return "RunRecord(seed=" + std::to_string(r.seed) +
+               ", duration_s=" + std::to_string(r.duration_s) + ", dx=" + std::to_string(r.dx) +
+               ", score=" + std::to_string(r.score) + ", end_reason='" + r.end_reason + "')";
+      });
+
+  py::class_<EvaluationRecord>(m, "EvaluationRecord", "The result of problem(x, seed)")
+      .def_readonly("fitness", &EvaluationRecord::fitness)
+      .def_readonly("runs", &EvaluationRecord::runs)
+      .def_property_readonly("residuals",
+                             [](const EvaluationRecord& r) { return ToArray(r.residuals); })
+      .def_readonly("error", &EvaluationRecord::error)
+      .def("__repr__", [](const EvaluationRecord& r) {
+        return "EvaluationRecord(fitness=" + std::to_string(r.fitness) +
+               ", runs=" + std::to_string(r.runs.size()) +
+               (r.error.empty() ? "" : ", error='" + r.error + "'") + ")";
+      });
+
+  py::class_<Problem>(m, "Problem", "An objective: problem(x, seed=0) -> EvaluationRecord")
+      .def("__call__", &Evaluate, py::arg("x"), py::arg("seed") = 0)
+      .def(
+          "objective",
+          [](Problem& p, const py::handle& x, uint64_t seed) {
+            return MinimizedObjective(p.sense(), Evaluate(p, x, seed).fitness);
+          },
+          py::arg("x"), py::arg("seed") = 0,
+          "The fitness as the optimizers' minimised objective (maximised fitness negated).")
+      .def_property_readonly("name", &Problem::Name)
+      .def_property_readonly("dimension", &Problem::Dimension)
+      .def_property_readonly("lower", [](const Problem& p) { return ToArray(p.Lower()); })
+      .def_property_readonly("upper", [](const Problem& p) { return ToArray(p.Upper()); })
+      .def_property_readonly("variable_names", &Problem::VariableNames)
+      .def_property_readonly(
+          "sense",
+          [](const Problem& p) { return p.sense() == Sense::kMaximize ? "maximize" : "minimize"; })
+      .def_property_readonly("known_optimum", &Problem::KnownOptimum)
+      .def_property_readonly("known_minimizer",
+                             [](const Problem& p) { return ToArray(p.KnownMinimizer()); });
+
+  py::class_<WalkingProblem, Problem>(m, "WalkingProblemCore")
+      .def_property_readonly("runs", &WalkingProblem::runs)
+      .def_property_readonly("settings",
+                             [](const WalkingProblem& p) { return YamlToPython(p.settings()); })
+      .def(
+          "run_episode",
+          [](WalkingProblem& p, const std::map<std::string, double>& genes, uint64_t seed) {
+            py::gil_scoped_release release;
+            return p.RunEpisode(genes, seed);
+          },
+          py::arg("genes"), py::arg("seed"),
+          "One episode of a full gene map (every gene by name), as `study replay` runs it.")
+      .def("expand", [](const WalkingProblem& p, const std::vector<double>& x) {
+        return p.genome().Expand(x);
+      });
+
+  py::class_<SinusoidGait>(m, "SinusoidGait",
+                           "The paper's open-loop gait (problems/sinusoid_gait.h)")
+      .def(py::init<const std::map<std::string, double>&, double>(), py::arg("genes"),
+           py::arg("control_tick"))
+      .def_property_readonly_static("joint_names",
+                                    [](const py::object&) { return SinusoidGait::JointNames(); })
+      .def("reset", &SinusoidGait::Reset)
+      .def(
+          "next_targets",
+          [](SinusoidGait& g, double yaw, double dy, double pitch) {
+            return ToArray(g.NextTargets(yaw, dy, pitch));
+          },
+          py::arg("torso_yaw") = 0.0, py::arg("lateral_offset") = 0.0, py::arg("torso_pitch") = 0.0)
+      .def_property_readonly("uses_feedback", &SinusoidGait::uses_feedback);
+
+  m.def("test_problem_names", &TestProblemNames);
+  m.def(
+      "test_function",
+      [](const std::string& name, int dimension, double noise_stddev) {
+        return std::unique_ptr<Problem>(MakeTestProblem(name, dimension, noise_stddev));
+      },
+      py::arg("name"), py::arg("dimension"), py::arg("noise_stddev") = 0.0);
+  m.def(
+      "walking_problem",
+      [](const std::string& yaml_text, const std::string& source, const py::dict& overrides) {
+        const YAML::Node settings = ProblemSettings(yaml_text, source, overrides);
+        return WalkingProblem::FromConfig(ConfigReader(settings, source));
+      },
+      py::arg("yaml_text"), py::arg("source"), py::arg("overrides"));
+  m.def("derive_seed", &DeriveSeed, py::arg("base"), py::arg("index"),
+        "Seed of evaluation `index` of a study with seed `base`.");
+}
+
+}  // namespace walkopt::python

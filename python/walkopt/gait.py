@@ -1,0 +1,76 @@
+"""The paper's sinusoid gait driving a WalkingEnv from Python, tick by tick, exactly as the
+walking problem drives it in C++ (WalkingProblem::RunEpisode)."""
+
+import math
+
+import numpy as np
+
+from . import _walkopt
+
+SinusoidGait = _walkopt.SinusoidGait
+
+
+def torso_yaw(obs):
+    """Yaw (rad) of the torso quaternion obs[3:7] (w, x, y, z)."""
+    w, x, y, z = obs[3], obs[4], obs[5], obs[6]
+    return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+
+
+def torso_pitch(obs):
+    """Pitch (rad, > 0 leaning forward) of the same quaternion."""
+    w, x, y, z = obs[3], obs[4], obs[5], obs[6]
+    return math.asin(min(1.0, max(-1.0, 2.0 * (w * y - z * x))))
+
+
+class GaitController:
+    """Targets of a gene map (every gene by name, e.g. an individual file's `genes`) for
+    the env's actuated joints; joints the gait does not drive hold their pose."""
+
+    def __init__(self, genes, env):
+        self.genes = {str(k): float(v) for k, v in genes.items()}
+        self.env = env
+        self.gait = SinusoidGait(self.genes, env.control_tick)
+        names = SinusoidGait.joint_names
+        joints = env.actuated_joints
+        self._pairs = [(a, names.index(j)) for a, j in enumerate(joints) if j in names]
+        self._direct = [i for _, i in self._pairs] == list(range(len(joints)))
+        self.action = None
+
+    def reset_options(self):
+        """reset() options: the gait's first targets as the pose when episode.start_pose
+        is "gait"."""
+        if self.env.settings.get("episode", {}).get("start_pose", "initial") != "gait":
+            return None
+        first = SinusoidGait(self.genes, self.env.control_tick).next_targets()
+        pose = np.full(len(self.env.actuated_joints), np.nan)
+        for a, i in self._pairs:
+            pose[a] = first[i]
+        return {"pose": pose}
+
+    def start(self, obs):
+        self.gait.reset()
+        n = len(self.env.actuated_joints)
+        self.action = np.array(obs[13:13 + n], dtype=np.float64)
+
+    def __call__(self, obs, info):
+        if self.gait.uses_feedback:
+            targets = self.gait.next_targets(torso_yaw(obs), info["dy"], torso_pitch(obs))
+        else:
+            targets = self.gait.next_targets()
+        if self._direct:
+            return targets
+        for a, i in self._pairs:
+            self.action[a] = targets[i]
+        return self.action
+
+
+def run_gait_episode(env, genes, seed):
+    """One episode of a gene map on `env` from Python; returns the final info (its
+    "score" is the walking problem's run score for the same seed and settings)."""
+    controller = GaitController(genes, env)
+    obs, info = env.reset(seed=seed, options=controller.reset_options())
+    controller.start(obs)
+    terminated = truncated = False
+    while not (terminated or truncated):
+        obs, _, terminated, truncated, info = env.step(controller(obs, info))
+    return info
