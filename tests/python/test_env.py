@@ -152,3 +152,24 @@ def test_bad_arguments_raise_with_the_argument_named(short_episode):
         walkopt.WalkingEnv(42)
     with pytest.raises(ValueError, match="render_mode"):
         walkopt.WalkingEnv(render_mode="human")
+
+
+def test_envs_step_in_threads_with_the_gil_released(robust_genes):
+    """Two envs stepped from two Python threads at once (each step releases the GIL) give the
+    episodes they give one after the other."""
+    import threading
+
+    overrides = {"episode": {"time_limit": 1.5}}
+    envs = [walkopt.WalkingEnv(**overrides) for _ in range(2)]
+    expected = [walkopt.run_gait_episode(e, robust_genes, 30 + i) for i, e in enumerate(envs)]
+    got = [None, None]
+
+    def work(i):
+        got[i] = walkopt.run_gait_episode(envs[i], robust_genes, 30 + i)
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert got == expected
