@@ -3,8 +3,8 @@ the CLI: both find the same best for the same seed, evaluation seeds and budget.
 
   PYTHONPATH=build/python /usr/bin/python3 docs/examples/paper_ga.py [--evaluations 300]
 
-The full study (2,550 evaluations) is `--evaluations 2550`; it takes about 20 minutes here
-on one thread (Python's loop evaluates one genome at a time; the CLI uses every core).
+The full study is `--evaluations 2550`. Both evaluate each generation on all cores
+(`threads=0`, the config's `threads: 0`).
 """
 import argparse
 import json
@@ -24,7 +24,7 @@ problem = walkopt.WalkingProblem(config["problem"])
 params = config["optimizer"]["params"]
 
 start = time.perf_counter()
-result = walkopt.minimize(problem, optimizer="ga", seed=config["seed"],
+result = walkopt.minimize(problem, optimizer="ga", seed=config["seed"], threads=0,
                           max_evaluations=args.evaluations, **params)
 print(f"Python: best score {-result.fbest:.4f} after {result.evaluations} evaluations "
       f"({time.perf_counter() - start:.0f} s)")

@@ -2,7 +2,10 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <atomic>
 #include <memory>
+#include <thread>
 
 #include "optimizers/rng.h"
 #include "problems/registry.h"
@@ -33,9 +36,7 @@ EvaluationRecord Evaluate(Problem& p, const py::handle& x, uint64_t seed) {
   return p.Evaluate(point, seed);
 }
 
-}  // namespace
-
-void BindProblems(py::module_& m) {
+void BindRecords(py::module_& m) {
   py::class_<RunRecord>(m, "RunRecord", "One walking episode (the paper's Table 3 columns)")
       .def_readonly("seed", &RunRecord::seed)
       .def_readonly("duration_s", &RunRecord::duration_s)
@@ -64,7 +65,9 @@ void BindProblems(py::module_& m) {
                ", runs=" + std::to_string(r.runs.size()) +
                (r.error.empty() ? "" : ", error='" + r.error + "'") + ")";
       });
+}
 
+void BindProblemClasses(py::module_& m) {
   py::class_<Problem>(m, "Problem", "An objective: problem(x, seed=0) -> EvaluationRecord")
       .def("__call__", &Evaluate, py::arg("x"), py::arg("seed") = 0)
       .def(
@@ -101,7 +104,9 @@ void BindProblems(py::module_& m) {
       .def("expand", [](const WalkingProblem& p, const std::vector<double>& x) {
         return p.genome().Expand(x);
       });
+}
 
+void BindGait(py::module_& m) {
   py::class_<SinusoidGait>(m, "SinusoidGait",
                            "The paper's open-loop gait (problems/sinusoid_gait.h)")
       .def(py::init<const std::map<std::string, double>&, double>(), py::arg("genes"),
@@ -116,7 +121,72 @@ void BindProblems(py::module_& m) {
           },
           py::arg("torso_yaw") = 0.0, py::arg("lateral_offset") = 0.0, py::arg("torso_pitch") = 0.0)
       .def_property_readonly("uses_feedback", &SinusoidGait::uses_feedback);
+}
 
+// A problem's clones on worker threads (each owns its Simbody system, built once), evaluating
+// a batch with one seed per point; the records do not depend on the thread count.
+class BatchEvaluator {
+ public:
+  BatchEvaluator(const Problem& problem, int threads) {
+    if (threads < 0) throw py::value_error("threads: must be >= 0, got " + std::to_string(threads));
+    if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    for (int t = 0; t < threads; ++t) clones_.push_back(problem.Clone());
+  }
+
+  std::vector<EvaluationRecord> Evaluate(const py::sequence& xs,
+                                         const std::vector<uint64_t>& seeds) {
+    if (static_cast<size_t>(py::len(xs)) != seeds.size()) {
+      throw py::value_error("seeds: one per point, got " + std::to_string(seeds.size()) + " for " +
+                            std::to_string(py::len(xs)));
+    }
+    std::vector<std::vector<double>> points;
+    for (const auto& x : xs) points.push_back(Point(x, clones_[0]->Dimension()));
+    std::vector<EvaluationRecord> records(points.size());
+    py::gil_scoped_release release;
+    std::atomic<size_t> next{0};
+    auto work = [&](Problem& problem) {
+      for (size_t i = next++; i < points.size(); i = next++) {
+        records[i] = problem.Evaluate(points[i], seeds[i]);
+      }
+    };
+    const size_t workers = std::min(clones_.size(), points.size());
+    std::vector<std::thread> threads;
+    for (size_t t = 1; t < workers; ++t) threads.emplace_back(work, std::ref(*clones_[t]));
+    work(*clones_[0]);
+    for (std::thread& t : threads) t.join();
+    return records;
+  }
+
+  std::vector<double> Objectives(const py::sequence& xs, const std::vector<uint64_t>& seeds) {
+    std::vector<double> out;
+    for (const EvaluationRecord& r : Evaluate(xs, seeds)) {
+      out.push_back(MinimizedObjective(clones_[0]->sense(), r.fitness));
+    }
+    return out;
+  }
+
+  int threads() const { return static_cast<int>(clones_.size()); }
+
+ private:
+  std::vector<std::unique_ptr<Problem>> clones_;
+};
+
+void BindBatchEvaluator(py::module_& m) {
+  py::class_<BatchEvaluator>(m, "BatchEvaluator",
+                             "problem clones on threads: evaluate(xs, seeds) -> records")
+      .def(py::init<const Problem&, int>(), py::arg("problem"), py::arg("threads"))
+      .def("evaluate", &BatchEvaluator::Evaluate, py::arg("xs"), py::arg("seeds"))
+      .def("objectives", &BatchEvaluator::Objectives, py::arg("xs"), py::arg("seeds"))
+      .def_property_readonly("threads", &BatchEvaluator::threads);
+}
+
+}  // namespace
+
+void BindProblems(py::module_& m) {
+  BindBatchEvaluator(m);
+  BindRecords(m);
+  BindProblemClasses(m);
+  BindGait(m);
   m.def("test_problem_names", &TestProblemNames);
   m.def(
       "test_function",

@@ -144,13 +144,16 @@ def make_optimizer(name, lower, upper, seed=0, *, x0=None, max_evaluations=None,
     return Optimizer(core)
 
 
-def _objective(f, seed):
+def _objective(f, seed, threads):
     """(evaluate(xs, first_index) -> values, lower, upper) for a callable or a Problem."""
     if isinstance(f, _walkopt.Problem):
-        # As a study evaluates: evaluation i of a run with seed s gets DeriveSeed(s, i).
+        # As a study evaluates: evaluation i of a run with seed s gets DeriveSeed(s, i), on
+        # `threads` clones of the problem (the GIL released), whatever the thread count.
+        evaluator = _walkopt.BatchEvaluator(f, _count(threads, "threads"))
+
         def evaluate(xs, first):
-            return [f.objective(x, _walkopt.derive_seed(seed, first + i)) for i, x in
-                    enumerate(xs)]
+            seeds = [_walkopt.derive_seed(seed, first + i) for i in range(len(xs))]
+            return evaluator.objectives(xs, seeds)
 
         return evaluate, f.lower, f.upper
     if not callable(f):
@@ -163,13 +166,14 @@ def _objective(f, seed):
 
 
 def minimize(f, lower=None, upper=None, optimizer="cmaes", seed=0, *, max_evaluations=None,
-             max_generations=None, target=None, x0=None, callback=None, **params):
+             max_generations=None, target=None, x0=None, callback=None, threads=1, **params):
     """Minimises f(x) over [lower, upper] with any registered optimizer; the loop of
     RunAskTell (optimizers/optimizer.h), so a walkopt Problem (bounds default to its own)
-    gives the best `study optimize` gives for the same seed. At least one of
+    gives the best `study optimize` gives for the same seed; a Problem's batches are
+    evaluated on `threads` threads (0: all cores) with the same results. At least one of
     max_evaluations and max_generations is required. callback(opt) after every tell may
     return True to stop. Returns a Result."""
-    evaluate, problem_lower, problem_upper = _objective(f, check_seed(seed))
+    evaluate, problem_lower, problem_upper = _objective(f, check_seed(seed), threads)
     lower = problem_lower if lower is None else lower
     upper = problem_upper if upper is None else upper
     if lower is None or upper is None:

@@ -34,6 +34,17 @@ def test_cmaes_minimize_reaches_the_optimum():
     np.testing.assert_allclose(again.xbest, 0.5, atol=1e-5)
 
 
+def test_problem_batches_on_threads_give_the_same_run():
+    noisy = walkopt.test_function("rastrigin", 4, noise_stddev=0.5)
+    runs = [walkopt.minimize(noisy, optimizer="cmaes", seed=4, max_evaluations=400,
+                             threads=threads) for threads in (1, 3, 0)]
+    for r in runs[1:]:
+        assert np.array_equal(r.xbest, runs[0].xbest) and r.fbest == runs[0].fbest
+        assert r.evaluations == runs[0].evaluations == 400
+    with pytest.raises(ValueError, match="threads"):
+        walkopt.minimize(noisy, max_evaluations=10, threads=-1)
+
+
 @pytest.mark.parametrize("name,params", [
     ("cmaes", "{}"), ("ga", '{"population": 30}'), ("random", "{}"),
     ("nlopt:LN_BOBYQA", "{}"), ("nlopt:GN_CRS2_LM", "{}"), ("ceres:lbfgs", "{}"),

@@ -40,7 +40,8 @@ def test_paper_ga_from_python_matches_the_study(tmp_path):
     config.write_text(json.dumps(study))  # JSON is YAML
     cli = walkopt.run_study(config, out=tmp_path / "out")
     problem = walkopt.WalkingProblem(problem_settings)
-    py = walkopt.minimize(problem, optimizer="ga", seed=3, max_evaluations=40, **params)
+    py = walkopt.minimize(problem, optimizer="ga", seed=3, max_evaluations=40, threads=2,
+                          **params)
     assert -py.fbest == cli["summary"]["best"]["fitness"]
     assert py.evaluations == 40
 
