@@ -5,7 +5,8 @@ same), interleaved so a busy machine slows them alike:
   C++           WalkingProblem.run_episode: gait and env stepped in C++, one call an episode;
   Python step   env.step() from Python with the actions the gait made (the binding alone);
   Python gait   walkopt.run_gait_episode: the gait called and env.step() from Python every
-                25 ms tick, as a Python controller would.
+                25 ms tick, as a Python controller would;
+  C++ again     a second C++ problem instance: how far two identical C++ runs differ here.
 Each is timed in CPU time of the one thread that runs them (descheduling on a shared machine
 does not count); an overhead is the median over episodes of the per-episode time ratio.
 Also timed on their own: env.step on a finished episode (returns without simulating: the
@@ -70,9 +71,11 @@ def main():
     env = walkopt.WalkingEnv(args.individual, **overrides)
     problem = walkopt.WalkingProblem(args.individual, **overrides)
     tick = env.control_tick
+    again = walkopt.WalkingProblem(args.individual, **overrides)
     problem.run_episode(genes, 1)  # builds its Simbody system outside the timing
+    again.run_episode(genes, 1)
 
-    times = {"C++": [], "Python step": [], "Python gait": []}
+    times = {"C++": [], "Python step": [], "Python gait": [], "C++ again": []}
     ticks = 0
     for episode in range(args.episodes):
         seed = 100 + episode
@@ -86,6 +89,9 @@ def main():
         start = CLOCK()
         walked = walkopt.run_gait_episode(env, genes, seed)
         times["Python gait"].append(CLOCK() - start)
+        start = CLOCK()
+        again.run_episode(genes, seed)
+        times["C++ again"].append(CLOCK() - start)
         if not run.score == stepped["score"] == walked["score"]:
             raise SystemExit(f"seed {seed}: scores differ: C++ {run.score}, Python "
                              f"{stepped['score']} / {walked['score']}")
