@@ -7,7 +7,11 @@
 set(WALKOPT_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter the module is built for")
 set(Python_EXECUTABLE ${WALKOPT_PYTHON})
 set(PYBIND11_FINDPYTHON ON)
-find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(Python 3 COMPONENTS Interpreter Development.Module QUIET)
+if(NOT Python_Development.Module_FOUND)
+  message(FATAL_ERROR "walkopt: Python headers for ${WALKOPT_PYTHON} not found. Install them "
+                      "with: apt-get install python3-dev (or run scripts/install-deps)")
+endif()
 walkopt_require(pybind11 pybind11-dev CONFIG)
 
 # The static libraries end up inside a shared object.
