@@ -146,3 +146,17 @@ def test_bad_arguments_name_the_argument():
     # An exception in the objective propagates as itself; the interpreter lives on.
     with pytest.raises(ZeroDivisionError):
         walkopt.minimize(lambda x: 1 / 0, lo, hi, "nlopt:LN_BOBYQA", max_evaluations=10)
+
+
+def test_callback_stops_and_target_is_in_the_problems_units():
+    sphere = walkopt.test_function("sphere", 3)
+    seen = []
+    r = walkopt.minimize(sphere, optimizer="cmaes", seed=1, max_evaluations=1000,
+                         callback=lambda opt: seen.append(opt.evaluations) or len(seen) == 3)
+    assert r.stop_reason == "stopped_by_caller" and r.evaluations == seen[-1] and len(seen) == 3
+    walking = walkopt.WalkingProblem(runs=1, episode={"time_limit": 0.5})
+    # Equation 5 is 1 + non-negative terms, so any gait reaches a target score of 1 (a
+    # maximised fitness, negated inside) in the first batch.
+    r = walkopt.minimize(walking, optimizer="random", seed=1, max_evaluations=50, target=1.0,
+                         batch_size=5)
+    assert r.stop_reason == "target_reached" and r.evaluations == 5 and -r.fbest >= 1.0
