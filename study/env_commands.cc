@@ -27,9 +27,25 @@ std::unique_ptr<WalkingProblem> ProblemFrom(const std::string& config) {
   return WalkingProblem::FromConfig(problem);
 }
 
+// One joint's servo as the profile sets it (the leg pitch joints share it).
+nlohmann::json ServoJson(const EnvConfig& c, const std::string& joint) {
+  const ServoSettings s = c.ServoFor(joint);
+  nlohmann::json j = {
+      {"joint", joint}, {"law", ServoLawName(s.law)}, {"max_torque_nm", s.max_torque}};
+  if (s.law == ServoLaw::kVelocity) {
+    j["speed_gain_per_s"] = s.speed_gain;
+    j["max_speed_rad_s"] = s.max_speed;
+  } else {
+    j["kp"] = s.kp;
+    j["kd"] = s.kd;
+    j["no_load_speed_rad_s"] = s.no_load_speed;
+  }
+  return j;
+}
+
 nlohmann::json Settings(const EnvConfig& c) {
   return {{"profile", DescribeProfile(c.profile)},
-          {"servo_law", ServoLawName(c.ServoFor(c.actuated.front()).law)},
+          {"servo", ServoJson(c, "LKneePitch")},
           {"integrator", c.integrator.method},
           {"step_s", c.integrator.step},
           {"control_tick_s", c.episode.control_tick},
