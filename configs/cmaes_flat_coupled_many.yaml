@@ -1,8 +1,8 @@
 # Start robustness without losing the steady gait, under the servo fidelity fix (coupled servos,
-# 1 ms steps). configs/cmaes_flat_coupled_start.yaml scored 20 runs of 4 s and halved the start
+# 1 ms steps). configs/experiments/long-runs/cmaes_flat_coupled_start.yaml scored 20 runs of 4 s and halved the start
 # falls of the push-trained pick but lost the gait later. This stage keeps full 15 s runs and
 # scores 8 of them per evaluation (8 starts, each falling ~5% of the time for the pick), from
-# the same pick (configs/cmaes_flat_coupled_robust.yaml's rescore pick), sigma 0.03.
+# the same pick (configs/experiments/long-runs/cmaes_flat_coupled_robust.yaml's rescore pick), sigma 0.03.
 # Run: bin/study run configs/cmaes_flat_coupled_many.yaml
 study: cmaes_flat_coupled_many
 seed: 100

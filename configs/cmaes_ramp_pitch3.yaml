@@ -1,4 +1,4 @@
-# Stage 3 of configs/cmaes_ramp_pitch.yaml: stage 2's rescore pick walks 0.48-0.49 m/s and
+# Stage 3 of configs/experiments/ramp/cmaes_ramp_pitch.yaml: stage 2's rescore pick walks 0.48-0.49 m/s and
 # stops in 5 of 110 unseen ramp runs (falls 1.9-4.7 s in, where the slope begins). CMA-ES from
 # that pick, 8 runs per evaluation (a 5% stop rate shows in a third of the evaluations), sigma
 # 0.02, 400 evaluations.

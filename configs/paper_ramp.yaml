@@ -2,7 +2,7 @@
 # authors' code used (shared/paper/implementation-facts.md), under walkopt's default physics:
 # the coupled servo solve at 1 ms steps, where replays agree with 0.25 ms steps
 # (docs/environment.md, Actuation). Sessions 1-6 ran it under the diagonal solve at 2 ms:
-# configs/paper_ramp_diagonal.yaml. Run: bin/study run configs/paper_ramp.yaml
+# configs/experiments/paper/paper_ramp_diagonal.yaml. Run: bin/study run configs/paper_ramp.yaml
 study: paper_ramp
 seed: 100                 # the authors' GAlib seed
 threads: 0                # all cores; results do not depend on it

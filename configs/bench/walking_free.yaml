@@ -1,4 +1,4 @@
-# The optimizer comparison on the 13-gene flat problem of configs/cmaes_flat_free.yaml (the
+# The optimizer comparison on the 13-gene flat problem of configs/experiments/flat/cmaes_flat_free.yaml (the
 # paper's problem with its fixed genes Cb, Eb, th freed), where the paper's fitness of 260 is
 # within reach (cmaes_flat_free found 317.7 from a warm start). Cold starts, as in
 # configs/bench/walking_compare.yaml: the GA, CMA-ES and CRS2 (the best three there), 600

@@ -1,4 +1,4 @@
-# The robust flat gait of configs/cmaes_flat_refine.yaml (results/reference/cmaes_flat_refine,
+# The robust flat gait of configs/experiments/flat/cmaes_flat_refine.yaml (results/reference/cmaes_flat_refine,
 # evaluation 167) with the heading loop on: Ky = 0.1, every other gene unchanged. Without the
 # loop its long runs wander in circles (0-1 of 10 get 200 m from the start); with it they walk
 # straight. Ky was picked among 0, 0.1, 0.15, 0.2, 0.3 by the long test (10 runs, no time limit,

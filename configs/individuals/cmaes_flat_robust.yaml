@@ -1,4 +1,4 @@
-# The robustness-trained flat gait: the rescore pick of configs/cmaes_flat_robust.yaml
+# The robustness-trained flat gait: the rescore pick of configs/experiments/long-runs/cmaes_flat_robust.yaml
 # (results/reference/cmaes_flat_robust/best_rescored.yaml), trained under torso pushes
 # (1.5 N per tick) and 30 s runs, here with the paper's noise and 15 s runs. Long test
 # (README, Results): bin/study replay THIS --runs 10 --seed 4242 --no-time-limit --max-distance 200

@@ -1,4 +1,4 @@
-# Stage 2 of the robustness-trained flat gait: the rescore pick of configs/cmaes_flat_robust2.yaml
+# Stage 2 of the robustness-trained flat gait: the rescore pick of configs/experiments/long-runs/cmaes_flat_robust2.yaml
 # (results/reference/cmaes_flat_robust2/best_rescored.yaml), trained under torso pushes with each
 # run settled in the gait's neutral pose, here with the paper's noise and 15 s runs (the gait
 # start kept: with the straight-legged start it falls at once). Long test (README, Results):

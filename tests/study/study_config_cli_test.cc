@@ -148,7 +148,7 @@ TEST(StudyConfigCliTest, ExistingResultsAreNotOverwrittenWithoutResume) {
   EXPECT_EQ(ReadFile(tmp / "results/summary.json"), summary);
 }
 
-// Every study file shipped in configs/ validates. Warm starts name results/reference folders
+// Every study file shipped under configs/ validates. Warm starts name results/reference folders
 // (committed) relative to the repository root, where bin/study runs.
 TEST(StudyConfigCliTest, ShippedConfigsValidate) {
   const fs::path before = fs::current_path();
@@ -158,13 +158,16 @@ TEST(StudyConfigCliTest, ShippedConfigsValidate) {
     ~Restore() { fs::current_path(dir); }
   } restore{before};
   int checked = 0;
-  for (const auto& entry : fs::directory_iterator(SourcePath("configs"))) {
+  for (const auto& entry : fs::recursive_directory_iterator(SourcePath("configs"))) {
     if (entry.path().extension() != ".yaml") continue;
+    // configs/bench holds bench files and configs/individuals gait files, not studies.
+    const std::string folder = entry.path().parent_path().filename().string();
+    if (folder == "bench" || folder == "individuals") continue;
     const CliResult r = RunStudyCli("validate " + Quote(entry.path().string()));
     EXPECT_EQ(r.code, 0) << entry.path() << ": " << r.err;
     ++checked;
   }
-  EXPECT_GE(checked, 20);
+  EXPECT_GE(checked, 50);
 }
 
 }  // namespace

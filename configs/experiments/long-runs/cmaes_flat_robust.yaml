@@ -1,0 +1,34 @@
+# Beyond the paper: robustness training for the long test (10 runs, no time limit, 200 m).
+# CMA-ES from the robust flat gait with the heading loop (configs/individuals/
+# cmaes_flat_refine_heading.yaml: 5-6 of 10 long runs reach 200 m), under harsher noise than the
+# paper's so that rare falls show up in the fitness: random horizontal pushes on the torso
+# (1.5 N std per 25 ms tick), 5 runs of 30 s each. The pick is then judged under the usual noise
+# (README, Results: long test).
+# Run: bin/study run configs/experiments/long-runs/cmaes_flat_robust.yaml
+study: cmaes_flat_robust
+seed: 100
+threads: 0                # all cores; results do not depend on it
+checkpoint_every: 1
+problem:
+  type: walking
+  env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the physics of sessions 1-6
+  runs: 5                 # fitness = mean equation-5 score of 5 runs
+  terrain: {type: flat}
+  episode:
+    control_tick: 0.025
+    time_limit: 30.0      # twice the paper's 15 s: late falls count
+    fall_drop: 0.15
+  noise: {initial_joint_stddev: 0.01, target_stddev: 0.005, friction_rel_stddev: 0.05,
+          push_stddev: 1.5}   # N per tick on the torso; 2 N makes 7/10 of the start gait's 60 s runs fall
+  genome:                 # fixed at 0 in the paper
+    - {name: Cb, lower: 0.0, upper: 1.0}    # knee amplitude, second half-cycle
+    - {name: Eb, lower: 0.0, upper: 0.5}    # hip roll amplitude, second half-cycle
+    - {name: th, lower: 0.0, upper: 0.5}    # hip pitch phase (cycles)
+    - {name: Ky, lower: 0.0, upper: 0.5}    # the heading loop's gain
+optimizer:
+  name: cmaes
+  start: configs/individuals/cmaes_flat_refine_heading.yaml
+  params: {sigma0: 0.05}
+budget:
+  max_evaluations: 1000
+rescore: {top: 10, runs: 10}

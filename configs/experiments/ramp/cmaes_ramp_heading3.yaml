@@ -1,0 +1,27 @@
+# Beyond the paper: stage 3 of configs/experiments/ramp/cmaes_ramp_heading.yaml: CMA-ES restarted at the pick of
+# stage 2's rescore (evaluation 1433: 127.2 on 10 unseen runs; its best, 161.9, was luck), 1,500 more.
+# Run: bin/study run configs/experiments/ramp/cmaes_ramp_heading3.yaml
+study: cmaes_ramp_heading3
+seed: 100                 # the authors' GAlib seed
+threads: 0                # all cores; results do not depend on it
+checkpoint_every: 1
+problem:
+  type: walking
+  env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the physics of sessions 1-6
+  runs: 3                 # each individual walks 3 times; fitness = mean equation-5 score
+  terrain: {type: ramp, ramp_angle_deg: 5.0}   # ramp runs also stop on sideways drift or sliding back
+  episode:
+    control_tick: 0.025   # 25 ms: the paper halved V-REP's default 50 ms
+    time_limit: 15.0      # 600 ticks
+    fall_drop: 0.15       # fall: torso 0.15 m below its highest height so far
+  noise: {initial_joint_stddev: 0.01, target_stddev: 0.005, friction_rel_stddev: 0.05}
+  genome:
+    - {name: Ky, lower: -3.0, upper: 3.0}   # either sign: the optimizer finds which steers
+optimizer:
+  name: cmaes
+  start: results/reference/cmaes_ramp_heading2/best_rescored.yaml   # its rescored pick
+  params: {sigma0: 0.05}  # a narrower local search (0.3 = the default, global)
+budget:
+  max_evaluations: 1500
+# After the run: re-walk the 10 best evaluations 10 times on unseen seeds (study rescore).
+rescore: {top: 10, runs: 10}
