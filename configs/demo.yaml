@@ -1,7 +1,7 @@
 # A short walking study to try the pipeline: under a minute on 2 cores.
 #   bin/study run configs/demo.yaml && bin/study replay results/demo && bin/study plot results/demo
 # CMA-ES, because it finds a walking gait in a few hundred evaluations where the paper's GA
-# needs thousands (README, Results).
+# needs thousands (docs/results/).
 study: demo
 seed: 1
 threads: 0

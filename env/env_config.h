@@ -15,14 +15,14 @@ enum class ServoLine { kCutoff, kDc };
 ServoLine ParseServoLine(const std::string& name);
 
 // How the servo torques of a step are found (EnvConfig::servo_solve).
-//   coupled (default since session 7): all joints at once, the PD and the line both at the
+//   coupled (the default): all joints at once, the PD and the line both at the
 //     end-of-step speeds through the joints' block of the inverse mass matrix
 //     (env/servo_solver.h). Measured: at 1 ms it matches 0.25 ms steps where diagonal does not
 //     (docs/environment.md, Actuation).
 //   diagonal: each joint on its own, the PD at the end-of-step state with the joint's
 //     effective inertia, the torque-speed line at the start-of-step speed. At 2 ms it lets a
-//     saturated hip run at 3x its no-load speed. Every result of sessions 1-6 that does not
-//     say "coupled" used it (their configs pin it); Simbody's integrators always use it.
+//     saturated hip run at 3x its no-load speed. The diagonal 2 ms physics: every result that does
+//     not say "coupled" used it (their configs pin it); Simbody's integrators always use it.
 enum class ServoSolve { kDiagonal, kCoupled };
 ServoSolve ParseServoSolve(const std::string& name);  // "diagonal", "coupled"
 std::string ServoSolveName(ServoSolve solve);         // the inverse
@@ -124,7 +124,7 @@ struct IntegratorSettings {
   // semi_explicit_euler, semi_explicit_euler2, explicit_euler, rk2, rk3, rkm.
   std::string method = "semi_implicit_euler";
   // s: with the coupled solve, 1 ms agrees with 0.25 ms on every committed gait's speed
-  // (scripts/step-convergence); sessions 1-6 used 2 ms with the diagonal solve.
+  // (scripts/step-convergence); the diagonal 2 ms physics uses 2 ms with the diagonal solve.
   double step = 0.001;
 };
 

@@ -1,4 +1,4 @@
-# Issue 7's optimizer comparison on the paper's flat walking problem (configs/paper_flat.yaml's
+# The optimizer comparison on the paper's flat walking problem (configs/paper_flat.yaml's
 # problem: fitness = mean equation-5 score of 3 noisy 15 s episodes): the paper's GA, CMA-ES,
 # random search, the two NLopt algorithms that did best on the test functions, and both Ceres
 # optimizers, each with the same 1,000 evaluations, 3 seeds.
@@ -35,7 +35,7 @@ optimizers:
 problems:
   - label: walking_flat
     type: walking
-    env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the physics of sessions 1-6
+    env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the diagonal 2 ms physics
     runs: 3
     terrain: {type: flat}
     episode: {control_tick: 0.025, time_limit: 15.0, fall_drop: 0.15}

@@ -4,7 +4,7 @@
 # (no-load 6.963 rad/s at the joint, facts sheet) follow at most a = 0.665 rad, the hip roll
 # (4.526 rad/s) 0.432 rad, the shoulder pitch (7.944 rad/s) 0.759 rad. The paper's bounds allow
 # knee amplitudes up to 3.1 rad (its own Table 4 gait asks for ~70 rad/s). The cut comes from the
-# published motor figures only, not from any optimization result. Issue 7's "paper's fitness in
+# published motor figures only, not from any optimization result. The target "paper's fitness in
 # < 300 evaluations": the GA, CMA-ES and CRS2 and random search, 300 evaluations, 3 seeds,
 # default physics as in the other walking benches.
 #   bin/study bench configs/bench/walking_envelope.yaml
@@ -32,7 +32,7 @@ optimizers:
 problems:
   - label: walking_envelope
     type: walking
-    env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the physics of sessions 1-6
+    env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the diagonal 2 ms physics
     runs: 3
     terrain: {type: flat}
     episode: {control_tick: 0.025, time_limit: 15.0, fall_drop: 0.15}

@@ -1,4 +1,4 @@
-# Session 8: the paper's 10 genes with the amplitude bounds cut to what the NAO's motors can
+# the paper's 10 genes with the amplitude bounds cut to what the NAO's motors can
 # follow (as configs/bench/walking_envelope.yaml did for 13 genes under the old physics; the cut
 # comes from the facts sheet's no-load speeds at the slowest period the genome allows, T = 600
 # ms: a sinusoid of amplitude a peaks at a 2 pi / T rad/s, so leg pitch a <= 0.665 rad, shoulder

@@ -2,7 +2,7 @@
 # paper's problem with its fixed genes Cb, Eb, th freed), where the paper's fitness of 260 is
 # within reach (cmaes_flat_free found 317.7 from a warm start). Cold starts, as in
 # configs/bench/walking_compare.yaml: the GA, CMA-ES and CRS2 (the best three there), 600
-# evaluations, 2 seeds; "evaluations to 260" is issue 7's "paper's fitness in < 300 evaluations".
+# evaluations, 2 seeds; "evaluations to 260" is the target "paper's fitness in < 300 evaluations".
 #   bin/study bench configs/bench/walking_free.yaml
 bench: walking_free
 seeds: 2
@@ -27,7 +27,7 @@ optimizers:
 problems:
   - label: walking_flat_free
     type: walking
-    env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the physics of sessions 1-6
+    env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the diagonal 2 ms physics
     runs: 3
     terrain: {type: flat}
     episode: {control_tick: 0.025, time_limit: 15.0, fall_drop: 0.15}

@@ -1,7 +1,7 @@
 # Cold starts as configs/bench/walking_free.yaml (13 genes, 2 seeds), but every run settles in
 # its gait's neutral pose (episode.start_pose: gait) instead of straight legs: does removing the
 # drop into the crouch make random gaits fall less and the search easier? 300 evaluations, for
-# issue 7's "paper's fitness in < 300 evaluations".
+# the target "paper's fitness in < 300 evaluations".
 #   bin/study bench configs/bench/walking_gait_start.yaml
 bench: walking_gait_start
 seeds: 2
@@ -26,7 +26,7 @@ optimizers:
 problems:
   - label: walking_flat_free_gait_start
     type: walking
-    env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the physics of sessions 1-6
+    env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the diagonal 2 ms physics
     runs: 3
     terrain: {type: flat}
     episode: {control_tick: 0.025, time_limit: 15.0, fall_drop: 0.15, start_pose: gait}

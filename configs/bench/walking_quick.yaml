@@ -21,11 +21,11 @@ optimizers:
 problems:
   - label: walking_flat
     type: walking
-    env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the physics of sessions 1-6
+    env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the diagonal 2 ms physics
     runs: 1
     terrain: {type: flat}
     episode: {control_tick: 0.025, time_limit: 15.0, fall_drop: 0.15}
     noise: {initial_joint_stddev: 0.01, target_stddev: 0.005, friction_rel_stddev: 0.05}
     # 150 = a 15 s episode without a fall that gets ~4.5 m ahead (1 + 15 + 10 D + 20 dx); the
-    # paper's best (8.1 m) scores ~260. Issue 7's comparison is configs/bench/walking_compare.yaml.
+    # paper's best (8.1 m) scores ~260. The full comparison is configs/bench/walking_compare.yaml.
     target: 150

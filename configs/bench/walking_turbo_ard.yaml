@@ -1,4 +1,4 @@
-# Session 8: turbo with an ARD kernel (one GP length scale per gene, the trust region stretched
+# turbo with an ARD kernel (one GP length scale per gene, the trust region stretched
 # along them, as in TuRBO) against the isotropic best of walking_turbo*.yaml (rank-transformed
 # scores, 60-point design), the paper's flat problem under the default physics, 300 evaluations,
 # target 260, the same 8 seeds.

@@ -1,4 +1,4 @@
-# Session 8: walking_turbo_ard.yaml with the trust region centred on the evaluated point of
+# walking_turbo_ard.yaml with the trust region centred on the evaluated point of
 # lowest GP posterior mean (center: best_mean) instead of the best 3-run score: with ARD the
 # runs stall around a lucky best; does a noise-aware centre keep them climbing? Same 8 seeds.
 #   bin/study bench configs/bench/walking_turbo_ard_mean.yaml

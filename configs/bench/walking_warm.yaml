@@ -1,4 +1,4 @@
-# Issue 7's "paper's fitness (260) in under 300 evaluations", from a published start instead of
+# The target "paper's fitness (260) in under 300 evaluations", from a published start instead of
 # a cold one: every optimizer starts from the paper's own Table 4 individual (clamped into the
 # bounds: its knee C = 3.29 lies outside them), which falls after 1.1 s here (score 9.5).
 # The 13-gene flat problem of configs/bench/walking_free.yaml, 300 evaluations, 3 seeds.
@@ -33,7 +33,7 @@ optimizers:
 problems:
   - label: walking_flat_free_from_table4
     type: walking
-    env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the physics of sessions 1-6
+    env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the diagonal 2 ms physics
     runs: 3
     terrain: {type: flat}
     episode: {control_tick: 0.025, time_limit: 15.0, fall_drop: 0.15}

@@ -1,7 +1,7 @@
 # The flat gait under the servo fidelity fix (env.servo_solve: coupled, 1 ms steps): the rescore
 # pick of configs/cmaes_flat_coupled_many.yaml (results/reference/cmaes_flat_coupled_many/
 # best_rescored.yaml), 0/20 falls at 0.667 m/s on unseen 15 s runs; long test 50/50 to 200 m
-# at 0.70 m/s over seeds 4242, 9191, 1, 2, 3 (README, Results, "Session 6"):
+# at 0.70 m/s over seeds 4242, 9191, 1, 2, 3 (docs/results/long-runs.md):
 #   bin/study replay THIS --runs 10 --seed 1 --no-time-limit --max-distance 200
 name: cmaes_flat_coupled_many
 source: "study rescore of results/cmaes_flat_coupled_many: evaluation 167, validated mean score 316.1461794654409 over 20 runs"

@@ -3,7 +3,7 @@
 # loop its long runs wander in circles (0-1 of 10 get 200 m from the start); with it they walk
 # straight. Ky was picked among 0, 0.1, 0.15, 0.2, 0.3 by the long test (10 runs, no time limit,
 # 200 m cap) under replay seed 4242 (most runs reaching 200 m, then past 50 m) and validated
-# under seed 9191 (README, Results). Replay: bin/study replay THIS --runs 10 --seed 9191
+# under seed 9191 (docs/results/). Replay: bin/study replay THIS --runs 10 --seed 9191
 #   --no-time-limit --max-distance 200
 name: cmaes_flat_refine_heading
 source: "cmaes_flat_refine evaluation 167 with the heading loop Ky = 0.1 (picked on long runs, replay seed 4242)"
@@ -28,7 +28,7 @@ genes:
   Kl: 0
 problem:
   type: walking
-  env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the physics of sessions 1-6
+  env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the diagonal 2 ms physics
   runs: 3
   terrain: {type: flat}
   episode:

@@ -1,7 +1,7 @@
 # The robustness-trained flat gait: the rescore pick of configs/experiments/long-runs/cmaes_flat_robust.yaml
 # (results/reference/cmaes_flat_robust/best_rescored.yaml), trained under torso pushes
 # (1.5 N per tick) and 30 s runs, here with the paper's noise and 15 s runs. Long test
-# (README, Results): bin/study replay THIS --runs 10 --seed 4242 --no-time-limit --max-distance 200
+# (docs/results/): bin/study replay THIS --runs 10 --seed 4242 --no-time-limit --max-distance 200
 name: cmaes_flat_robust
 source: 'study rescore of results/cmaes_flat_robust: evaluation 987, validated mean
   score 478.7175171245153 over 10 runs'
@@ -26,7 +26,7 @@ genes:
   Kl: 0
 problem:
   type: walking
-  env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the physics of sessions 1-6
+  env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the diagonal 2 ms physics
   runs: 3
   terrain:
     type: flat

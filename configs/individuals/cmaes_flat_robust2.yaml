@@ -1,7 +1,7 @@
 # Stage 2 of the robustness-trained flat gait: the rescore pick of configs/experiments/long-runs/cmaes_flat_robust2.yaml
 # (results/reference/cmaes_flat_robust2/best_rescored.yaml), trained under torso pushes with each
 # run settled in the gait's neutral pose, here with the paper's noise and 15 s runs (the gait
-# start kept: with the straight-legged start it falls at once). Long test (README, Results):
+# start kept: with the straight-legged start it falls at once). Long test (docs/results/):
 #   bin/study replay THIS --runs 10 --seed 4242 --no-time-limit --max-distance 200
 name: cmaes_flat_robust2
 source: 'study rescore of results/cmaes_flat_robust2: evaluation 999, validated mean
@@ -27,7 +27,7 @@ genes:
   Kl: 0
 problem:
   type: walking
-  env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the physics of sessions 1-6
+  env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the diagonal 2 ms physics
   runs: 3
   terrain:
     type: flat

@@ -1,7 +1,7 @@
 # The ramp gait that does not stop (default physics: coupled servos, 1 ms steps): the rescore
 # pick of configs/experiments/ramp/cmaes_ramp_pitch.yaml (results/reference/cmaes_ramp_pitch/best_rescored.yaml),
 # pitch loop on (Kp, Pr); 0 of 110 unseen 15 s ramp runs stopped at 0.38-0.39 m/s (rescore 10 +
-# 10, check fresh 10, replays of 20 on seeds 1, 2, 3 and 2027; README, Results, "Session 8"):
+# 10, check fresh 10, replays of 20 on seeds 1, 2, 3 and 2027; docs/results/ramp.md):
 #   bin/study replay THIS --runs 20 --seed 1
 name: cmaes_ramp_pitch
 source: "study rescore of results/cmaes_ramp_pitch: evaluation 200, validated mean score 188.98103718850626 over 10 runs"

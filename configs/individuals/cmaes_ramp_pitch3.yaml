@@ -2,7 +2,7 @@
 # of configs/cmaes_ramp_pitch3.yaml (results/reference/cmaes_ramp_pitch3/best_rescored.yaml),
 # pitch loop on (Kp -0.22, Pr -0.07): 1 of 110 unseen 15 s ramp runs stopped at 0.49 m/s
 # (32/80 with Kp = 0); 10/10 long runs past 111 m up the ramp, 7/10 to 200 m (3 stop on the
-# 1 m drift rule after 150-190 m; README, Results, "Session 8"):
+# 1 m drift rule after 150-190 m; docs/results/ramp.md):
 #   bin/study replay THIS --runs 10 --seed 4242 --no-time-limit --max-distance 200
 name: cmaes_ramp_pitch3
 source: "study rescore of results/cmaes_ramp_pitch3: evaluation 335, validated mean score 236.57062010813237 over 10 runs"

@@ -23,5 +23,5 @@ genes:
   Eb: 0
 problem:
   type: walking
-  env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the physics of sessions 1-6
+  env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the diagonal 2 ms physics
   terrain: {type: ramp, ramp_angle_deg: 5}

@@ -14,8 +14,8 @@ EnvConfig Parse(const std::string& yaml) {
   return ParseEnvConfig(ConfigReader(YAML::Load(yaml), "e.yaml", "env"));
 }
 
-// Since session 7 the default physics is the converged one: the coupled servo solve at 1 ms
-// (docs/environment.md, Actuation). Configs of sessions 1-6 pin the old diagonal 2 ms.
+// The default physics is the converged one: the coupled servo solve at 1 ms
+// (docs/environment.md, Actuation). Configs of the diagonal 2 ms physics pin it.
 TEST(EnvConfigTest, DefaultPhysicsIsTheCoupledSolveAt1ms) {
   EXPECT_EQ(EnvConfig{}.servo_solve, ServoSolve::kCoupled);
   EXPECT_EQ(EnvConfig{}.integrator.step, 0.001);

@@ -264,7 +264,7 @@ std::vector<RunRecord> RecordRuns(const std::string& individual, const std::stri
 
 // The project's flat result under the converged physics (servo_solve coupled, 1 ms: the
 // defaults) walks: guards the servo solve, the stepper and the gait together. Measured: 0/20
-// unseen 15 s runs fall, 0.667 m/s (README, "Session 6"); here 2 runs, ~1 s of CPU.
+// unseen 15 s runs fall, 0.667 m/s (docs/results/long-runs.md); here 2 runs, ~1 s of CPU.
 TEST(WalkingProblemTest, CoupledServoFlatRecordWalksWithoutFalling) {
   ASSERT_EQ(EnvConfig().servo_solve, ServoSolve::kCoupled);
   ASSERT_EQ(EnvConfig().integrator.step, 0.001);
@@ -279,7 +279,7 @@ TEST(WalkingProblemTest, CoupledServoFlatRecordWalksWithoutFalling) {
 
 // The project's ramp result with the pitch loop (genes Kp, Pr) climbs the 5-degree ramp under
 // the default physics: guards the loop's wiring (torso pitch from the observation) with the
-// ramp terrain. Measured: 0/110 unseen 15 s runs stopped, 0.385 m/s (README, "Session 8");
+// ramp terrain. Measured: 0/110 unseen 15 s runs stopped, 0.385 m/s (docs/results/ramp.md);
 // here 2 runs, ~1 s of CPU.
 TEST(WalkingProblemTest, RampPitchLoopRecordClimbsWithoutStopping) {
   const auto runs = RecordRuns("cmaes_ramp_pitch.yaml", "ramp", 2);

@@ -3,7 +3,7 @@
 # cmaes_flat_refine_heading.yaml: 5-6 of 10 long runs reach 200 m), under harsher noise than the
 # paper's so that rare falls show up in the fitness: random horizontal pushes on the torso
 # (1.5 N std per 25 ms tick), 5 runs of 30 s each. The pick is then judged under the usual noise
-# (README, Results: long test).
+# (docs/results/long-runs.md).
 # Run: bin/study run configs/experiments/long-runs/cmaes_flat_robust.yaml
 study: cmaes_flat_robust
 seed: 100
@@ -11,7 +11,7 @@ threads: 0                # all cores; results do not depend on it
 checkpoint_every: 1
 problem:
   type: walking
-  env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the physics of sessions 1-6
+  env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the diagonal 2 ms physics
   runs: 5                 # fitness = mean equation-5 score of 5 runs
   terrain: {type: flat}
   episode:

@@ -8,7 +8,7 @@ threads: 0                # all cores; results do not depend on it
 checkpoint_every: 1
 problem:
   type: walking
-  env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the physics of sessions 1-6
+  env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the diagonal 2 ms physics
   runs: 5                 # fitness = mean equation-5 score of 5 runs
   terrain: {type: flat}
   episode:

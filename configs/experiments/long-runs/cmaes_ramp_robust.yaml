@@ -2,7 +2,7 @@
 # CMA-ES from the fastest ramp gait's rescore pick (results/reference/cmaes_ramp_free3, 0.517-
 # 0.528 m/s over 20 unseen runs, 3 falling at the start) under random horizontal pushes on the
 # torso (1.0 N std per 25 ms tick: 5/10 of the start gait's 30 s runs fall), 5 runs of 30 s.
-# The pick is then judged under the paper's noise (README, Results).
+# The pick is then judged under the paper's noise (docs/results/).
 # Run: bin/study run configs/experiments/long-runs/cmaes_ramp_robust.yaml
 study: cmaes_ramp_robust
 seed: 100
@@ -10,7 +10,7 @@ threads: 0                # all cores; results do not depend on it
 checkpoint_every: 1
 problem:
   type: walking
-  env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the physics of sessions 1-6
+  env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the diagonal 2 ms physics
   runs: 5                 # fitness = mean equation-5 score of 5 runs
   terrain: {type: ramp, ramp_angle_deg: 5.0}   # ramp runs also stop on sideways drift or sliding back
   episode:

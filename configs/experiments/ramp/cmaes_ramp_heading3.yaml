@@ -7,7 +7,7 @@ threads: 0                # all cores; results do not depend on it
 checkpoint_every: 1
 problem:
   type: walking
-  env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the physics of sessions 1-6
+  env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the diagonal 2 ms physics
   runs: 3                 # each individual walks 3 times; fitness = mean equation-5 score
   terrain: {type: ramp, ramp_angle_deg: 5.0}   # ramp runs also stop on sideways drift or sliding back
   episode:

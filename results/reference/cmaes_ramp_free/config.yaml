@@ -5,7 +5,7 @@ output: results/cmaes_ramp_free
 checkpoint_every: 1
 problem:
   type: walking
-  env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the physics of sessions 1-6
+  env: {servo_solve: diagonal, integrator: {step: 0.002}}  # pinned: the diagonal 2 ms physics
   runs: 3
   terrain:
     type: ramp
