@@ -60,3 +60,9 @@ if(TARGET _walkopt)
       ENVIRONMENT "PYTHONPATH=${WALKOPT_PYTHONPATH};PYTHONDONTWRITEBYTECODE=1;WALKOPT_STUDY=$<TARGET_FILE:study>")
   endforeach()
 endif()
+# The project's lint: no words of the development process in any tracked file, README.md at
+# most 250 lines, every study config under configs/ validates.
+add_test(NAME ProjectLint
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/project_lint.sh ${WALKOPT_SOURCE_DIR}
+                 $<TARGET_FILE:study>)
+set_tests_properties(ProjectLint PROPERTIES LABELS "fast;lint" TIMEOUT 300)
