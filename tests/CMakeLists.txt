@@ -66,3 +66,7 @@ add_test(NAME ProjectLint
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/project_lint.sh ${WALKOPT_SOURCE_DIR}
                  $<TARGET_FILE:study>)
 set_tests_properties(ProjectLint PROPERTIES LABELS "fast;lint" TIMEOUT 300)
+add_test(NAME ProjectLintSelfTest
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/project_lint_selftest.sh
+                 ${CMAKE_CURRENT_SOURCE_DIR}/lint/project_lint.sh $<TARGET_FILE:study>)
+set_tests_properties(ProjectLintSelfTest PROPERTIES LABELS "fast;lint" TIMEOUT 120)
