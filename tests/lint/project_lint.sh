@@ -30,7 +30,7 @@ fi
 lint_files=()
 for f in "${files[@]}"; do
   case "$f" in
-    tests/lint/project_lint.sh) continue ;;         # holds the patterns themselves
+    tests/lint/project_lint*.sh) continue ;;        # the patterns and their self-test
     results/reference/views/*.html) continue ;;     # minified three.js inlined
     *.png | *.jpg | *.ttt | *.stl | *.dae) continue ;;
   esac
