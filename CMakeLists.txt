@@ -51,7 +51,8 @@ set(WALKOPT_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_compile_definitions(WALKOPT_VERSION="${PROJECT_VERSION}"
                         WALKOPT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-# Dependency direction: study, python -> optimizers, problems -> env. Never back.
+# Dependency direction: study, python -> optimizers, problems -> env. Never back. Inside study/:
+# run <- walking, benchmark <- cli (study/CMakeLists.txt).
 add_subdirectory(env)
 add_subdirectory(problems)
 add_subdirectory(optimizers)
@@ -61,5 +62,5 @@ add_subdirectory(python)  # -> optimizers, problems; not study
 enable_testing()
 add_subdirectory(tests)
 if(benchmark_FOUND)
-  add_subdirectory(bench)
+  add_subdirectory(microbench)  # Google Benchmark micro-benchmarks, not `study bench`
 endif()

@@ -1,11 +1,21 @@
-file(GLOB WALKOPT_STUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-list(REMOVE_ITEM WALKOPT_STUDY_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
-add_library(walkopt_study STATIC ${WALKOPT_STUDY_SOURCES})
-target_include_directories(walkopt_study PUBLIC ${WALKOPT_SOURCE_DIR})
-target_link_libraries(walkopt_study PUBLIC walkopt_optimizers walkopt_problems CLI11::CLI11
-                                           nlohmann_json::nlohmann_json yaml-cpp Threads::Threads)
-add_executable(study main.cc)
-target_link_libraries(study PRIVATE walkopt_study)
+# study/ is four libraries, each depending only on those before it:
+#   run (engine: config, runner, recorders, evaluator, checkpoint, results files)
+#   <- walking (replay, check, rescore, plot, view, trajectories), benchmark (study bench)
+#   <- cli (the `study` commands).
+function(walkopt_study_library name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cc)
+  list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cc)
+  add_library(${name} STATIC ${sources})
+  target_include_directories(${name} PUBLIC ${WALKOPT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC ${ARGN})
+endfunction()
+
+walkopt_study_library(walkopt_study_run run walkopt_optimizers walkopt_problems
+                      nlohmann_json::nlohmann_json yaml-cpp Threads::Threads)
+walkopt_study_library(walkopt_study_walking walking walkopt_study_run)
+walkopt_study_library(walkopt_study_benchmark benchmark walkopt_study_run)
+walkopt_study_library(walkopt_study_cli cli walkopt_study_walking walkopt_study_benchmark
+                      CLI11::CLI11)
 
 # The viewer of `study view`: its page, script and Debian's three.js (libjs-three) compiled in,
 # so the pages it writes stand alone offline and the binary reads nothing at run time.
@@ -29,4 +39,11 @@ add_custom_command(
           -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed.cmake
   DEPENDS ${WALKOPT_VIEW_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed.cmake
   COMMENT "Embedding the viewer's files")
-target_sources(walkopt_study PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/view_assets.cc)
+target_sources(walkopt_study_walking PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/view_assets.cc)
+
+# Everything study/ offers, for the tests and the micro-benchmarks.
+add_library(walkopt_study INTERFACE)
+target_link_libraries(walkopt_study INTERFACE walkopt_study_cli)
+
+add_executable(study cli/main.cc)
+target_link_libraries(study PRIVATE walkopt_study_cli)

@@ -1,4 +1,4 @@
-#include "study/bench_stats.h"
+#include "study/run/statistics.h"
 
 #include <gtest/gtest.h>
 

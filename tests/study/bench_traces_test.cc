@@ -10,8 +10,8 @@
 
 #include "env/config_reader.h"
 #include "problems/problem.h"
-#include "study/bench.h"
-#include "study/csv_table.h"
+#include "study/benchmark/bench.h"
+#include "study/run/csv_table.h"
 #include "tests/study/study_test_util.h"
 
 namespace walkopt::study_test {

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <string>
 
-#include "study/csv_table.h"
+#include "study/run/csv_table.h"
 #include "tests/study/study_test_util.h"
 
 namespace walkopt::study_test {

@@ -3,8 +3,8 @@
 
 #include <filesystem>
 
-#include "study/check.h"
-#include "study/results_writer.h"
+#include "study/walking/check.h"
+#include "study/run/results_writer.h"
 #include "tests/study/study_test_util.h"
 
 namespace walkopt {

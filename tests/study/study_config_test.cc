@@ -3,7 +3,7 @@
 
 #include "env/config_reader.h"
 #include "problems/problem.h"
-#include "study/config.h"
+#include "study/run/config.h"
 #include "tests/study/study_test_util.h"
 
 namespace walkopt {

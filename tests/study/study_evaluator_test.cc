@@ -7,8 +7,8 @@
 
 #include "optimizers/rng.h"
 #include "problems/registry.h"
-#include "study/parallel_evaluator.h"
-#include "study/problem_objective.h"
+#include "study/run/parallel_evaluator.h"
+#include "study/run/problem_objective.h"
 
 namespace walkopt {
 namespace {

@@ -5,7 +5,7 @@
 #include <set>
 
 #include "problems/individual.h"
-#include "study/rescore.h"
+#include "study/walking/rescore.h"
 #include "tests/study/study_test_util.h"
 
 namespace walkopt::study_test {

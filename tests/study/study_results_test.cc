@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "problems/registry.h"
-#include "study/checkpoint.h"
-#include "study/progress.h"
-#include "study/results_writer.h"
+#include "study/run/checkpoint.h"
+#include "study/run/progress.h"
+#include "study/run/results_writer.h"
 #include "tests/study/study_test_util.h"
 
 namespace walkopt {

@@ -1,6 +1,6 @@
 // study view's data path: recording real episodes, the compact JSON and its inverse, the page,
 // the jobs of a results folder, and the CLI's bad-input handling.
-#include "study/view.h"
+#include "study/walking/view.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "env/config_reader.h"
-#include "study/replay.h"
+#include "study/walking/replay.h"
 #include "tests/study/study_test_util.h"
 
 namespace walkopt::study_test {

@@ -1,0 +1,199 @@
+// Running optimizers: one traced run (`study optimize`, and each run of `study bench`), the
+// bench over optimizers x problems x seeds, and its per-cell summary. The bench's config
+// reader is study/bench_config.cc, its files and figures study/bench_output.cc.
+#include "study/benchmark/bench.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <ostream>
+#include <thread>
+
+#include "optimizers/registry.h"
+#include "study/run/config.h"
+#include "study/run/parallel_evaluator.h"
+#include "study/run/problem_objective.h"
+#include "study/run/results_writer.h"
+
+namespace walkopt {
+
+TracedRun RunTraced(const Problem& problem, Optimizer& optimizer, uint64_t seed,
+                    const Budget& budget, int threads) {
+  optimizer.Initialize(Bounds{problem.Lower(), problem.Upper()}, seed);
+  std::unique_ptr<ParallelEvaluator> evaluator;
+  {
+    // Bench runs share one prototype; cloning it (YAML settings included) is kept serial as
+    // it is not known to be thread-safe.
+    static std::mutex clone_mutex;
+    std::lock_guard<std::mutex> lock(clone_mutex);
+    evaluator = std::make_unique<ParallelEvaluator>(problem, threads);
+  }
+  ProblemObjective objective(*evaluator, seed);
+  TracedRun run;
+  // Every evaluation is seen here, in order, so evaluations-to-target is exact whether the
+  // optimizer asks batches or owns its loop (an Observer only sees whole generations).
+  int64_t count = 0, batches = 0;
+  objective.set_on_batch([&](const std::vector<EvaluatedPoint>& points) {
+    ++batches;
+    for (const EvaluatedPoint& p : points) {
+      ++count;
+      const double f = MinimizedObjective(problem.sense(), p.record.fitness);
+      if (std::isnan(f) || (!run.trace.empty() && f >= run.trace.back().best)) continue;
+      run.trace.push_back({count, f});
+      run.best = BestRecord{batches, p};
+    }
+  });
+  run.result = optimizer.Minimize(objective, budget, nullptr);
+  run.result.seed = seed;
+  run.best_fitness = FitnessFromObjective(problem.sense(), run.result.best_objective);
+  return run;
+}
+
+nlohmann::json RunSummaryJson(const TracedRun& run, const Problem& problem, int threads) {
+  nlohmann::json out = SummaryJson("", run.result, run.result.seed, threads, problem, run.best);
+  out.erase("study");
+  out["dimension"] = problem.Dimension();
+  if (out["best"].is_null()) out["best"] = nlohmann::json::object();
+  // The optimizer's own best (what it reports) is the one to show, as a plain vector.
+  out["best"]["fitness"] =
+      std::isfinite(run.best_fitness) ? nlohmann::json(run.best_fitness) : nlohmann::json(nullptr);
+  out["best"]["x"] = run.result.best_x;
+  return out;
+}
+
+std::vector<BenchRun> RunBench(const BenchConfig& config, int threads, std::ostream* log,
+                               const std::vector<BenchRun>& done_before,
+                               const BenchCheckpointFn& on_run) {
+  auto key = [](const std::string& optimizer, const std::string& problem, uint64_t seed) {
+    return optimizer + "\n" + problem + "\n" + std::to_string(seed);
+  };
+  std::map<std::string, const BenchRun*> previous;
+  for (const BenchRun& r : done_before) previous[key(r.optimizer, r.problem, r.seed)] = &r;
+  struct Job {
+    size_t problem, optimizer;
+    uint64_t seed;
+  };
+  std::vector<Job> jobs;
+  for (size_t p = 0; p < config.problems.size(); ++p) {
+    for (size_t o = 0; o < config.optimizers.size(); ++o) {
+      for (uint64_t seed : config.seeds) jobs.push_back({p, o, seed});
+    }
+  }
+  const int total_threads = ResolveThreads(threads);
+  const int run_threads = static_cast<int>(std::min<size_t>(total_threads, jobs.size()));
+  // Left-over cores evaluate inside the runs (a long walking bench with few runs).
+  const int eval_threads = std::max(1, total_threads / std::max(1, run_threads));
+
+  std::vector<BenchRun> rows(jobs.size());
+  std::vector<bool> finished(jobs.size(), false);
+  size_t done = 0;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    const auto it = previous.find(key(config.optimizers[jobs[i].optimizer].label,
+                                      config.problems[jobs[i].problem].label, jobs[i].seed));
+    if (it == previous.end()) continue;
+    rows[i] = *it->second;
+    finished[i] = true;
+    ++done;
+  }
+  if (log && done > 0) *log << "resuming: " << done << " of " << jobs.size() << " runs done\n";
+  auto finished_rows = [&] {
+    std::vector<BenchRun> out;
+    for (size_t i = 0; i < rows.size(); ++i) {
+      if (finished[i]) out.push_back(rows[i]);
+    }
+    return out;
+  };
+  std::atomic<size_t> next{0};
+  std::mutex mutex;  // guards rows, finished, done and the log
+  auto work = [&] {
+    for (size_t i = next.fetch_add(1); i < jobs.size(); i = next.fetch_add(1)) {
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (finished[i]) continue;
+      }
+      const Job& job = jobs[i];
+      const BenchProblem& problem = config.problems[job.problem];
+      const BenchOptimizer& spec = config.optimizers[job.optimizer];
+      BenchRun row;  // filled here, stored under the lock: on_run reads all rows
+      row.optimizer = spec.label;
+      row.problem = problem.label;
+      row.dimension = problem.problem->Dimension();
+      row.seed = job.seed;
+      Budget budget;
+      budget.max_evaluations = config.max_evaluations;
+      std::optional<double> objective_target;
+      if (problem.target) {
+        objective_target = MinimizedObjective(problem.problem->sense(), *problem.target);
+      }
+      if (config.stop_at_target) budget.target = objective_target;
+      try {
+        std::unique_ptr<Optimizer> optimizer = MakeOptimizer(spec.name, spec.params);
+        optimizer->SetStartPoint(problem.start);
+        TracedRun run = RunTraced(*problem.problem, *optimizer, job.seed, budget, eval_threads);
+        row.best_fitness = run.best_fitness;
+        row.evaluations = run.result.evaluations;
+        row.stop_reason = run.result.stop_reason;
+        row.wall_seconds = run.result.wall_seconds;
+        row.message = run.result.message;
+        if (objective_target)
+          row.evals_to_target = EvaluationsToTarget(run.trace, *objective_target);
+        row.trace = std::move(run.trace);
+      } catch (const std::exception& e) {
+        row.stop_reason = StopReason::kFailure;
+        row.message = e.what();
+        row.best_fitness = problem.problem->WorstFitness();
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      rows[i] = std::move(row);
+      finished[i] = true;
+      ++done;
+      if (on_run) on_run(finished_rows());
+      if (log) {
+        const BenchRun& r = rows[i];
+        *log << "[" << done << "/" << jobs.size() << "] " << r.optimizer << " on " << r.problem
+             << " seed " << r.seed << ": best " << r.best_fitness << " after " << r.evaluations
+             << " evaluations (" << ToString(r.stop_reason) << ", " << r.wall_seconds << " s)\n"
+             << std::flush;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < run_threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  return rows;
+}
+
+std::vector<BenchCell> SummarizeBench(const BenchConfig& config,
+                                      const std::vector<BenchRun>& runs) {
+  std::vector<BenchCell> cells;
+  for (const BenchProblem& problem : config.problems) {
+    for (const BenchOptimizer& opt : config.optimizers) {
+      BenchCell cell;
+      cell.optimizer = opt.label;
+      cell.problem = problem.label;
+      cell.dimension = problem.problem->Dimension();
+      cell.target = problem.target;
+      std::vector<double> best, wall;
+      std::vector<RunLength> outcomes;
+      for (const BenchRun& run : runs) {
+        if (run.optimizer != opt.label || run.problem != problem.label) continue;
+        ++cell.runs;
+        if (run.evals_to_target) ++cell.successes;
+        if (run.stop_reason == StopReason::kFailure) ++cell.failures;
+        best.push_back(run.best_fitness);
+        wall.push_back(run.wall_seconds);
+        outcomes.push_back({run.evaluations, run.evals_to_target});
+      }
+      cell.best = ComputeQuartiles(best);
+      cell.art = AverageRunningTime(outcomes);
+      cell.median_wall_seconds = Median(wall);
+      cells.push_back(cell);
+    }
+  }
+  return cells;
+}
+
+}  // namespace walkopt

@@ -1,0 +1,218 @@
+// study run | validate | replay | check.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "env/config_reader.h"
+#include "study/walking/check.h"
+#include "study/cli/commands.h"
+#include "study/run/config.h"
+#include "study/walking/replay.h"
+#include "study/walking/rescore.h"
+#include "study/run/results_writer.h"
+#include "study/run/runner.h"
+
+namespace walkopt {
+namespace {
+
+struct RunFlags {
+  std::string config;
+  int threads = -1;  // -1: the file's value
+  std::string out;
+  std::optional<uint64_t> seed;
+  bool resume = false;
+  int eval_delay_ms = 0;
+};
+
+StudyOverrides Overrides(const RunFlags& f) {
+  StudyOverrides o;
+  if (f.threads >= 0) o.threads = f.threads;
+  if (!f.out.empty()) o.output = f.out;
+  o.seed = f.seed;
+  return o;
+}
+
+// The config's `rescore:` step. A resumed, already finished study is rescored only if it has
+// not been yet, so `--resume` stays cheap.
+void RescoreFinishedStudy(const StudyConfig& config, const RunOutcome& outcome) {
+  if (outcome.already_finished &&
+      std::filesystem::exists(std::filesystem::path(config.output) / "rescore.json")) {
+    return;
+  }
+  RescoreOptions options;
+  options.top = config.rescore->top;
+  options.runs = config.rescore->runs;
+  options.threads = config.threads;
+  std::cerr << "rescore: walking the " << options.top << " best distinct evaluations "
+            << options.runs << " times each on unseen seeds...\n";
+  const RescoreReport report = RunRescore(config.output, options);
+  WriteRescoreFiles(report, config.output);
+  std::cerr << RescoreSummaryLine(report) << "\n";
+}
+
+void RegisterRun(CLI::App& app, int& exit_code) {
+  auto flags = std::make_shared<RunFlags>();
+  CLI::App* run = app.add_subcommand("run", "Run a study described by a YAML file");
+  run->add_option("config", flags->config, "Study YAML file")->required();
+  run->add_option("--threads", flags->threads, "Worker threads (0 = all cores)");
+  run->add_option("--out", flags->out, "Results folder (default: the file's output)");
+  run->add_option("--seed", flags->seed, "Seed (replaces the file's)");
+  run->add_flag("--resume", flags->resume, "Continue from the folder's last checkpoint");
+  run->add_option("--debug-eval-delay-ms", flags->eval_delay_ms,
+                  "Debug: sleep this long in every evaluation (kill/resume tests)")
+      ->group("");  // hidden: a test aid, not a study setting
+  run->callback([flags, &exit_code] {
+    const StudyConfig config = LoadStudyConfig(flags->config, Overrides(*flags));
+    RunOptions options;
+    options.resume = flags->resume;
+    options.eval_delay_ms = flags->eval_delay_ms;
+    const RunOutcome outcome = RunStudy(config, options);
+    exit_code = outcome.result.stop_reason == StopReason::kFailure ? 1 : 0;
+    if (exit_code == 0 && config.rescore) RescoreFinishedStudy(config, outcome);
+  });
+}
+
+void RegisterValidate(CLI::App& app, int& exit_code) {
+  auto file = std::make_shared<std::string>();
+  CLI::App* validate = app.add_subcommand("validate", "Check a study YAML file; runs nothing");
+  validate->add_option("config", *file, "Study YAML file")->required();
+  validate->callback([file, &exit_code] {
+    LoadStudyConfig(*file);
+    std::cout << "ok: " << *file << "\n";
+    exit_code = 0;
+  });
+}
+
+struct ReplayFlags {
+  std::string input;
+  std::optional<int> runs;
+  std::optional<std::string> terrain;
+  std::optional<uint64_t> seed;
+  std::string trace, record, joints;
+  bool no_time_limit = false;
+  std::optional<double> max_distance;
+  int threads = 1;
+  bool json = false;
+  std::vector<std::string> settings;
+};
+
+void RegisterReplay(CLI::App& app, int& exit_code) {
+  auto f = std::make_shared<ReplayFlags>();
+  CLI::App* replay = app.add_subcommand("replay", "Replay an individual (or a study's best)");
+  replay->add_option("individual", f->input, "Individual YAML file or results folder")->required();
+  replay->add_option("--runs", f->runs, "Episodes (default: the individual's runs)");
+  replay->add_option("--terrain", f->terrain, "flat or ramp (default: the individual's)");
+  replay->add_option("--seed", f->seed,
+                     "Seed; run r uses RunSeed(seed, r) (default: a results folder's best "
+                     "evaluation seed, else 0)");
+  replay->add_option("--trace", f->trace, "Write the gait's joint targets per tick (first run)");
+  replay->add_option("--record", f->record, "Write every body's pose per tick (first run)");
+  replay->add_option("--joints", f->joints,
+                     "Write every joint's target, angle, speed and torque per tick (first run) "
+                     "and print how often each motor is at its limit");
+  replay->add_flag("--no-time-limit", f->no_time_limit, "Walk until a fall (or --max-distance)");
+  replay->add_option("--max-distance", f->max_distance, "End a run after this distance (m)");
+  replay->add_option("--threads", f->threads, "Runs in parallel (0 = all cores)");
+  replay->add_flag("--json", f->json, "Print JSON instead of the table");
+  replay->add_option("--set", f->settings,
+                     "KEY=VALUE inside the individual's problem, e.g. env.servo_line=dc, "
+                     "episode.start_pose=gait, noise.push_stddev=1.5 (repeatable)")
+      ->allow_extra_args(false);
+  replay->callback([f, &exit_code] {
+    const Individual individual = LoadReplayIndividual(f->input);
+    ReplayOptions options;
+    options.runs = f->runs;
+    options.terrain = f->terrain;
+    options.seed = f->seed ? *f->seed : DefaultReplaySeed(f->input);
+    options.trace_file = f->trace;
+    options.record_file = f->record;
+    options.joints_file = f->joints;
+    if (f->no_time_limit) options.time_limit = 0;
+    options.max_distance = f->max_distance;
+    options.threads = f->threads;
+    options.settings = f->settings;
+    const ReplayResult result = Replay(individual, options);
+    if (f->json) {
+      std::cout << ReplayJson(result).dump(2) << "\n";
+    } else {
+      std::cout << result.individual << " on " << result.terrain << ", "
+                << (result.time_limit > 0 ? FormatDouble(result.time_limit) + " s"
+                                          : "no time limit")
+                << (result.max_distance > 0 ? ", up to " + FormatDouble(result.max_distance) + " m"
+                                            : "")
+                << "\n\n"
+                << FormatRunTable(result.runs)
+                << "\nfitness (mean score): " << FormatDouble(result.fitness) << "\n";
+      if (!result.joints.empty()) {
+        std::cout << "\nservos, run 1 (saturated: torque at the motor's torque-speed line):\n\n"
+                  << FormatJointSummary(result.joints);
+      }
+    }
+    exit_code = 0;
+  });
+}
+
+void RegisterCheck(CLI::App& app, int& exit_code) {
+  auto dir = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  auto options = std::make_shared<CheckOptions>();
+  CLI::App* check =
+      app.add_subcommand("check", "Replay a study's best as the paper did and compare");
+  check->add_option("results", *dir, "Results folder of a walking study")->required();
+  check->add_flag("--json", *json, "Print JSON instead of Markdown");
+  check->add_option("--long-runs", options->long_runs,
+                    "Runs of the flat long test (no time limit, 200 m; 0 skips it)");
+  check->add_option("--long-time-cap", options->long_time_cap,
+                    "Simulated seconds after which a long run that has neither fallen nor "
+                    "reached 200 m ends (default 2000: 200 m at 0.1 m/s)");
+  check->add_option("--fresh-runs", options->fresh_runs,
+                    "Runs of 15 s under new noise seeds (0 skips them)");
+  check->add_option("--threads", options->threads, "Episodes in parallel (0 = all cores)");
+  check->add_flag("--rescored", options->rescored,
+                  "Check the rescore pick (best_rescored.yaml) instead of best.yaml");
+  check->add_option("--set", options->settings,
+                    "KEY=VALUE inside the study's problem for every test, e.g. "
+                    "noise.push_stddev=0 (repeatable; recorded in the report)")
+      ->allow_extra_args(false);
+  check->callback([dir, json, options, &exit_code] {
+    if (options->long_runs < 0) throw ConfigError("--long-runs: must be >= 0");
+    if (options->fresh_runs < 0) throw ConfigError("--fresh-runs: must be >= 0");
+    if (!(options->long_time_cap > 0)) throw ConfigError("--long-time-cap: must be > 0");
+    const CheckReport report = RunCheck(*dir, *options);
+    WriteCheckFiles(report, *dir);
+    std::cout << (*json ? CheckJson(report).dump(2) + "\n" : CheckMarkdown(report));
+    exit_code = 0;
+  });
+}
+
+void RegisterRescore(CLI::App& app, int& exit_code) {
+  auto dir = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  auto options = std::make_shared<RescoreOptions>();
+  CLI::App* rescore = app.add_subcommand(
+      "rescore", "Re-walk a study's top evaluations on unseen seeds and pick the most robust");
+  rescore->add_option("results", *dir, "Results folder of a walking study")->required();
+  rescore->add_option("--top", options->top, "Distinct best evaluations to rescore (default 10)");
+  rescore->add_option("--runs", options->runs, "Episodes per candidate (default 10)");
+  rescore->add_option("--threads", options->threads, "Episodes in parallel (0 = all cores)");
+  rescore->add_flag("--json", *json, "Print JSON instead of Markdown");
+  rescore->callback([dir, json, options, &exit_code] {
+    const RescoreReport report = RunRescore(*dir, *options);
+    WriteRescoreFiles(report, *dir);
+    std::cout << (*json ? RescoreJson(report).dump(2) + "\n" : RescoreMarkdown(report));
+    exit_code = 0;
+  });
+}
+
+}  // namespace
+
+void RegisterStudyCommands(CLI::App& app, int& exit_code) {
+  RegisterRun(app, exit_code);
+  RegisterValidate(app, exit_code);
+  RegisterReplay(app, exit_code);
+  RegisterCheck(app, exit_code);
+  RegisterRescore(app, exit_code);
+}
+
+}  // namespace walkopt

@@ -1,0 +1,33 @@
+#ifndef WALKOPT_STUDY_RUN_RUNNER_H_
+#define WALKOPT_STUDY_RUN_RUNNER_H_
+
+#include <optional>
+#include <ostream>
+
+#include "optimizers/types.h"
+#include "study/run/config.h"
+
+namespace walkopt {
+
+struct RunOptions {
+  bool resume = false;
+  int eval_delay_ms = 0;         // debug: slows every evaluation (kill/resume tests)
+  std::ostream* log = nullptr;   // progress output; null = std::cerr
+  std::optional<bool> tty;       // in-place progress line; default: whether stderr is a TTY
+};
+
+struct RunOutcome {
+  OptimizeResult result;
+  bool already_finished = false;  // --resume of a study whose checkpoint says it finished
+};
+
+// `study run`: evaluates the study on a thread pool, writes the results folder (config.yaml,
+// evaluations.csv, generations.csv, best.yaml, summary.json, trajectories/, checkpoint.json)
+// and checkpoints so that --resume after any kill gives the uninterrupted run's result.
+// Throws ConfigError for an output folder that conflicts with the request (exists without
+// --resume, or holds another config's checkpoint), before writing anything.
+RunOutcome RunStudy(const StudyConfig& config, const RunOptions& options = {});
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_STUDY_RUN_RUNNER_H_

@@ -1,0 +1,56 @@
+#ifndef WALKOPT_STUDY_WALKING_RESCORE_H_
+#define WALKOPT_STUDY_WALKING_RESCORE_H_
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "problems/individual.h"
+#include "study/walking/replay.h"
+
+namespace walkopt {
+
+// `study rescore`: the best of a noisy study is partly luck (it was picked on the very runs that
+// scored it). Rescoring walks the study's top evaluations again under noise seeds the study never
+// used, picks the one with the best mean score there, and then validates that pick on a second,
+// independent set of seeds (so the reported numbers are not the selection's own luck either).
+struct RescoreOptions {
+  int top = 10;   // distinct genomes taken from evaluations.csv, best study fitness first
+  int runs = 10;  // episodes per candidate (selection) and for the validation
+  int threads = 0;
+};
+
+struct RescoreCandidate {
+  int64_t index = 0;         // evaluation index in the study
+  double study_fitness = 0;  // as recorded by the study
+  Individual individual;
+  ReplayResult selection;  // runs under the selection seeds
+};
+
+struct RescoreReport {
+  std::string results_dir;
+  uint64_t selection_seed = 0;
+  uint64_t validation_seed = 0;
+  std::vector<RescoreCandidate> candidates;  // in study-fitness order
+  size_t chosen = 0;                         // index into candidates
+  ReplayResult validation;                   // the chosen one under the validation seeds
+};
+
+// Seeds derived from the study's, distinct from its evaluations' and from `check`'s fresh test.
+uint64_t RescoreSelectionSeed(uint64_t study_seed);
+uint64_t RescoreValidationSeed(uint64_t study_seed);
+
+// Reads <dir>/best.yaml (settings, fixed genes), <dir>/evaluations.csv and <dir>/summary.json.
+// Throws ConfigError for a folder that is not a walking study's.
+RescoreReport RunRescore(const std::string& results_dir, const RescoreOptions& options);
+std::string RescoreMarkdown(const RescoreReport& report);
+nlohmann::json RescoreJson(const RescoreReport& report);
+// One line for the end of `study run`: the study best's rescored score and the validated choice.
+std::string RescoreSummaryLine(const RescoreReport& report);
+// rescore.md, rescore.json and best_rescored.yaml (an individual file), each atomically.
+void WriteRescoreFiles(const RescoreReport& report, const std::string& dir);
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_STUDY_WALKING_RESCORE_H_

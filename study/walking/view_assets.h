@@ -1,0 +1,14 @@
+#ifndef WALKOPT_STUDY_WALKING_VIEW_ASSETS_H_
+#define WALKOPT_STUDY_WALKING_VIEW_ASSETS_H_
+
+// The files `study view` inlines into its page, compiled in (study/viewer/embed.cmake).
+namespace walkopt {
+
+extern const char* const kViewPageTemplate;  // study/viewer/page.html
+extern const char* const kViewScript;        // study/viewer/viewer.js
+extern const char* const kThreeJs;           // libjs-three: three.min.js
+extern const char* const kOrbitControlsJs;   // libjs-three: examples/js/controls/OrbitControls.js
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_STUDY_WALKING_VIEW_ASSETS_H_
