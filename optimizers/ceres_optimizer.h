@@ -7,6 +7,7 @@
 #include <string>
 
 #include "optimizers/loop_owning_optimizer.h"
+#include "optimizers/option_check.h"
 
 namespace walkopt {
 
@@ -32,7 +33,21 @@ struct CeresOptions {
   std::optional<double> objective_lower_bound;
   int64_t observer_interval = 0;  // evaluations per observer "generation"; 0 = 2 n + 1
 
+  bool IsValid(std::string* why) const { return CheckOptions(*this, why); }
   static CeresOptions FromJson(Method method, const nlohmann::json& params);
+  template <class O, class V>
+  static void Fields(O& o, V& v) {
+    v.NumberAbove("step", o.step, 0.0, 0.5);
+    v.OneOf("initial_x", o.random_start, {{"center", false}, {"random", true}});
+    v.Integer("max_iterations", o.max_iterations, 1, 100000000);
+    v.Number("function_tolerance", o.function_tolerance, 0.0, 1.0);
+    v.Number("gradient_tolerance", o.gradient_tolerance, 0.0, 1e300);
+    v.Number("parameter_tolerance", o.parameter_tolerance, 0.0, 1.0);
+    if (o.method == Method::kLeastSquares) {
+      v.OptionalNumber("objective_lower_bound", o.objective_lower_bound);
+    }
+    v.Integer("observer_interval", o.observer_interval, 0, int64_t{1} << 50);
+  }
 };
 
 // Ceres Solver behind the optimizer interface, two ways (registered names "ceres:lsq" and
@@ -55,7 +70,7 @@ struct CeresOptions {
 //   evaluates them in parallel.
 class CeresOptimizer : public LoopOwningOptimizer {
  public:
-  explicit CeresOptimizer(CeresOptions options) : options_(std::move(options)) {}
+  explicit CeresOptimizer(CeresOptions options) : options_(Validated(options, "ceres")) {}
 
   std::string Name() const override {
     return options_.method == CeresOptions::Method::kLbfgs ? "ceres:lbfgs" : "ceres:lsq";

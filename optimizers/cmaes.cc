@@ -14,26 +14,7 @@ namespace walkopt {
 CmaesOptions CmaesOptions::FromJson(const nlohmann::json& params) {
   ParamReader r("cmaes", params);
   CmaesOptions o;
-  o.popsize = static_cast<int>(r.Int("popsize", 0, 0, 1000000));
-  o.sigma0 = r.PositiveDouble("sigma0", o.sigma0, 10.0);
-  o.random_initial_mean = r.Choice("initial_mean", "center", {"center", "random"}) == "random";
-  const std::string restarts = r.Choice("restarts", "none", {"none", "ipop", "bipop"});
-  o.restarts = restarts == "ipop"    ? Restarts::kIpop
-               : restarts == "bipop" ? Restarts::kBipop
-                                     : Restarts::kNone;
-  o.max_restarts = static_cast<int>(r.Int("max_restarts", o.max_restarts, 0, 1000));
-  o.popsize_factor = r.Double("popsize_factor", o.popsize_factor, 1.0, 100.0);
-  o.reevaluations = static_cast<int>(r.Int("reevaluations", o.reevaluations, 1, 1000));
-  const std::string bh = r.Choice("bound_handling", "penalty", {"penalty", "mirror", "none"});
-  o.bound_handling = bh == "mirror" ? BoundHandling::kMirror
-                     : bh == "none" ? BoundHandling::kNone
-                                    : BoundHandling::kPenalty;
-  CmaesTolerances& t = o.tolerances;
-  t.tolfun = r.Double("tolfun", t.tolfun, 0.0, 1e300);
-  t.tolx = r.Double("tolx", t.tolx, 0.0, 1e300);
-  t.tolupsigma = r.PositiveDouble("tolupsigma", t.tolupsigma, 1e300);
-  t.tolconditioncov = r.PositiveDouble("tolconditioncov", t.tolconditioncov, 1e300);
-  t.max_generations = r.Int("max_generations_per_run", 0, 0, int64_t{1} << 50);
+  Fields(o, r);
   r.Finish();
   return o;
 }

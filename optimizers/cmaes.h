@@ -10,6 +10,7 @@
 #include "optimizers/best_point.h"
 #include "optimizers/cmaes_run.h"
 #include "optimizers/optimizer.h"
+#include "optimizers/option_check.h"
 #include "optimizers/rng.h"
 
 namespace walkopt {
@@ -34,7 +35,29 @@ struct CmaesOptions {
   BoundHandling bound_handling = BoundHandling::kPenalty;
   CmaesTolerances tolerances;  // tolx is relative to each coordinate's range
 
+  bool IsValid(std::string* why) const { return CheckOptions(*this, why); }
   static CmaesOptions FromJson(const nlohmann::json& params);
+  template <class O, class V>
+  static void Fields(O& o, V& v) {
+    v.Integer("popsize", o.popsize, 0, 1000000);
+    v.NumberAbove("sigma0", o.sigma0, 0.0, 10.0);
+    v.OneOf("initial_mean", o.random_initial_mean, {{"center", false}, {"random", true}});
+    v.OneOf("restarts", o.restarts,
+            {{"none", Restarts::kNone}, {"ipop", Restarts::kIpop}, {"bipop", Restarts::kBipop}});
+    v.Integer("max_restarts", o.max_restarts, 0, 1000);
+    v.Number("popsize_factor", o.popsize_factor, 1.0, 100.0);
+    v.Integer("reevaluations", o.reevaluations, 1, 1000);
+    v.OneOf("bound_handling", o.bound_handling,
+            {{"penalty", BoundHandling::kPenalty},
+             {"mirror", BoundHandling::kMirror},
+             {"none", BoundHandling::kNone}});
+    auto& t = o.tolerances;
+    v.Number("tolfun", t.tolfun, 0.0, 1e300);
+    v.Number("tolx", t.tolx, 0.0, 1e300);
+    v.NumberAbove("tolupsigma", t.tolupsigma, 0.0, 1e300);
+    v.NumberAbove("tolconditioncov", t.tolconditioncov, 0.0, 1e300);
+    v.Integer("max_generations_per_run", t.max_generations, 0, int64_t{1} << 50);
+  }
 };
 
 // CMA-ES (cmaes_run.h) behind the ask/tell interface, with bound handling, IPOP / BIPOP
@@ -45,9 +68,9 @@ struct CmaesOptions {
 // A restart (IPOP: popsize times popsize_factor; BIPOP: alternating with small populations
 // and small sigma, Hansen 2009) begins from a mean uniform in the box. After the last
 // allowed restart ends, ShouldStop() reports kConverged.
-class Cmaes : public Optimizer {
+class Cmaes : public AskTellOptimizer {
  public:
-  explicit Cmaes(CmaesOptions options = {}) : options_(options) {}
+  explicit Cmaes(CmaesOptions options = {}) : options_(Validated(options, "cmaes")) {}
 
   std::string Name() const override { return "cmaes"; }
   void Initialize(const Bounds& bounds, uint64_t seed) override;

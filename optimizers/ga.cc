@@ -20,32 +20,12 @@ int GaOptions::OffspringCount() const {
 GaOptions GaOptions::FromJson(const nlohmann::json& params) {
   ParamReader r("ga", params);
   GaOptions o;
-  o.population = static_cast<int>(r.Int("population", o.population, 2, 1000000));
-  o.replacement = r.PositiveDouble("replacement", o.replacement, 1.0);
-  o.crossover_probability = r.Double("crossover_probability", o.crossover_probability, 0.0, 1.0);
-  o.blx_alpha = r.Double("blx_alpha", o.blx_alpha, 0.0, 10.0);
-  const std::string bh = r.Choice("bound_handling", "none", {"none", "clip", "reflect"});
-  o.bound_handling = bh == "clip"      ? BoundHandling::kClip
-                     : bh == "reflect" ? BoundHandling::kReflect
-                                       : BoundHandling::kNone;
-  o.mutation_probability = r.Double("mutation_probability", o.mutation_probability, 0.0, 1.0);
-  o.mutation_stddev = r.Double("mutation_stddev", o.mutation_stddev, 0.0, 1e300);
-  o.mutation_stddev_relative = r.Bool("mutation_stddev_relative", o.mutation_stddev_relative);
-  // GAlib requires > 1: the scaling formula divides by (multiplier - 1).
-  o.scaling_multiplier = r.DoubleAbove("scaling_multiplier", o.scaling_multiplier, 1.0, 1e6);
-  const std::string sel = r.Choice("selection", "roulette", {"roulette", "tournament"});
-  o.selection = sel == "tournament" ? Selection::kTournament : Selection::kRoulette;
-  o.tournament_size = static_cast<int>(r.Int("tournament_size", o.tournament_size, 1, 1000000));
-  o.elitism = static_cast<int>(r.Int("elitism", o.elitism, 0, o.population - 1));
-  o.convergence_threshold = r.Double("convergence_threshold", o.convergence_threshold, 0.0, 1e300);
-  o.convergence_generations =
-      static_cast<int>(r.Int("convergence_generations", o.convergence_generations, 1, 1000000));
-  o.evaluate_copies = r.Bool("evaluate_copies", o.evaluate_copies);
+  Fields(o, r);
   r.Finish();
   return o;
 }
 
-SteadyStateGa::SteadyStateGa(GaOptions options) : options_(options) {}
+SteadyStateGa::SteadyStateGa(GaOptions options) : options_(Validated(options, "ga")) {}
 
 void SteadyStateGa::Initialize(const Bounds& bounds, uint64_t seed) {
   CheckBounds(bounds);

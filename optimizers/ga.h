@@ -8,6 +8,7 @@
 
 #include "optimizers/best_point.h"
 #include "optimizers/optimizer.h"
+#include "optimizers/option_check.h"
 #include "optimizers/rng.h"
 
 namespace walkopt {
@@ -39,8 +40,34 @@ struct GaOptions {
   bool evaluate_copies = false;
 
   int OffspringCount() const;
-  // Validates a JSON parameter object; throws OptimizerConfigError.
+  bool IsValid(std::string* why) const { return CheckOptions(*this, why); }
+  // Maps a JSON parameter object onto the fields; throws OptimizerConfigError.
   static GaOptions FromJson(const nlohmann::json& params);
+
+  // Every option once: key, member, valid range (option_check.h).
+  template <class O, class V>
+  static void Fields(O& o, V& v) {
+    v.Integer("population", o.population, 2, 1000000);
+    v.NumberAbove("replacement", o.replacement, 0.0, 1.0);
+    v.Number("crossover_probability", o.crossover_probability, 0.0, 1.0);
+    v.Number("blx_alpha", o.blx_alpha, 0.0, 10.0);
+    v.OneOf("bound_handling", o.bound_handling,
+            {{"none", BoundHandling::kNone},
+             {"clip", BoundHandling::kClip},
+             {"reflect", BoundHandling::kReflect}});
+    v.Number("mutation_probability", o.mutation_probability, 0.0, 1.0);
+    v.Number("mutation_stddev", o.mutation_stddev, 0.0, 1e300);
+    v.Flag("mutation_stddev_relative", o.mutation_stddev_relative);
+    // GAlib requires > 1: the scaling formula divides by (multiplier - 1).
+    v.NumberAbove("scaling_multiplier", o.scaling_multiplier, 1.0, 1e6);
+    v.OneOf("selection", o.selection,
+            {{"roulette", Selection::kRoulette}, {"tournament", Selection::kTournament}});
+    v.Integer("tournament_size", o.tournament_size, 1, 1000000);
+    v.Integer("elitism", o.elitism, 0, o.population - 1);
+    v.Number("convergence_threshold", o.convergence_threshold, 0.0, 1e300);
+    v.Integer("convergence_generations", o.convergence_generations, 1, 1000000);
+    v.Flag("evaluate_copies", o.evaluate_copies);
+  }
 };
 
 // GAlib's GASteadyStateGA on real genomes: roulette selection on linearly scaled fitness,
@@ -50,7 +77,7 @@ struct GaOptions {
 // Ask() first hands out the initial population (uniform in the bounds), then each
 // generation's offspring that need an evaluation, in pieces if max_count is small. A
 // generation is complete, and replacement happens, once all its candidates were told.
-class SteadyStateGa : public Optimizer {
+class SteadyStateGa : public AskTellOptimizer {
  public:
   explicit SteadyStateGa(GaOptions options = {});
 

@@ -15,14 +15,6 @@ void LoopOwningOptimizer::Initialize(const Bounds& bounds, uint64_t seed) {
   initialized_ = true;
 }
 
-std::vector<Vector> LoopOwningOptimizer::Ask(int64_t) {
-  throw std::logic_error(Name() + " owns its loop: call Minimize(), not Ask()");
-}
-
-void LoopOwningOptimizer::Tell(const std::vector<Vector>&, const std::vector<double>&) {
-  throw std::logic_error(Name() + " owns its loop: call Minimize(), not Tell()");
-}
-
 void LoopOwningOptimizer::RequireInitialized() const {
   if (!initialized_) throw std::logic_error(Name() + ": Minimize() before Initialize()");
 }

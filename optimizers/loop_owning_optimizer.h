@@ -13,7 +13,7 @@
 namespace walkopt {
 
 // Common part of the NLopt and Ceres adapters, whose libraries own the loop: Minimize() is
-// the only way to run them, and Ask/Tell throw std::logic_error.
+// the only way to run them (they have no Ask/Tell).
 //
 // Resuming: a library's internal state cannot be saved, so SaveState() holds only the best
 // point and the counters of the last Minimize(). An interrupted run is resumed by the study
@@ -22,10 +22,7 @@ namespace walkopt {
 // replayed prefix costs no simulation and the run continues where it stopped.
 class LoopOwningOptimizer : public Optimizer {
  public:
-  bool OwnsLoop() const override { return true; }
   void Initialize(const Bounds& bounds, uint64_t seed) override;
-  std::vector<Vector> Ask(int64_t max_count) override;
-  void Tell(const std::vector<Vector>& xs, const std::vector<double>& objectives) override;
   Vector BestX() const override { return best_.x; }
   double BestObjective() const override { return best_.f; }
   nlohmann::json SaveState() const override;

@@ -141,6 +141,8 @@ std::string NloptOptimizer::Describe(const std::string& algorithm) {
   return a ? std::string("NLopt ") + a->description : "";
 }
 
+bool NloptOptimizer::IsAlgorithm(const std::string& algorithm) { return Find(algorithm); }
+
 bool NloptOptimizer::IsLocal(const std::string& algorithm) {
   return algorithm.rfind("LN_", 0) == 0;
 }
@@ -158,29 +160,10 @@ NloptOptions NloptOptions::FromJson(const std::string& algorithm, const nlohmann
   if (!Find(algorithm)) {
     throw OptimizerConfigError("", "unknown NLopt algorithm '" + algorithm + "'");
   }
-  const std::string name = "nlopt:" + algorithm;
-  ParamReader r(name, params);
+  ParamReader r("nlopt:" + algorithm, params);
   NloptOptions o;
   o.algorithm = algorithm;
-  // Only the parameters an algorithm uses are accepted, so a misplaced one is reported.
-  const bool local = NloptOptimizer::IsLocal(algorithm);
-  const bool mlsl = NloptOptimizer::IsMlsl(algorithm);
-  if (local || mlsl) o.initial_step = r.PositiveDouble("initial_step", o.initial_step, 1.0);
-  o.random_start = r.Choice("initial_x", "center", {"center", "random"}) == "random";
-  o.xtol_rel = r.Double("xtol_rel", o.xtol_rel, 0.0, 1.0);
-  o.ftol_rel = r.Double("ftol_rel", o.ftol_rel, 0.0, 1.0);
-  o.ftol_abs = r.Double("ftol_abs", o.ftol_abs, 0.0, 1e300);
-  if (NloptOptimizer::TakesPopulation(algorithm)) {
-    o.population = static_cast<int>(r.Int("population", 0, 0, 1000000));
-  }
-  o.observer_interval = r.Int("observer_interval", 0, 0, int64_t{1} << 50);
-  if (mlsl) {
-    o.local_algorithm = r.Choice(
-        "local_algorithm", o.local_algorithm,
-        {"LN_BOBYQA", "LN_COBYLA", "LN_NELDERMEAD", "LN_SBPLX", "LN_NEWUOA_BOUND", "LN_PRAXIS"});
-    o.local_xtol_rel = r.Double("local_xtol_rel", o.local_xtol_rel, 0.0, 1.0);
-    o.local_ftol_rel = r.Double("local_ftol_rel", o.local_ftol_rel, 0.0, 1.0);
-  }
+  Fields(o, r);
   r.Finish();
   return o;
 }

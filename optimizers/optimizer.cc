@@ -56,12 +56,12 @@ std::optional<StopReason> StopReasonFromString(const std::string& name) {
   return std::nullopt;
 }
 
-OptimizeResult Optimizer::Minimize(BatchObjective& objective, const Budget& budget,
-                                   Observer* observer) {
+OptimizeResult AskTellOptimizer::Minimize(BatchObjective& objective, const Budget& budget,
+                                          Observer* observer) {
   return RunAskTell(*this, objective, budget, observer);
 }
 
-OptimizeResult RunAskTell(Optimizer& optimizer, BatchObjective& objective, const Budget& budget,
+OptimizeResult RunAskTell(AskTellOptimizer& optimizer, BatchObjective& objective, const Budget& budget,
                           Observer* observer, int64_t evaluations_done, int64_t generations_done,
                           double elapsed_before) {
   using Clock = std::chrono::steady_clock;

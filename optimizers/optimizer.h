@@ -41,10 +41,14 @@ class Observer {
   virtual bool OnGeneration(const Progress& progress) = 0;
 };
 
-// Every algorithm sits behind this interface. Two ways to drive it:
-//  * ask/tell (GA, CMA-ES, random search): Ask() hands out a batch of independent
-//    candidates, Tell() takes their objectives. RunAskTell() is the one loop over them.
-//  * loop-owning libraries (NLopt, Ceres) override Minimize() and return OwnsLoop() = true.
+class AskTellOptimizer;
+
+// Every algorithm sits behind this interface, and Minimize() runs it. Two kinds:
+//  * ask/tell (GA, CMA-ES, TuRBO, random search) derive from AskTellOptimizer: Ask() hands out
+//    a batch of independent candidates, Tell() takes their objectives, RunAskTell() is the one
+//    loop over them, and a saved state resumes the run exactly.
+//  * loop-owning libraries (NLopt, Ceres) derive from LoopOwningOptimizer and have Minimize()
+//    only (optimizers/loop_owning_optimizer.h).
 class Optimizer {
  public:
   virtual ~Optimizer() = default;
@@ -55,7 +59,12 @@ class Optimizer {
   // Resets the optimizer for a new run over `bounds` with all randomness from `seed`.
   virtual void Initialize(const Bounds& bounds, uint64_t seed) = 0;
 
-  virtual bool OwnsLoop() const { return false; }
+  // The ask/tell side; null for an optimizer whose library owns the loop.
+  virtual const AskTellOptimizer* AsAskTell() const { return nullptr; }
+  AskTellOptimizer* AsAskTell() {
+    return const_cast<AskTellOptimizer*>(static_cast<const Optimizer*>(this)->AsAskTell());
+  }
+  bool OwnsLoop() const { return AsAskTell() == nullptr; }
 
   // Warm start: the point the next Initialize() starts from instead of the default (CMA-ES's
   // initial mean, NLopt's and Ceres's x0, the first member of the GA's initial population and
@@ -64,8 +73,28 @@ class Optimizer {
   void SetStartPoint(std::optional<Vector> x) { start_point_ = std::move(x); }
   const std::optional<Vector>& start_point() const { return start_point_; }
 
-  // Ask/tell. `max_count` is the number of evaluations left in the budget (> 0); an optimizer
-  // returns at most that many candidates so a budget is honoured exactly.
+  // Best point seen so far.
+  virtual Vector BestX() const = 0;
+  virtual double BestObjective() const = 0;
+
+  // Full state, random generator included (ask/tell: the run resumes exactly from it).
+  virtual nlohmann::json SaveState() const = 0;
+  virtual void LoadState(const nlohmann::json& state) = 0;
+
+  virtual OptimizeResult Minimize(BatchObjective& objective, const Budget& budget,
+                                  Observer* observer) = 0;
+
+ private:
+  std::optional<Vector> start_point_;
+};
+
+class AskTellOptimizer : public Optimizer {
+ public:
+  const AskTellOptimizer* AsAskTell() const override { return this; }
+  using Optimizer::AsAskTell;
+
+  // `max_count` is the number of evaluations left in the budget (> 0); an optimizer returns
+  // at most that many candidates so a budget is honoured exactly.
   virtual std::vector<Vector> Ask(int64_t max_count) = 0;
   virtual void Tell(const std::vector<Vector>& xs, const std::vector<double>& objectives) = 0;
 
@@ -73,26 +102,15 @@ class Optimizer {
   virtual StopReason ShouldStop() const { return StopReason::kNone; }
   virtual std::string StopMessage() const { return ""; }
 
-  // Best point told so far.
-  virtual Vector BestX() const = 0;
-  virtual double BestObjective() const = 0;
-
-  // Full state, random generator included, so a run can resume exactly.
-  virtual nlohmann::json SaveState() const = 0;
-  virtual void LoadState(const nlohmann::json& state) = 0;
-
-  // Default: RunAskTell(*this, ...). Loop-owning optimizers override.
-  virtual OptimizeResult Minimize(BatchObjective& objective, const Budget& budget,
-                                  Observer* observer);
-
- private:
-  std::optional<Vector> start_point_;
+  // RunAskTell(*this, ...).
+  OptimizeResult Minimize(BatchObjective& objective, const Budget& budget,
+                          Observer* observer) override;
 };
 
 // The single run loop over ask/tell: ask, evaluate, tell, check budget/target/observer/
 // convergence. Assumes Initialize() (or LoadState()) was called. `evaluations_done` and
 // `generations_done` let a resumed run continue its counters.
-OptimizeResult RunAskTell(Optimizer& optimizer, BatchObjective& objective, const Budget& budget,
+OptimizeResult RunAskTell(AskTellOptimizer& optimizer, BatchObjective& objective, const Budget& budget,
                           Observer* observer, int64_t evaluations_done = 0,
                           int64_t generations_done = 0, double elapsed_before = 0);
 

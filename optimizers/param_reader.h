@@ -6,6 +6,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace walkopt {
@@ -30,6 +31,40 @@ class ParamReader {
   std::string Choice(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& choices);
   void Finish() const;
+
+  // The visitor form for an Options' Fields() (optimizers/option_check.h): reads `key` into
+  // `value`, which keeps its in-class default when the key is absent.
+  template <class T>
+  void Integer(const char* key, T& value, int64_t min, int64_t max) {
+    value = static_cast<T>(Int(key, value, min, max));
+  }
+  void Number(const char* key, double& value, double min, double max) {
+    value = Double(key, value, min, max);
+  }
+  void NumberAbove(const char* key, double& value, double above, double max) {
+    value = DoubleAbove(key, value, above, max);
+  }
+  void OptionalNumber(const char* key, std::optional<double>& value) {
+    const bool given = params_.contains(key);
+    const std::optional<double> read = OptionalDouble(key);
+    if (given) value = read;
+  }
+  void Flag(const char* key, bool& value) { value = Bool(key, value); }
+  template <class T>
+  void OneOf(const char* key, T& value, const std::vector<std::pair<std::string, T>>& names) {
+    std::vector<std::string> choices;
+    std::string fallback;
+    for (const auto& [name, v] : names) {
+      choices.push_back(name);
+      if (v == value) fallback = name;
+    }
+    const std::string chosen = Choice(key, fallback, choices);
+    for (const auto& [name, v] : names) {
+      if (name == chosen) value = v;
+    }
+  }
+  // Cross-field conditions are checked after reading (IsValid), not here.
+  void Require(bool, const char*, const std::string&) {}
 
  private:
   const nlohmann::json* Find(const std::string& key);

@@ -13,7 +13,7 @@ namespace walkopt {
 RandomSearchOptions RandomSearchOptions::FromJson(const nlohmann::json& params) {
   ParamReader r("random", params);
   RandomSearchOptions o;
-  o.batch_size = static_cast<int>(r.Int("batch_size", o.batch_size, 1, 1000000));
+  Fields(o, r);
   r.Finish();
   return o;
 }

@@ -8,19 +8,27 @@
 
 #include "optimizers/best_point.h"
 #include "optimizers/optimizer.h"
+#include "optimizers/option_check.h"
 #include "optimizers/rng.h"
 
 namespace walkopt {
 
 struct RandomSearchOptions {
   int batch_size = 10;  // candidates per Ask (evaluated in parallel by the study)
+
+  bool IsValid(std::string* why) const { return CheckOptions(*this, why); }
   static RandomSearchOptions FromJson(const nlohmann::json& params);
+  template <class O, class V>
+  static void Fields(O& o, V& v) {
+    v.Integer("batch_size", o.batch_size, 1, 1000000);
+  }
 };
 
 // Baseline: independent points uniform in the bounds. Anything smarter should beat it.
-class RandomSearch : public Optimizer {
+class RandomSearch : public AskTellOptimizer {
  public:
-  explicit RandomSearch(RandomSearchOptions options = {}) : options_(options) {}
+  explicit RandomSearch(RandomSearchOptions options = {})
+      : options_(Validated(options, "random")) {}
 
   std::string Name() const override { return "random"; }
   void Initialize(const Bounds& bounds, uint64_t seed) override;

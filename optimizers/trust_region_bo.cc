@@ -72,23 +72,9 @@ Eigen::VectorXd RankTransform(const Eigen::VectorXd& y) {
 TrustRegionBoOptions TrustRegionBoOptions::FromJson(const nlohmann::json& params) {
   ParamReader r("turbo", params);
   TrustRegionBoOptions o;
-  o.batch_size = static_cast<int>(r.Int("batch_size", o.batch_size, 1, 1000));
-  o.initial_points = static_cast<int>(r.Int("initial_points", o.initial_points, 0, 100000));
-  if (o.initial_points == 1) o.initial_points = 2;  // a GP needs two points
-  o.candidates = static_cast<int>(r.Int("candidates", o.candidates, 1, 5000));
-  o.max_model_points = static_cast<int>(r.Int("max_model_points", o.max_model_points, 2, 5000));
-  o.length_init = r.PositiveDouble("length_init", o.length_init, 2.0);
-  o.length_min = r.PositiveDouble("length_min", o.length_min, 1.0);
-  o.length_max = r.PositiveDouble("length_max", o.length_max, 2.0);
-  o.success_tolerance = static_cast<int>(r.Int("success_tolerance", o.success_tolerance, 1, 1000));
-  o.failure_tolerance = static_cast<int>(r.Int("failure_tolerance", o.failure_tolerance, 0, 1000));
-  o.output_transform = r.Choice("output_transform", o.output_transform, {"standardize", "rank"});
-  o.center = r.Choice("center", o.center, {"best", "best_mean"});
-  o.kernel = r.Choice("kernel", o.kernel, {"isotropic", "ard"});
+  Fields(o, r);
   r.Finish();
-  if (o.length_min > o.length_init || o.length_init > o.length_max) {
-    throw OptimizerConfigError("length_init", "needs length_min <= length_init <= length_max");
-  }
+  RequireValid(o);  // the cross-field condition
   return o;
 }
 
@@ -125,7 +111,8 @@ void TrustRegionBo::Initialize(const Bounds& bounds, uint64_t seed) {
 
 void TrustRegionBo::StartDesign() {
   const int d = bounds_.Dimension();
-  const int n = options_.initial_points > 0 ? options_.initial_points : std::max(2, 2 * d);
+  const int n =
+      options_.initial_points > 0 ? std::max(2, options_.initial_points) : std::max(2, 2 * d);
   // Latin hypercube: each coordinate's n strata used once, in a random order.
   design_.assign(n, Vector(d));
   std::vector<int> strata(n);

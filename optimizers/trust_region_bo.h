@@ -8,6 +8,7 @@
 
 #include "optimizers/best_point.h"
 #include "optimizers/optimizer.h"
+#include "optimizers/option_check.h"
 #include "optimizers/rng.h"
 
 namespace walkopt {
@@ -35,7 +36,29 @@ struct TrustRegionBoOptions {
   // L-BFGS). With ard the trust region is stretched along the long length scales, as in TuRBO:
   // side_i = length * l_i / geometric mean(l), so its volume is that of the cube.
   std::string kernel = "isotropic";
+
+  bool IsValid(std::string* why) const { return CheckOptions(*this, why); }
   static TrustRegionBoOptions FromJson(const nlohmann::json& params);
+  template <class O, class V>
+  static void Fields(O& o, V& v) {
+    v.Integer("batch_size", o.batch_size, 1, 1000);
+    v.Integer("initial_points", o.initial_points, 0, 100000);  // 1 counts as 2: a GP needs two
+    v.Integer("candidates", o.candidates, 1, 5000);
+    v.Integer("max_model_points", o.max_model_points, 2, 5000);
+    v.NumberAbove("length_init", o.length_init, 0.0, 2.0);
+    v.NumberAbove("length_min", o.length_min, 0.0, 1.0);
+    v.NumberAbove("length_max", o.length_max, 0.0, 2.0);
+    v.Integer("success_tolerance", o.success_tolerance, 1, 1000);
+    v.Integer("failure_tolerance", o.failure_tolerance, 0, 1000);
+    v.OneOf("output_transform", o.output_transform,
+            {{"standardize", std::string("standardize")}, {"rank", std::string("rank")}});
+    v.OneOf("center", o.center,
+            {{"best", std::string("best")}, {"best_mean", std::string("best_mean")}});
+    v.OneOf("kernel", o.kernel,
+            {{"isotropic", std::string("isotropic")}, {"ard", std::string("ard")}});
+    v.Require(o.length_min <= o.length_init && o.length_init <= o.length_max, "length_init",
+              "needs length_min <= length_init <= length_max");
+  }
 };
 
 // Bayesian optimization in a trust region (TuRBO-1, Eriksson et al., NeurIPS 2019): a Gaussian
@@ -44,9 +67,10 @@ struct TrustRegionBoOptions {
 // doubled after repeated improvement and halved after repeated failure; when it shrinks below
 // length_min the search restarts from a fresh design. Built for small budgets of expensive,
 // noisy evaluations (a walking evaluation is seconds of simulation).
-class TrustRegionBo : public Optimizer {
+class TrustRegionBo : public AskTellOptimizer {
  public:
-  explicit TrustRegionBo(TrustRegionBoOptions options = {}) : options_(options) {}
+  explicit TrustRegionBo(TrustRegionBoOptions options = {})
+      : options_(Validated(options, "turbo")) {}
 
   std::string Name() const override { return "turbo"; }
   void Initialize(const Bounds& bounds, uint64_t seed) override;

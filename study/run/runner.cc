@@ -178,9 +178,9 @@ class StudyRunner : public Observer {
     });
     if (!checkpoint) return optimizer_->Minimize(*objective_, budget, this);
     elapsed_before_ = checkpoint->elapsed_s;
-    if (!replay) {
-      optimizer_->LoadState(checkpoint->optimizer_state);
-      return RunAskTell(*optimizer_, *objective_, budget, this, checkpoint->evaluations,
+    if (AskTellOptimizer* ask_tell = optimizer_->AsAskTell()) {
+      ask_tell->LoadState(checkpoint->optimizer_state);
+      return RunAskTell(*ask_tell, *objective_, budget, this, checkpoint->evaluations,
                         checkpoint->generations, checkpoint->elapsed_s);
     }
     // A loop-owning optimizer cannot load a state: it re-runs from the start, deterministic by

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <thread>
+#include <vector>
+
 #include "optimizers/registry.h"
 #include "tests/optimizers/test_objectives.h"
 
@@ -10,14 +13,41 @@ namespace {
 
 using testing::Box;
 
-TEST(NloptOptimizerTest, AskTellAreNotTheWayIn) {
+TEST(NloptOptimizerTest, HasNoAskTellSide) {
   auto opt = MakeOptimizer("nlopt:LN_BOBYQA");
   opt->Initialize(Box(2, 0, 1), 1);
-  EXPECT_THROW(opt->Ask(1), std::logic_error);
-  EXPECT_THROW(opt->Tell({}, {}), std::logic_error);
+  EXPECT_EQ(opt->AsAskTell(), nullptr);
+  EXPECT_TRUE(opt->OwnsLoop());
   testing::RecordingObjective sphere(testing::ShiftedSphere);
   EXPECT_THROW(MakeOptimizer("nlopt:LN_BOBYQA")->Minimize(sphere, Budget{}, nullptr),
                std::logic_error);  // not initialised
+}
+
+// NLopt's random generator (nlopt_srand) is thread-local in the library Debian ships (its
+// MT19937 state sits in a TLS segment), and Minimize() seeds it on the thread that optimises, so
+// stochastic algorithms on parallel threads (study bench) repeat their serial runs exactly.
+TEST(NloptOptimizerTest, StochasticRunsOnThreadsRepeatTheirSerialRuns) {
+  const std::vector<uint64_t> seeds = {1, 2, 3, 1};
+  auto run = [](uint64_t seed) {
+    auto opt = MakeOptimizer("nlopt:GN_CRS2_LM");
+    opt->Initialize(Box(6, -5, 5), seed);
+    testing::RecordingObjective sphere(testing::ShiftedSphere);
+    Budget budget;
+    budget.max_evaluations = 3000;
+    opt->Minimize(sphere, budget, nullptr);
+    return sphere.points;
+  };
+  std::vector<std::vector<Vector>> serial;
+  for (uint64_t seed : seeds) serial.push_back(run(seed));
+  ASSERT_NE(serial[0], serial[1]);  // the seed matters
+  ASSERT_EQ(serial[0], serial[3]);
+  std::vector<std::vector<Vector>> parallel(seeds.size());
+  std::vector<std::thread> threads;
+  for (size_t i = 0; i < seeds.size(); ++i) {
+    threads.emplace_back([&, i] { parallel[i] = run(seeds[i]); });
+  }
+  for (auto& t : threads) t.join();
+  for (size_t i = 0; i < seeds.size(); ++i) EXPECT_EQ(parallel[i], serial[i]) << "seed " << seeds[i];
 }
 
 TEST(NloptOptimizerTest, ObserverSeesAGenerationEveryDimensionPlusOneEvaluations) {

@@ -80,7 +80,7 @@ TEST(WarmStart, SurvivesSaveAndLoadOfRandomSearch) {
   auto b = MakeOptimizer("random", {{"batch_size", 4}});
   b->SetStartPoint(kStart);
   b->LoadState(state);
-  EXPECT_EQ(a->Ask(4), b->Ask(4));
+  EXPECT_EQ(a->AsAskTell()->Ask(4), b->AsAskTell()->Ask(4));
 }
 
 }  // namespace
