@@ -2,8 +2,20 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace walkopt {
+
+std::map<std::string, double> Problem::NamedGenes(const std::vector<double>& x) const {
+  std::map<std::string, double> genes;
+  const std::vector<std::string> names = VariableNames();
+  for (size_t i = 0; i < names.size() && i < x.size(); ++i) genes[names[i]] = x[i];
+  return genes;
+}
+
+std::vector<double> Problem::CompressGenes(const std::map<std::string, double>&) const {
+  throw std::logic_error(Name() + " has no genome to read named genes with");
+}
 
 std::vector<std::string> Problem::VariableNames() const {
   std::vector<std::string> names;

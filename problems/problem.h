@@ -1,7 +1,10 @@
 #ifndef WALKOPT_PROBLEMS_PROBLEM_H_
 #define WALKOPT_PROBLEMS_PROBLEM_H_
 
+#include <yaml-cpp/yaml.h>
+
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -48,6 +51,20 @@ class Problem {
   virtual std::optional<double> KnownOptimum() const { return std::nullopt; }
   virtual std::vector<double> KnownMinimizer() const { return {}; }
   virtual std::unique_ptr<Problem> Clone() const = 0;
+
+  // What a study's files record beyond the fitness; the defaults suit a plain function of x.
+  // Every gene of x by name, free and fixed (best.yaml, summary.json); default: VariableNames().
+  virtual std::map<std::string, double> NamedGenes(const std::vector<double>& x) const;
+  // Whether CompressGenes reads named genes (a warm start from an individual file).
+  virtual bool HasGenome() const { return false; }
+  // The free variables of named genes; only when HasGenome() (throws std::logic_error if not).
+  virtual std::vector<double> CompressGenes(const std::map<std::string, double>& genes) const;
+  // Episodes per evaluation: evaluations.csv has run columns for each, and only a problem
+  // with episodes can be replayed and rescored. 0 for a test function.
+  virtual int EpisodesPerEvaluation() const { return 0; }
+  // The settings that rebuild this problem exactly, as config.yaml and best.yaml record them;
+  // null when the config as written is enough.
+  virtual YAML::Node Settings() const { return YAML::Node(); }
 
   // Never throws for a bad genome: a wrong size, NaN or out-of-bounds x is scored (worst value
   // for size/NaN, evaluated as given when out of bounds) and explained in `error`.

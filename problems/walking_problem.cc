@@ -73,7 +73,9 @@ std::vector<double> WalkingProblem::Lower() const { return genome_.FreeLower(); 
 std::vector<double> WalkingProblem::Upper() const { return genome_.FreeUpper(); }
 std::vector<std::string> WalkingProblem::VariableNames() const { return genome_.FreeNames(); }
 
-std::unique_ptr<Problem> WalkingProblem::Clone() const {
+std::unique_ptr<Problem> WalkingProblem::Clone() const { return CloneWalking(); }
+
+std::unique_ptr<WalkingProblem> WalkingProblem::CloneWalking() const {
   // The environment is not copied: each clone builds its own Simbody system on first use.
   return std::make_unique<WalkingProblem>(env_, genome_, runs_, YAML::Clone(settings_));
 }

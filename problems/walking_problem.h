@@ -45,6 +45,17 @@ class WalkingProblem : public Problem {
   std::vector<std::string> VariableNames() const override;
   Sense sense() const override { return Sense::kMaximize; }
   std::unique_ptr<Problem> Clone() const override;
+  std::unique_ptr<WalkingProblem> CloneWalking() const;
+
+  std::map<std::string, double> NamedGenes(const std::vector<double>& x) const override {
+    return genome_.Expand(x);
+  }
+  bool HasGenome() const override { return true; }
+  std::vector<double> CompressGenes(const std::map<std::string, double>& genes) const override {
+    return genome_.Compress(genes);
+  }
+  int EpisodesPerEvaluation() const override { return runs_; }
+  YAML::Node Settings() const override { return settings_; }
 
   const GenomeSpec& genome() const { return genome_; }
   const EnvConfig& env_config() const { return env_; }

@@ -12,6 +12,7 @@
 #include "study/walking/rescore.h"
 #include "study/run/results_writer.h"
 #include "study/run/runner.h"
+#include "study/walking/trajectory_recorder.h"
 
 namespace walkopt {
 namespace {
@@ -67,6 +68,8 @@ void RegisterRun(CLI::App& app, int& exit_code) {
     RunOptions options;
     options.resume = flags->resume;
     options.eval_delay_ms = flags->eval_delay_ms;
+    const std::unique_ptr<RunRecorder> trajectories = MakeTrajectoryRecorder(*config.problem);
+    if (trajectories) options.recorders.push_back(trajectories.get());
     const RunOutcome outcome = RunStudy(config, options);
     exit_code = outcome.result.stop_reason == StopReason::kFailure ? 1 : 0;
     if (exit_code == 0 && config.rescore) RescoreFinishedStudy(config, outcome);

@@ -13,7 +13,6 @@
 #include "env/env_config.h"
 #include "optimizers/registry.h"
 #include "problems/registry.h"
-#include "problems/walking_problem.h"
 #include "study/run/results_folder.h"
 
 namespace walkopt {
@@ -89,10 +88,10 @@ void ReadProblem(const ConfigReader& root, StudyConfig& config) {
   } catch (const std::exception& e) {
     problem.Fail("type", e.what());
   }
-  // The walking problem's settings name its physics explicitly (WalkingProblem::FromConfig):
+  // A problem's settings may name more than the file did (the walking problem's physics):
   // config.yaml records them too.
-  if (const auto* walking = dynamic_cast<const WalkingProblem*>(config.problem.get())) {
-    config.problem_node = YAML::Clone(walking->settings());
+  if (const YAML::Node settings = config.problem->Settings(); settings.IsMap()) {
+    config.problem_node = YAML::Clone(settings);
   }
   problem.CheckNoUnknownKeys();
 }
@@ -139,12 +138,11 @@ Vector ReadStartPoint(const ConfigReader& parent, const Problem& problem) {
       }
     }
   } else if (node.IsScalar()) {
-    const auto* walking = dynamic_cast<const WalkingProblem*>(&problem);
-    if (walking == nullptr) {
+    if (!problem.HasGenome()) {
       parent.Fail("start", "an individual file needs a walking problem; give a list");
     }
     try {
-      x = walking->genome().Compress(LoadReplayIndividual(node.as<std::string>()).genes);
+      x = problem.CompressGenes(LoadReplayIndividual(node.as<std::string>()).genes);
     } catch (const std::exception& e) {
       parent.Fail("start", e.what());
     }
@@ -243,7 +241,7 @@ void ReadRescore(const ConfigReader& root, StudyConfig& config) {
   rescore.Allow("top");
   rescore.Allow("runs");
   rescore.CheckNoUnknownKeys();
-  if (dynamic_cast<const WalkingProblem*>(config.problem.get()) == nullptr) {
+  if (config.problem->EpisodesPerEvaluation() == 0) {
     root.Fail("rescore",
               "only walking studies can be rescored (problem '" + config.problem->Name() + "')");
   }

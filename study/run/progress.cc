@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "study/run/config.h"
+
 namespace walkopt {
 namespace {
 
@@ -105,6 +107,45 @@ void ProgressReporter::Finish() {
     out_.flush();
     line_open_ = false;
   }
+}
+
+void ProgressRecorder::OnStart(const RunStart& start) {
+  const StudyConfig& config = start.config;
+  study_ = config.name;
+  dir_ = start.dir.string();
+  std::ostringstream line;
+  line << "study " << config.name << ": " << config.optimizer_name << " on "
+       << config.problem->Name() << " (" << config.problem->Dimension()
+       << " variables), budget " << config.DescribeBudget() << ", " << start.threads
+       << " threads -> " << dir_;
+  reporter_.Line(line.str());
+  if (const std::optional<Checkpoint>& c = start.resumed_from) {
+    reporter_.Line("resuming after generation " + std::to_string(c->generations) + " (" +
+                   std::to_string(c->evaluations) + " evaluations, " +
+                   FormatDuration(c->elapsed_s) + ")");
+    reporter_.SetStart(c->evaluations, c->generations, c->elapsed_s);
+  }
+}
+
+void ProgressRecorder::OnGeneration(const GenerationRecord& generation) {
+  reporter_.Generation(generation.stats, generation.evaluations_this_run,
+                       generation.seconds_this_run);
+}
+
+void ProgressRecorder::OnFinish(const RunEnd& end) {
+  reporter_.Finish();
+  const OptimizeResult& result = end.result;
+  std::ostringstream line;
+  line << "study " << study_ << ": " << ToString(result.stop_reason);
+  if (!result.message.empty()) line << " (" << result.message << ")";
+  line << " after " << result.evaluations << " evaluations, " << end.state.generations
+       << " generations, " << FormatDuration(result.wall_seconds);
+  if (end.state.best) {
+    line << "; best fitness " << FormatDouble(end.state.best->point.record.fitness)
+         << " (evaluation " << end.state.best->point.index << ")";
+  }
+  line << " -> " << dir_;
+  reporter_.Line(line.str());
 }
 
 }  // namespace walkopt

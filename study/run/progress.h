@@ -5,6 +5,7 @@
 #include <ostream>
 #include <string>
 
+#include "study/run/recorder.h"
 #include "study/run/results_writer.h"
 
 namespace walkopt {
@@ -46,6 +47,26 @@ class ProgressReporter {
   bool line_open_ = false;
   double rate_ = 0;
   double start_fraction_ = 0;  // evaluations per second, this process
+};
+
+// `study run`'s lines on stderr: the start, each generation, a heartbeat while one runs, notes,
+// and the end.
+class ProgressRecorder : public RunRecorder {
+ public:
+  ProgressRecorder(std::ostream& out, bool tty, ProgressBudget budget)
+      : reporter_(out, tty, budget) {}
+  void OnStart(const RunStart& start) override;
+  void OnMessage(const std::string& text) override { reporter_.Line(text); }
+  void OnHeartbeat(int64_t generation, int64_t evaluations, double elapsed_s) override {
+    reporter_.Heartbeat(generation, evaluations, elapsed_s);
+  }
+  void OnGeneration(const GenerationRecord& generation) override;
+  void OnFinish(const RunEnd& end) override;
+
+ private:
+  ProgressReporter reporter_;
+  std::string study_;
+  std::string dir_;
 };
 
 }  // namespace walkopt

@@ -10,8 +10,6 @@
 #include <unistd.h>
 
 #include "problems/individual.h"
-#include "problems/walking_problem.h"
-#include "env/walking_env.h"
 
 namespace walkopt {
 namespace {
@@ -92,11 +90,8 @@ void WriteFileAtomic(const std::filesystem::path& path, const std::string& conte
   std::filesystem::rename(tmp, path);
 }
 
-EvaluationsCsv::EvaluationsCsv(const Problem& problem) : genes_(problem.VariableNames()) {
-  if (const auto* walking = dynamic_cast<const WalkingProblem*>(&problem)) {
-    runs_ = walking->runs();
-  }
-}
+EvaluationsCsv::EvaluationsCsv(const Problem& problem)
+    : genes_(problem.VariableNames()), runs_(problem.EpisodesPerEvaluation()) {}
 
 std::vector<std::string> EvaluationsCsv::Header() const {
   std::vector<std::string> h = {"index", "generation", "seed"};
@@ -245,13 +240,7 @@ std::string GenerationsCsv(const std::vector<GenerationStats>& stats) {
 }
 
 std::map<std::string, double> GeneMap(const Problem& problem, const Vector& x) {
-  if (const auto* walking = dynamic_cast<const WalkingProblem*>(&problem)) {
-    return walking->genome().Expand(x);
-  }
-  std::map<std::string, double> genes;
-  const std::vector<std::string> names = problem.VariableNames();
-  for (size_t i = 0; i < names.size() && i < x.size(); ++i) genes[names[i]] = x[i];
-  return genes;
+  return problem.NamedGenes(x);
 }
 
 nlohmann::json RunJson(const RunRecord& run) {
@@ -299,23 +288,10 @@ void WriteBestIndividual(const std::filesystem::path& path, const std::string& s
                " (generation " + std::to_string(best.generation) + ")";
   ind.fitness = best.point.record.fitness;
   ind.genes = GeneMap(problem, best.point.x);
-  if (const auto* walking = dynamic_cast<const WalkingProblem*>(&problem)) {
-    ind.problem = YAML::Clone(walking->settings());
+  if (const YAML::Node settings = problem.Settings(); settings.IsMap()) {
+    ind.problem = YAML::Clone(settings);
   }
   SaveIndividual(ind, path.string());
-}
-
-void WriteTrajectory(const std::filesystem::path& path, WalkingProblem& problem,
-                     const EvaluatedPoint& best) {
-  problem.RunEpisode(problem.genome().Expand(best.x), WalkingProblem::RunSeed(best.seed, 0));
-  std::string out = "t,x,y,z\n";
-  if (WalkingEnv* env = problem.env()) {
-    for (const TorsoSample& s : env->torso_trajectory()) {
-      out += Join({FormatDouble(s.t), FormatDouble(s.x), FormatDouble(s.y), FormatDouble(s.z)}) +
-             "\n";
-    }
-  }
-  WriteFileAtomic(path, out);
 }
 
 }  // namespace walkopt

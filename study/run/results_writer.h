@@ -16,8 +16,6 @@
 
 namespace walkopt {
 
-class WalkingProblem;
-
 // Fitness statistics of one generation's evaluations (problem units), a generations.csv row.
 struct GenerationStats {
   int64_t generation = 0;
@@ -81,19 +79,16 @@ std::string GenerationsCsv(const std::vector<GenerationStats>& stats);
 std::string GenerationsCsvRow(const GenerationStats& stats);
 std::vector<std::string> GenerationsCsvHeader();
 
-// Full gene map of a point: every gene (free and fixed) for walking problems, x0.. otherwise.
+// Full gene map of a point: Problem::NamedGenes.
 std::map<std::string, double> GeneMap(const Problem& problem, const Vector& x);
 
 nlohmann::json RunJson(const RunRecord& run);
 nlohmann::json SummaryJson(const std::string& study, const OptimizeResult& result,
                            uint64_t seed, int threads, const Problem& problem,
                            const std::optional<BestRecord>& best);
-// best.yaml via SaveIndividual (walking problems record their settings()).
+// best.yaml via SaveIndividual (with the problem's Settings(), when it has them).
 void WriteBestIndividual(const std::filesystem::path& path, const std::string& study,
                          const Problem& problem, const BestRecord& best);
-// trajectories/gen_<g>.csv: t,x,y,z of the torso during the first run of `best`.
-void WriteTrajectory(const std::filesystem::path& path, WalkingProblem& problem,
-                     const EvaluatedPoint& best);
 
 // Number formatting used in every CSV: shortest text that reads back to the same double.
 std::string FormatDouble(double v);

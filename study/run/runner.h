@@ -3,9 +3,11 @@
 
 #include <optional>
 #include <ostream>
+#include <vector>
 
 #include "optimizers/types.h"
 #include "study/run/config.h"
+#include "study/run/recorder.h"
 
 namespace walkopt {
 
@@ -14,6 +16,9 @@ struct RunOptions {
   int eval_delay_ms = 0;         // debug: slows every evaluation (kill/resume tests)
   std::ostream* log = nullptr;   // progress output; null = std::cerr
   std::optional<bool> tty;       // in-place progress line; default: whether stderr is a TTY
+  // More recorders (the walking trajectories), called after the results files and before
+  // checkpoint.json. Not owned.
+  std::vector<RunRecorder*> recorders;
 };
 
 struct RunOutcome {
@@ -21,9 +26,9 @@ struct RunOutcome {
   bool already_finished = false;  // --resume of a study whose checkpoint says it finished
 };
 
-// `study run`: evaluates the study on a thread pool, writes the results folder (config.yaml,
-// evaluations.csv, generations.csv, best.yaml, summary.json, trajectories/, checkpoint.json)
-// and checkpoints so that --resume after any kill gives the uninterrupted run's result.
+// `study run`: evaluates the study on a thread pool, writes the results folder through its
+// recorders (config.yaml, evaluations.csv, generations.csv, best.yaml, summary.json,
+// checkpoint.json, the progress lines, and options.recorders) and checkpoints so that --resume after any kill gives the uninterrupted run's result.
 // Throws ConfigError for an output folder that conflicts with the request (exists without
 // --resume, or holds another config's checkpoint), before writing anything.
 RunOutcome RunStudy(const StudyConfig& config, const RunOptions& options = {});

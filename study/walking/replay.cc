@@ -142,10 +142,12 @@ std::unique_ptr<WalkingProblem> ReplayProblem(const Individual& individual,
   if (!node["type"]) node["type"] = "walking";
   for (const std::string& setting : options.settings) ApplySetting(node, setting);
   const std::string where = individual.name.empty() ? "individual" : individual.name;
-  std::unique_ptr<Problem> problem = MakeProblem(ConfigReader(node, where, "problem"));
-  std::unique_ptr<WalkingProblem> walking(dynamic_cast<WalkingProblem*>(problem.get()));
-  if (!walking) throw ConfigError(where + ": problem: replay needs a walking problem");
-  problem.release();
+  const ConfigReader reader(node, where, "problem");
+  if (reader.RequireString("type") != "walking") {
+    MakeProblem(reader);  // an unknown type or bad setting is reported as in a study
+    throw ConfigError(where + ": problem: replay needs a walking problem");
+  }
+  std::unique_ptr<WalkingProblem> walking = WalkingProblem::FromConfig(reader);
   EnvConfig& env = walking->mutable_env_config();
   if (options.terrain) {
     if (*options.terrain != "flat" && *options.terrain != "ramp") {
@@ -181,8 +183,8 @@ ReplayResult Replay(const Individual& individual, const ReplayOptions& options) 
   std::exception_ptr error;
   std::mutex mutex;
   auto work = [&]() {
-    std::unique_ptr<Problem> own = prototype->Clone();
-    auto& problem = static_cast<WalkingProblem&>(*own);
+    std::unique_ptr<WalkingProblem> own = prototype->CloneWalking();
+    WalkingProblem& problem = *own;
     for (int r = next++; r < runs; r = next++) {
       try {
         const uint64_t seed = WalkingProblem::RunSeed(options.seed, r);

@@ -148,6 +148,29 @@ TEST(WalkingProblemTest, ConfigErrorsNameTheKey) {
 // The problem's settings (what best.yaml and config.yaml record) name the servo solve and the
 // step even when the config leaves them to the defaults, so a later change of defaults cannot
 // change what a saved individual means.
+// What the study's files need, through the Problem interface: no caller casts.
+TEST(WalkingProblemTest, ProvidesGenesEpisodesAndSettingsThroughProblem) {
+  const std::unique_ptr<Problem> p =
+      WalkingProblem::FromConfig(ConfigReader(YAML::Load("{type: walking, runs: 2}"), "t.yaml",
+                                              "problem"));
+  EXPECT_TRUE(p->HasGenome());
+  EXPECT_EQ(p->EpisodesPerEvaluation(), 2);
+  EXPECT_TRUE(p->Settings().IsMap());
+  EXPECT_EQ(p->Settings()["runs"].as<int>(), 2);
+  const std::vector<double> x = p->Lower();
+  const std::map<std::string, double> genes = p->NamedGenes(x);
+  EXPECT_GE(genes.size(), x.size());  // the fixed genes too
+  EXPECT_EQ(genes.at(p->VariableNames().front()), x.front());
+  EXPECT_EQ(p->CompressGenes(genes), x);
+
+  const std::unique_ptr<Problem> sphere = MakeTestProblem("sphere", 2);
+  EXPECT_FALSE(sphere->HasGenome());
+  EXPECT_EQ(sphere->EpisodesPerEvaluation(), 0);
+  EXPECT_TRUE(sphere->Settings().IsNull());
+  EXPECT_EQ(sphere->NamedGenes({1.5, 2.5}), (std::map<std::string, double>{{"x0", 1.5}, {"x1", 2.5}}));
+  EXPECT_THROW(sphere->CompressGenes({}), std::logic_error);
+}
+
 TEST(WalkingProblemTest, SettingsRecordThePhysicsExplicitly) {
   auto settings = [](const std::string& yaml) {
     return WalkingProblem::FromConfig(ConfigReader(YAML::Load(yaml), "t.yaml", "problem"))

@@ -1,0 +1,92 @@
+// The run engine's recorder interface: what a recorder is told, and that the results folder's
+// files say the same.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "study/run/config.h"
+#include "study/run/recorder.h"
+#include "study/run/runner.h"
+#include "tests/study/study_test_util.h"
+
+namespace walkopt {
+namespace {
+
+using study_test::ReadFile;
+using study_test::TempDir;
+using study_test::WriteFile;
+
+// Keeps what it is told, in order.
+class LogRecorder : public RunRecorder {
+ public:
+  void OnStart(const RunStart& start) override {
+    calls.push_back("start");
+    threads = start.threads;
+    resumed = start.resumed_from.has_value();
+  }
+  void OnGeneration(const GenerationRecord& g) override {
+    calls.push_back("generation " + std::to_string(g.stats.generation));
+    for (const EvaluatedPoint& p : g.points) indices.push_back(p.index);
+    evaluations_after.push_back(g.state.evaluations);
+  }
+  void OnFinish(const RunEnd& end) override {
+    calls.push_back("finish");
+    final_evaluations = end.result.evaluations;
+    best_index = end.state.best ? end.state.best->point.index : -1;
+  }
+
+  std::vector<std::string> calls;
+  std::vector<int64_t> indices;
+  std::vector<int64_t> evaluations_after;
+  int threads = 0;
+  bool resumed = true;
+  int64_t final_evaluations = 0;
+  int64_t best_index = -2;
+};
+
+TEST(StudyRecorderTest, ARecorderSeesEveryGenerationInOrder) {
+  TempDir tmp;
+  const std::string file = tmp / "s.yaml";
+  WriteFile(file, "study: rec\nseed: 3\nthreads: 2\noutput: " + (tmp / "out") +
+                      "\nproblem: {type: sphere, dimension: 3}\n"
+                      "optimizer: {name: random, params: {batch_size: 5}}\n"
+                      "budget: {max_evaluations: 20}\n");
+  const StudyConfig config = LoadStudyConfig(file);
+  LogRecorder log;
+  std::ostringstream progress;
+  RunOptions options;
+  options.log = &progress;
+  options.tty = false;
+  options.recorders.push_back(&log);
+  const RunOutcome outcome = RunStudy(config, options);
+
+  EXPECT_EQ(log.calls, (std::vector<std::string>{"start", "generation 1", "generation 2",
+                                                 "generation 3", "generation 4", "finish"}));
+  EXPECT_EQ(log.threads, 2);
+  EXPECT_FALSE(log.resumed);
+  std::vector<int64_t> expected(20);
+  for (int i = 0; i < 20; ++i) expected[i] = i;
+  EXPECT_EQ(log.indices, expected);
+  EXPECT_EQ(log.evaluations_after, (std::vector<int64_t>{5, 10, 15, 20}));
+  EXPECT_EQ(log.final_evaluations, 20);
+  EXPECT_EQ(outcome.result.evaluations, 20);
+  // The folder's own recorders wrote the same run: one row per evaluation the recorder saw,
+  // and the best the recorder was told is summary.json's.
+  const std::string csv = ReadFile(tmp.path() / "out" / "evaluations.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 21);
+  EXPECT_NE(ReadFile(tmp.path() / "out" / "summary.json")
+                .find("\"index\": " + std::to_string(log.best_index)),
+            std::string::npos);
+  // The progress recorder's first and last lines.
+  EXPECT_EQ(progress.str().rfind("study rec: random on sphere (3 variables)", 0), 0u)
+      << progress.str();
+  EXPECT_NE(progress.str().find("study rec: max_evaluations after 20 evaluations"),
+            std::string::npos)
+      << progress.str();
+}
+
+}  // namespace
+}  // namespace walkopt
