@@ -1,7 +1,9 @@
 #include "optimizers/nlopt_optimizer.h"
 
 #include <gtest/gtest.h>
+#include <nlopt.h>
 
+#include <atomic>
 #include <thread>
 #include <vector>
 
@@ -42,12 +44,21 @@ TEST(NloptOptimizerTest, StochasticRunsOnThreadsRepeatTheirSerialRuns) {
   ASSERT_NE(serial[0], serial[1]);  // the seed matters
   ASSERT_EQ(serial[0], serial[3]);
   std::vector<std::vector<Vector>> parallel(seeds.size());
+  // A thread that keeps reseeding NLopt's generator meanwhile: with a process-wide generator
+  // the runs would draw from its seeds.
+  std::atomic<bool> done{false};
+  std::thread meddler([&] {
+    for (unsigned long k = 0; !done; ++k) nlopt_srand(12345 + k);
+  });
   std::vector<std::thread> threads;
   for (size_t i = 0; i < seeds.size(); ++i) {
     threads.emplace_back([&, i] { parallel[i] = run(seeds[i]); });
   }
   for (auto& t : threads) t.join();
-  for (size_t i = 0; i < seeds.size(); ++i) EXPECT_EQ(parallel[i], serial[i]) << "seed " << seeds[i];
+  done = true;
+  meddler.join();
+  for (size_t i = 0; i < seeds.size(); ++i)
+    EXPECT_EQ(parallel[i], serial[i]) << "seed " << seeds[i];
 }
 
 TEST(NloptOptimizerTest, ObserverSeesAGenerationEveryDimensionPlusOneEvaluations) {
