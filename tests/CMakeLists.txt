@@ -1,9 +1,10 @@
 include(GoogleTest)
-# One test binary per source folder; files named *_slow_test.cc go into a second binary whose
-# tests carry the ctest label `slow` (excluded from bin/test, run by bin/test --all).
+# One test binary per source folder (its subfolders included); files named *_slow_test.cc go
+# into a second binary whose tests carry the ctest label `slow` (excluded from bin/test, run by
+# bin/test --all).
 foreach(dir env problems optimizers study)
-  file(GLOB fast CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cc)
-  file(GLOB slow CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_slow_test.cc)
+  file(GLOB_RECURSE fast CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cc)
+  file(GLOB_RECURSE slow CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_slow_test.cc)
   if(slow)
     list(REMOVE_ITEM fast ${slow})
   endif()

@@ -13,8 +13,8 @@
 #include "optimizers/optimizer.h"
 #include "optimizers/types.h"
 #include "problems/problem.h"
-#include "study/run/statistics.h"
 #include "study/run/results_writer.h"
+#include "study/run/statistics.h"
 
 namespace walkopt {
 

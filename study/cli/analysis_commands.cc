@@ -16,8 +16,8 @@
 #include "study/benchmark/bench.h"
 #include "study/cli/commands.h"
 #include "study/run/gnuplot.h"
-#include "study/walking/plot.h"
 #include "study/run/results_writer.h"
+#include "study/walking/plot.h"
 
 namespace walkopt {
 namespace {

@@ -5,13 +5,13 @@
 #include <optional>
 
 #include "env/config_reader.h"
-#include "study/walking/check.h"
 #include "study/cli/commands.h"
 #include "study/run/config.h"
-#include "study/walking/replay.h"
-#include "study/walking/rescore.h"
 #include "study/run/results_writer.h"
 #include "study/run/runner.h"
+#include "study/walking/check.h"
+#include "study/walking/replay.h"
+#include "study/walking/rescore.h"
 #include "study/walking/trajectory_recorder.h"
 
 namespace walkopt {

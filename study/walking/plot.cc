@@ -7,10 +7,10 @@
 #include <sstream>
 
 #include "env/config_reader.h"
-#include "study/walking/check.h"
 #include "study/run/gnuplot.h"
-#include "study/walking/plot_data.h"
 #include "study/run/results_writer.h"
+#include "study/walking/check.h"
+#include "study/walking/plot_data.h"
 
 namespace walkopt {
 namespace {

@@ -3,8 +3,8 @@
 
 #include <filesystem>
 
-#include "study/walking/check.h"
 #include "study/run/results_writer.h"
+#include "study/walking/check.h"
 #include "tests/study/study_test_util.h"
 
 namespace walkopt {
