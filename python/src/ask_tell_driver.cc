@@ -44,7 +44,7 @@ AskTellDriver::~AskTellDriver() { loop_.reset(); }
 std::vector<Vector> AskTellDriver::Ask(int64_t max_count) {
   if (max_count < 1) throw std::invalid_argument("ask: max_count must be >= 1");
   if (loop_) return loop_->Ask();
-  return optimizer_->Ask(max_count);
+  return optimizer_->AsAskTell()->Ask(max_count);
 }
 
 void AskTellDriver::Tell(const std::vector<Vector>& xs, std::vector<double> objectives) {
@@ -69,7 +69,7 @@ void AskTellDriver::Tell(const std::vector<Vector>& xs, std::vector<double> obje
     loop_->Tell(objectives);
     history_.push_back({VectorsToJson(xs), VectorToJson(objectives)});
   } else {
-    optimizer_->Tell(xs, objectives);
+    optimizer_->AsAskTell()->Tell(xs, objectives);
   }
   for (size_t i = 0; i < xs.size(); ++i) best_.Offer(xs[i], objectives[i]);
   evaluations_ += static_cast<int64_t>(xs.size());
@@ -77,12 +77,12 @@ void AskTellDriver::Tell(const std::vector<Vector>& xs, std::vector<double> obje
 }
 
 StopReason AskTellDriver::ShouldStop() const {
-  if (!loop_) return optimizer_->ShouldStop();
+  if (!loop_) return optimizer_->AsAskTell()->ShouldStop();
   return loop_->finished() ? loop_->result()->stop_reason : StopReason::kNone;
 }
 
 std::string AskTellDriver::StopMessage() const {
-  if (!loop_) return optimizer_->StopMessage();
+  if (!loop_) return optimizer_->AsAskTell()->StopMessage();
   return loop_->finished() ? loop_->result()->message : "";
 }
 

@@ -136,13 +136,13 @@ std::vector<ViewEpisode> RecordEpisodes(const std::vector<ViewJob>& jobs,
   std::exception_ptr error;
   std::mutex mutex;
   auto work = [&]() {
-    std::map<size_t, std::unique_ptr<Problem>> own;  // per group, with recording switched on
+    std::map<size_t, std::unique_ptr<WalkingProblem>> own;  // per group, recording switched on
     for (size_t i = next++; i < tasks.size(); i = next++) {
       try {
         const ViewJob& job = jobs[tasks[i].job];
-        std::unique_ptr<Problem>& slot = own[group[tasks[i].job]];
-        if (!slot) slot = prototypes[group[tasks[i].job]]->Clone();
-        auto& problem = static_cast<WalkingProblem&>(*slot);
+        std::unique_ptr<WalkingProblem>& slot = own[group[tasks[i].job]];
+        if (!slot) slot = prototypes[group[tasks[i].job]]->CloneWalking();
+        WalkingProblem& problem = *slot;
         const uint64_t seed = WalkingProblem::RunSeed(job.seed, tasks[i].run);
         problem.Env().set_record_bodies(true);
         ViewEpisode& e = episodes[i];
