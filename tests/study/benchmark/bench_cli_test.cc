@@ -1,0 +1,402 @@
+// `study bench` end to end: the smoke config, traces, determinism, resume, and bad configs.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "env/config_reader.h"
+#include "study/benchmark/bench.h"
+#include "study/run/csv_table.h"
+#include "tests/study/study_test_util.h"
+
+namespace walkopt::study_test {
+namespace {
+
+class BenchCliTest : public ::testing::Test {
+ protected:
+  std::string Write(const std::string& name, const std::string& text) {
+    WriteFile(dir_ / name, text);
+    return (dir_ / name).string();
+  }
+
+  TempDir tmp_;
+  const fs::path dir_ = tmp_.path();
+};
+
+const std::string kSmoke = SourcePath("configs/bench/smoke.yaml");
+
+// traces.csv against runs.csv: every run has rows, evaluations increase within a run and stay
+// within its budget, each row improves (the smoke problems are minimised), and the last row is
+// the run's best_fitness. No rows for runs runs.csv does not list.
+void ExpectTracesMatchRuns(const fs::path& out) {
+  const CsvTable runs = ReadCsv((out / "runs.csv").string());
+  const CsvTable traces = ReadCsv((out / "traces.csv").string());
+  EXPECT_EQ(traces.header, (std::vector<std::string>{"optimizer", "problem", "seed", "evaluation",
+                                                     "best_fitness"}));
+  std::map<std::string, std::vector<std::pair<int64_t, double>>> by_run;
+  for (size_t i = 0; i < traces.rows.size(); ++i) {
+    const auto& row = traces.rows[i];
+    by_run[row[0] + "," + row[1] + "," + row[2]].emplace_back(
+        static_cast<int64_t>(traces.Number(i, 3)), traces.Number(i, 4));
+  }
+  EXPECT_EQ(by_run.size(), runs.rows.size());
+  for (size_t r = 0; r < runs.rows.size(); ++r) {
+    const auto& row = runs.rows[r];
+    const std::string key = row[runs.Column("optimizer")] + "," + row[runs.Column("problem")] +
+                            "," + row[runs.Column("seed")];
+    const auto it = by_run.find(key);
+    ASSERT_NE(it, by_run.end()) << key;
+    const auto& trace = it->second;
+    ASSERT_FALSE(trace.empty()) << key;
+    EXPECT_GE(trace.front().first, 1) << key;
+    for (size_t i = 1; i < trace.size(); ++i) {
+      EXPECT_GT(trace[i].first, trace[i - 1].first) << key << " row " << i;
+      EXPECT_LT(trace[i].second, trace[i - 1].second) << key << " row " << i;
+    }
+    EXPECT_LE(trace.back().first, runs.Number(r, runs.Column("evaluations"))) << key;
+    EXPECT_EQ(trace.back().second, runs.Number(r, runs.Column("best_fitness"))) << key;
+  }
+}
+
+TEST_F(BenchCliTest, SmokeBenchWritesRunsTablesAndEcdf) {
+  const fs::path out = dir_ / "out";
+  const CliResult o = RunStudyCli("bench " + kSmoke + " --threads 2 --quiet --out " + out.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("| cmaes |"), std::string::npos) << o.out;
+
+  const CsvTable runs = ReadCsv((out / "runs.csv").string());
+  for (const char* c : {"optimizer", "problem", "dim", "seed", "best_fitness", "evaluations",
+                        "evals_to_target", "stop_reason", "wall_s"}) {
+    EXPECT_GE(runs.Column(c), 0) << c;
+  }
+  ASSERT_EQ(runs.rows.size(), 2u * 2u * 2u);  // optimizers x problems x seeds
+  const std::map<std::string, double> targets = {{"sphere", 1e-4}, {"rastrigin", 1.0}};
+  for (size_t r = 0; r < runs.rows.size(); ++r) {
+    const auto& row = runs.rows[r];
+    const double best = runs.Number(r, runs.Column("best_fitness"));
+    const std::string& ett = row[runs.Column("evals_to_target")];
+    EXPECT_EQ(row[runs.Column("dim")], "2");
+    EXPECT_EQ(row[runs.Column("evaluations")], "400");  // no stop at target by default
+    // The run is a success exactly when its final best is at the target.
+    EXPECT_EQ(!ett.empty(), best <= targets.at(row[runs.Column("problem")]));
+    if (!ett.empty()) {
+      EXPECT_LE(std::stoll(ett), 400);
+    }
+  }
+
+  const CsvTable table = ReadCsv((out / "table.csv").string());
+  ASSERT_EQ(table.rows.size(), 4u);
+  for (const char* c :
+       {"best_median", "best_q1", "best_q3", "success_rate", "art", "wall_median_s"}) {
+    EXPECT_GE(table.Column(c), 0) << c;
+  }
+  const std::string md = ReadFile(out / "table.md");
+  EXPECT_NE(md.find("## sphere"), std::string::npos);
+  EXPECT_NE(md.find("## rastrigin"), std::string::npos);
+  EXPECT_NE(md.find("aRT"), std::string::npos);
+  EXPECT_TRUE(IsPng(out / "ecdf.png"));
+  EXPECT_TRUE(IsPng(out / "ecdf_sphere.png"));
+  EXPECT_TRUE(IsPng(out / "ecdf_rastrigin.png"));
+  EXPECT_TRUE(fs::exists(out / "ecdf.gp"));
+
+  ExpectTracesMatchRuns(out);
+  for (const char* problem : {"sphere", "rastrigin"}) {
+    const std::string stem = std::string("convergence_") + problem;
+    EXPECT_TRUE(IsPng(out / (stem + ".png"))) << stem;
+    EXPECT_TRUE(fs::exists(out / (stem + ".dat"))) << stem;
+    const std::string gp = ReadFile(out / (stem + ".gp"));
+    EXPECT_NE(gp.find("title 'cmaes'"), std::string::npos) << gp;
+    EXPECT_NE(gp.find("with lines dt 2"), std::string::npos) << "the target line: " << gp;
+  }
+}
+
+TEST_F(BenchCliTest, RunsAreDeterministicWhateverTheThreadCount) {
+  const CliResult a = RunStudyCli("bench " + kSmoke + " --no-plot --quiet --threads 1 --out " +
+                                  (dir_ / "a").string());
+  const CliResult b = RunStudyCli("bench " + kSmoke + " --no-plot --quiet --threads 2 --out " +
+                                  (dir_ / "b").string());
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  const CsvTable ra = ReadCsv((dir_ / "a/runs.csv").string());
+  const CsvTable rb = ReadCsv((dir_ / "b/runs.csv").string());
+  ASSERT_EQ(ra.rows.size(), rb.rows.size());
+  const int wall = ra.Column("wall_s");
+  for (size_t r = 0; r < ra.rows.size(); ++r) {
+    for (size_t c = 0; c < ra.header.size(); ++c) {
+      if (static_cast<int>(c) != wall) {
+        EXPECT_EQ(ra.rows[r][c], rb.rows[r][c]) << r << "," << c;
+      }
+    }
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "a/ecdf.png"));
+  EXPECT_FALSE(fs::exists(dir_ / "a/convergence_sphere.png"));
+  EXPECT_FALSE(fs::exists(dir_ / "a/convergence_sphere.gp"));
+  // Traces are deterministic too, and written without the figures.
+  EXPECT_EQ(ReadFile(dir_ / "a/traces.csv"), ReadFile(dir_ / "b/traces.csv"));
+  ExpectTracesMatchRuns(dir_ / "a");
+}
+
+TEST_F(BenchCliTest, SummaryMatchesTheRunsByHand) {
+  const BenchConfig config = LoadBenchConfig(kSmoke);
+  EXPECT_EQ(config.seeds, (std::vector<uint64_t>{1, 2}));
+  const std::vector<BenchRun> runs = RunBench(config, 1, nullptr);
+  const std::vector<BenchCell> cells = SummarizeBench(config, runs);
+  ASSERT_EQ(cells.size(), 4u);
+  for (const BenchCell& cell : cells) {
+    std::vector<RunLength> lengths;
+    std::vector<double> best;
+    for (const BenchRun& r : runs) {
+      if (r.optimizer != cell.optimizer || r.problem != cell.problem) continue;
+      lengths.push_back({r.evaluations, r.evals_to_target});
+      best.push_back(r.best_fitness);
+      // The trace ends at the run's best.
+      ASSERT_FALSE(r.trace.empty());
+      EXPECT_DOUBLE_EQ(r.trace.back().best, r.best_fitness);
+    }
+    EXPECT_EQ(cell.runs, 2);
+    EXPECT_DOUBLE_EQ(cell.best.median, Median(best));
+    const double art = AverageRunningTime(lengths);
+    if (std::isinf(art)) {
+      EXPECT_TRUE(std::isinf(cell.art));
+    } else {
+      EXPECT_DOUBLE_EQ(cell.art, art);
+    }
+  }
+}
+
+// runs.csv as if the bench was killed after `n` runs; a marker wall time (12345) shows that
+// the kept rows are not re-run.
+void KeepFirstRuns(const fs::path& out, const CsvTable& reference, size_t n) {
+  const int wall = reference.Column("wall_s");
+  std::ostringstream partial;
+  for (size_t c = 0; c < reference.header.size(); ++c) {
+    partial << (c ? "," : "") << reference.header[c];
+  }
+  partial << "\n";
+  for (size_t r = 0; r < n; ++r) {
+    for (size_t c = 0; c < reference.header.size(); ++c) {
+      partial << (c ? "," : "")
+              << (static_cast<int>(c) == wall ? "12345" : CsvField(reference.rows[r][c]));
+    }
+    partial << "\n";
+  }
+  WriteFile(out / "runs.csv", partial.str());
+}
+
+TEST_F(BenchCliTest, ResumeKeepsFinishedRunsAndRunsTheRest) {
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(RunStudyCli("bench " + kSmoke + " --no-plot --quiet --out " + out.string()).code, 0);
+  const CsvTable reference = ReadCsv((out / "runs.csv").string());
+  const std::string reference_traces = ReadFile(out / "traces.csv");
+  ASSERT_EQ(reference.rows.size(), 8u);
+  const int wall = reference.Column("wall_s");
+  KeepFirstRuns(out, reference, 5);
+  // Markers in the old traces.csv: the first row of the first run (kept, so read back) and of
+  // the last run (re-run, so replaced by its real value).
+  std::vector<std::string> lines = Lines(reference_traces);
+  const std::string last_run = "cmaes,rastrigin,2,";
+  ASSERT_EQ(lines[1].rfind("random,sphere,1,", 0), 0u) << lines[1];
+  lines[1] = lines[1].substr(0, lines[1].rfind(',')) + ",12345";
+  const auto last = std::find_if(lines.begin(), lines.end(), [&](const std::string& line) {
+    return line.rfind(last_run, 0) == 0;
+  });
+  ASSERT_NE(last, lines.end());
+  *last = last->substr(0, last->rfind(',')) + ",54321";
+  std::string marked;
+  for (const std::string& line : lines) marked += line + "\n";
+  WriteFile(out / "traces.csv", marked);
+
+  const CliResult o =
+      RunStudyCli("bench " + kSmoke + " --no-plot --out " + out.string() + " --resume");
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.err.find("resuming: 5 of 8 runs done"), std::string::npos) << o.err;
+  const CsvTable resumed = ReadCsv((out / "runs.csv").string());
+  ASSERT_EQ(resumed.rows.size(), 8u);
+  for (size_t r = 0; r < 8; ++r) {
+    EXPECT_EQ(resumed.rows[r][wall] == "12345", r < 5) << r;
+    for (size_t c = 0; c < resumed.header.size(); ++c) {
+      if (static_cast<int>(c) != wall) {
+        EXPECT_EQ(resumed.rows[r][c], reference.rows[r][c]) << r << "," << c;
+      }
+    }
+  }
+  // The kept runs' traces were read back from the old traces.csv, the others re-run.
+  std::vector<std::string> expected = Lines(reference_traces);
+  expected[1] = lines[1];
+  EXPECT_EQ(Lines(ReadFile(out / "traces.csv")), expected)
+      << "only the kept run's marker differs from the reference";
+  ExpectTracesMatchRuns(out);
+  EXPECT_EQ(o.err.find("traces.csv"), std::string::npos) << o.err;
+
+  // Another config's folder is refused, and left as it was.
+  const std::string other = Write("other.yaml", ReadFile(kSmoke) + "\n# comment only\n");
+  EXPECT_EQ(
+      RunStudyCli("bench " + other + " --no-plot --quiet --resume --out " + out.string()).code,
+      0);  // comments do not change the config
+  const std::string changed =
+      Write("changed.yaml",
+            "bench: smoke\nseeds: 3\nbudget: {max_evaluations: 400}\n"
+            "optimizers: [random]\nproblems: [{type: sphere, dimension: 2}]\n");
+  const std::string runs_before = ReadFile(out / "runs.csv");
+  const CliResult refused =
+      RunStudyCli("bench " + changed + " --quiet --resume --out " + out.string());
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.err.find("--resume: " + out.string() + " holds the results of a different"),
+            std::string::npos)
+      << refused.err;
+  EXPECT_EQ(ReadFile(out / "runs.csv"), runs_before);
+}
+
+TEST_F(BenchCliTest, ResumeWithoutTracesCsvKeepsTheRunsWithoutTraces) {
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(RunStudyCli("bench " + kSmoke + " --no-plot --quiet --out " + out.string()).code, 0);
+  const CsvTable reference = ReadCsv((out / "runs.csv").string());
+  const std::vector<std::string> reference_traces = Lines(ReadFile(out / "traces.csv"));
+  KeepFirstRuns(out, reference, 5);
+  fs::remove(out / "traces.csv");
+
+  const CliResult o =
+      RunStudyCli("bench " + kSmoke + " --quiet --out " + out.string() + " --resume");
+  ASSERT_EQ(o.code, 0) << o.err;
+  const std::string notice = "no " + out.string() + "/traces.csv, so the 5 kept runs have no";
+  ASSERT_NE(o.err.find(notice), std::string::npos) << o.err;
+  EXPECT_EQ(o.err.find(notice, o.err.find(notice) + 1), std::string::npos) << "said once";
+  EXPECT_EQ(ReadCsv((out / "runs.csv").string()).rows.size(), 8u);
+  // Only the three re-run runs have rows, the same as in the full bench.
+  std::vector<std::string> expected = {reference_traces[0]};
+  for (const std::string& line : reference_traces) {
+    if (line.rfind("cmaes,rastrigin,", 0) == 0 || line.rfind("random,rastrigin,2,", 0) == 0) {
+      expected.push_back(line);
+    }
+  }
+  EXPECT_EQ(Lines(ReadFile(out / "traces.csv")), expected);
+  // The convergence figure is drawn from the runs that have traces.
+  EXPECT_TRUE(IsPng(out / "convergence_rastrigin.png"));
+  EXPECT_TRUE(IsPng(out / "convergence_sphere.png"));
+}
+
+// Warm starts name files relative to the repository root, where bin/study runs.
+TEST_F(BenchCliTest, ShippedConfigsValidate) {
+  const fs::path before = fs::current_path();
+  fs::current_path(SourcePath(""));
+  struct Restore {
+    fs::path dir;
+    ~Restore() { fs::current_path(dir); }
+  } restore{before};
+  int checked = 0;
+  for (const auto& item : fs::directory_iterator(SourcePath("configs/bench"))) {
+    if (item.path().extension() != ".yaml") continue;
+    ++checked;
+    const std::string name = item.path().stem().string();
+    const std::string file = item.path().string();
+    const CliResult o = RunStudyCli("bench " + file + " --dry-run --out " + (dir_ / name).string());
+    EXPECT_EQ(o.code, 0) << name << ": " << o.err;
+    EXPECT_NE(o.out.find(" runs of "), std::string::npos) << o.out;
+    EXPECT_FALSE(fs::exists(dir_ / name)) << "a dry run writes nothing";
+  }
+  EXPECT_GE(checked, 6);
+}
+
+// A problem's `start` is every optimizer's warm start: random search's first candidate is the
+// start point, so one evaluation from the sphere's minimum scores exactly 0.
+TEST_F(BenchCliTest, ProblemStartIsEveryOptimizersWarmStart) {
+  const std::string head =
+      "bench: t\nseeds: 2\nbudget: {max_evaluations: 1}\noptimizers: [random]\n";
+  const BenchConfig config = LoadBenchConfig(
+      Write("s.yaml", head + "problems: [{type: sphere, dimension: 2, start: [0, 0]}]\n"));
+  ASSERT_TRUE(config.problems[0].start.has_value());
+  EXPECT_EQ(*config.problems[0].start, (Vector{0, 0}));
+  for (const bool warm : {true, false}) {
+    const std::string file =
+        Write(warm ? "w.yaml" : "c.yaml",
+              head + "problems: [{type: sphere, dimension: 2" +
+                  (warm ? std::string(", start: [0, 0]") : std::string()) + "}]\n");
+    const fs::path out = dir_ / (warm ? "warm" : "cold");
+    const CliResult o = RunStudyCli("bench " + file + " --quiet --out " + out.string());
+    ASSERT_EQ(o.code, 0) << o.err;
+    const CsvTable runs = ReadCsv((out / "runs.csv").string());
+    ASSERT_EQ(runs.rows.size(), 2u);
+    for (size_t r = 0; r < runs.rows.size(); ++r) {
+      const double best = runs.Number(r, runs.Column("best_fitness"));
+      if (warm) {
+        EXPECT_EQ(best, 0.0) << "seed row " << r;
+      } else {
+        EXPECT_GT(best, 0.0) << "seed row " << r;
+      }
+    }
+  }
+}
+
+TEST_F(BenchCliTest, SeedsMayBeACountOrAList) {
+  const std::string head =
+      "bench: t\nbudget: {max_evaluations: 10}\n"
+      "optimizers: [random]\nproblems: [{type: sphere, dimension: 2}]\n";
+  EXPECT_EQ(LoadBenchConfig(Write("a.yaml", head + "seeds: 3\n")).seeds,
+            (std::vector<uint64_t>{1, 2, 3}));
+  EXPECT_EQ(LoadBenchConfig(Write("b.yaml", head + "seeds: [5, 9]\n")).seeds,
+            (std::vector<uint64_t>{5, 9}));
+}
+
+TEST_F(BenchCliTest, BadConfigsAreOneLineExitTwoAndWriteNothing) {
+  const std::string ok_optimizers = "optimizers: [{name: random}]\n";
+  const std::string ok_problems = "problems: [{type: sphere, dimension: 2, target: 1}]\n";
+  const std::string ok_budget = "budget: {max_evaluations: 10}\n";
+  const struct {
+    std::string yaml;
+    std::string expect;
+  } cases[] = {
+      {"bench: x\nseeds: 2\n" + ok_budget + "optimizers: [{name: random}, {name: nosuch}]\n" +
+           ok_problems,
+       "optimizers[1].name: unknown optimizer 'nosuch'"},
+      {"bench: x\nseeds: 2\n" + ok_budget + "optimizers: [{name: cmaes, params: {bogus: 1}}]\n" +
+           ok_problems,
+       "optimizers[0].params.bogus"},
+      {"bench: x\nseeds: 2\n" + ok_budget + ok_optimizers +
+           "problems: [{type: sphere}, {type: shpere}]\n",
+       "problems[1].type: unknown problem type 'shpere'"},
+      {"bench: x\nseeds: 2\n" + ok_optimizers + ok_problems, "budget.max_evaluations"},
+      {"bench: x\nseeds: 0\n" + ok_budget + ok_optimizers + ok_problems, "seeds: a count"},
+      {"bench: x\nseeds: [1, 1]\n" + ok_budget + ok_optimizers + ok_problems,
+       "seeds[1]: duplicate"},
+      {"bench: x\nseedz: 2\nseeds: 2\n" + ok_budget + ok_optimizers + ok_problems,
+       "seedz: unknown key (did you mean 'seeds'?)"},
+      {"bench: x\nseeds: 2\n" + ok_budget + ok_optimizers +
+           "problems: [{type: sphere, target: low}]\n",
+       "problems[0].target: expected a number"},
+      {"bench: x\nseeds: 2\n" + ok_budget + "optimizers: [random, random]\n" + ok_problems,
+       "optimizers[1].label: duplicate optimizer 'random'"},
+      {"bench: x\nseeds: 2\n" + ok_budget + ok_optimizers, "problems: required"},
+      {"bench: x y\nseeds: 2\n" + ok_budget + ok_optimizers + ok_problems, "bench: name must"},
+      {"bench: x\nseeds: 2\n" + ok_budget + ok_optimizers +
+           "problems: [{type: sphere, dimension: 2, start: [1]}]\n",
+       "problems[0].start: has 1 values, the problem has 2 free variables"},
+      {"bench: x\nseeds: 2\n" + ok_budget + ok_optimizers +
+           "problems: [{type: sphere, dimension: 2, start: best.yaml}]\n",
+       "problems[0].start: an individual file needs a walking problem"},
+  };
+  int i = 0;
+  for (const auto& c : cases) {
+    const std::string file = Write("bad" + std::to_string(i++) + ".yaml", c.yaml);
+    const fs::path out = dir_ / "out";
+    const CliResult o = RunStudyCli("bench " + file + " --quiet --out " + out.string());
+    EXPECT_EQ(o.code, 2) << c.yaml << o.err;
+    EXPECT_EQ(NewlineCount(o.err), 1) << o.err;
+    EXPECT_NE(o.err.find(file + ": " + c.expect), std::string::npos) << o.err;
+    EXPECT_FALSE(fs::exists(out)) << c.yaml;
+  }
+  const CliResult missing = RunStudyCli("bench " + (dir_ / "none.yaml").string());
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.err.find("none.yaml: cannot open file"), std::string::npos) << missing.err;
+  const CliResult threads = RunStudyCli("bench " + kSmoke + " --threads many");
+  EXPECT_EQ(threads.code, 2);
+  EXPECT_NE(threads.err.find("--threads"), std::string::npos) << threads.err;
+}
+
+}  // namespace
+}  // namespace walkopt::study_test
