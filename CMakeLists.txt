@@ -36,6 +36,14 @@ macro(walkopt_require pkg debian)
 endmacro()
 
 walkopt_require(Simbody libsimbody-dev)
+# Debian's mujocoConfig.cmake names a qhull include folder no package installs: find the library
+# and header directly.
+find_library(WALKOPT_MUJOCO_LIBRARY mujoco)
+find_path(WALKOPT_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+if(NOT WALKOPT_MUJOCO_LIBRARY OR NOT WALKOPT_MUJOCO_INCLUDE_DIR)
+  message(FATAL_ERROR "walkopt: MuJoCo not found. Install it with: apt-get install libmujoco-dev "
+                      "(or run scripts/install-deps)")
+endif()
 walkopt_require(Eigen3 libeigen3-dev)
 walkopt_require(NLopt libnlopt-cxx-dev)
 walkopt_require(Ceres libceres-dev)

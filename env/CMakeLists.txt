@@ -1,9 +1,10 @@
 file(GLOB WALKOPT_ENV_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(walkopt_env STATIC ${WALKOPT_ENV_SOURCES})
 target_include_directories(walkopt_env PUBLIC ${WALKOPT_SOURCE_DIR})
-target_link_libraries(walkopt_env PUBLIC ${Simbody_LIBRARIES} Eigen3::Eigen yaml-cpp tinyxml2::tinyxml2
+target_link_libraries(walkopt_env PUBLIC ${Simbody_LIBRARIES} ${WALKOPT_MUJOCO_LIBRARY} Eigen3::Eigen yaml-cpp tinyxml2::tinyxml2
                                          nlohmann_json::nlohmann_json)
 target_include_directories(walkopt_env SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
+target_include_directories(walkopt_env SYSTEM PRIVATE ${WALKOPT_MUJOCO_INCLUDE_DIR})
 # Simbody 3.7's headers do not compile as C++20 (C++20's reversed operator== makes its index
 # comparisons ambiguous), so env/ is C++17 and keeps Simbody out of its public headers (pimpl):
 # the C++20 layers above never see a Simbody header.

@@ -62,6 +62,10 @@ void ParseServo(const ConfigReader& r, ServoSettings& s) {
 
 void ParseEnvKeys(const ConfigReader& r, EnvConfig& c) {
   c.profile = ParseRobotProfile(r);
+  c.engine = r.GetString("engine", c.engine);
+  if (c.engine != "simbody" && c.engine != "mujoco") {
+    r.Fail("engine", "must be simbody or mujoco, got '" + c.engine + "'");
+  }
   c.urdf = r.GetString("urdf", c.urdf);
   c.actuated = r.GetStringList("actuated", c.actuated);
   if (r.Has("initial_pose")) {
@@ -152,6 +156,16 @@ void ParseEnvKeys(const ConfigReader& r, EnvConfig& c) {
            "coupled needs integrator.method semi_implicit_euler (walkopt's own "
            "stepper), got '" +
                c.integrator.method + "'");
+  }
+  // MuJoCo steps with its own semi-implicit Euler and gets the servo torques from the coupled
+  // solve only: the other combinations have no MuJoCo counterpart.
+  if (c.engine == "mujoco" && c.integrator.method != "semi_implicit_euler") {
+    r.Child("integrator")
+        .Fail("method",
+              "engine mujoco needs semi_implicit_euler, got '" + c.integrator.method + "'");
+  }
+  if (c.engine == "mujoco" && c.servo_solve != ServoSolve::kCoupled) {
+    r.Fail("servo_solve", "engine mujoco needs servo_solve coupled");
   }
   for (const auto& [joint, servo] : c.servo) {
     if (servo.law == ServoLaw::kVelocity && c.servo_solve != ServoSolve::kCoupled) {

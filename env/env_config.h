@@ -132,6 +132,9 @@ struct EnvConfig {
   // The robot: body, servos and contact (env/robot_profile.h). Settings the profile fixes are
   // filled in by ParseEnvConfig*; the config may not set them itself.
   RobotProfile profile;
+  // Physics engine: simbody (the reference) or mujoco (MuJoCo's rigid-body dynamics and
+  // contact solver, walkopt's servo model; docs/engines.md).
+  std::string engine = "simbody";
   std::string urdf;  // empty -> env/models/nao_h25.urdf
   // Joints driven by servos, in action order. Every other joint is locked at its initial
   // angle and its body merged into the parent. RHipYawPitch is coupled to LHipYawPitch.

@@ -259,6 +259,7 @@ NaoSystem::NaoSystem(const UrdfModel& urdf, const EnvConfig& config)
       joint_body[bb.joint->name] = index[b];
     }
     body_names_.push_back(bb.name);
+    merged_.push_back(Describe(bb, com));
     for (ContactSphere s : bb.spheres) {
       s.body = index[b];
       spheres.push_back(s);
@@ -317,6 +318,28 @@ NaoSystem::NaoSystem(const UrdfModel& urdf, const EnvConfig& config)
     lowest = std::min(lowest, p[2] - c.radius);
   }
   zero_pose_height_ = -lowest;
+}
+
+MergedBody NaoSystem::Describe(const BodyBuild& bb, const Vec3& com) {
+  MergedBody m;
+  m.name = bb.name;
+  m.parent = bb.parent;
+  m.mass = bb.mass;
+  m.com = {com[0], com[1], com[2]};
+  const Mat33 I = bb.inertia_origin - bb.mass * Skew2(com);
+  m.inertia_com = {I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)};
+  m.axis = {0, 0, 1};
+  m.position = {0, 0, 0};
+  m.quaternion = {1, 0, 0, 0};
+  if (bb.joint) {
+    m.joint = bb.joint->name;
+    m.axis = bb.joint->axis;
+    const Vec3& p = bb.X_parent_joint.p();
+    const SimTK::Quaternion q = bb.X_parent_joint.R().convertRotationToQuaternion();
+    m.position = {p[0], p[1], p[2]};
+    m.quaternion = {q[0], q[1], q[2], q[3]};
+  }
+  return m;
 }
 
 void NaoSystem::AddSubtree(const UrdfModel& urdf, const std::string& link_name, int body,

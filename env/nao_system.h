@@ -3,6 +3,7 @@
 
 // Internal to env/: includes Simbody (C++17 only). The public API is env/walking_env.h.
 
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -130,6 +131,19 @@ class PushForce : public SimTK::Force::Custom::Implementation {
   double until_ = -1;
 };
 
+// One body of the merged tree, in plain numbers for another engine (env/mujoco_engine.cc).
+struct MergedBody {
+  std::string name;                  // its first URDF link
+  int parent = -1;                   // index in the tree; -1: the free torso
+  std::string joint;                 // the pin joining it to the parent
+  std::array<double, 3> axis;        // the pin's axis in this body's frame
+  std::array<double, 3> position;    // this body's frame in the parent's at joint angle 0
+  std::array<double, 4> quaternion;  // w, x, y, z
+  double mass = 0;
+  std::array<double, 3> com;          // in this body's frame
+  std::array<double, 6> inertia_com;  // about the com, body axes: xx yy zz xy xz yz
+};
+
 // The NAO as a Simbody MultibodySystem, built once from the URDF and the configuration:
 // free torso, one Pin per actuated joint (coupled HipYawPitch if actuated), every other joint
 // locked at its initial angle and its link merged into the parent body.
@@ -158,6 +172,7 @@ class NaoSystem {
   double total_mass() const { return total_mass_; }
   double zero_pose_torso_height() const { return zero_pose_height_; }
   const ModelGeometry& Geometry() const { return geometry_; }
+  const std::vector<MergedBody>& merged_bodies() const { return merged_; }
 
   // Sets the actuated joints to `angles`, zero velocities, and places the torso upright at
   // x = y = 0 so that the lowest sole point touches the ground.
@@ -166,6 +181,7 @@ class NaoSystem {
  private:
   struct BodyBuild;
   void AddGeometry(const std::vector<BodyBuild>& bodies);
+  static MergedBody Describe(const BodyBuild& bb, const SimTK::Vec3& com);
   void AddSubtree(const UrdfModel& urdf, const std::string& link, int body,
                   const SimTK::Transform& X_body_link, std::vector<BodyBuild>& bodies) const;
 
@@ -185,6 +201,7 @@ class NaoSystem {
   double total_mass_ = 0;
   double zero_pose_height_ = 0;
   ModelGeometry geometry_;
+  std::vector<MergedBody> merged_;
   const EnvConfig& config_;
 };
 

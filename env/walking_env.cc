@@ -9,13 +9,12 @@
 #include <stdexcept>
 #include <string>
 
-#include "env/nao_system.h"
-#include "env/stepper.h"
+#include "env/physics_engine.h"
 #include "env/urdf_model.h"
 
 namespace walkopt {
 
-using SimTK::Vec3;
+using Vec3 = std::array<double, 3>;
 
 double PaperScore(int ticks, double dx, double dy) {
   const double distance = std::sqrt(dx * dx + dy * dy);
@@ -42,6 +41,16 @@ class NoiseSource {
   std::mt19937_64 engine_;
 };
 
+// The vector v (body frame) in the ground frame of the pose x (x, y, z, qw, qx, qy, qz).
+Vec3 Rotate(const std::array<double, 7>& x, const std::array<double, 3>& v) {
+  const double w = x[3], qx = x[4], qy = x[5], qz = x[6];
+  // v + 2 w (q x v) + 2 q x (q x v)
+  const Vec3 c = {qy * v[2] - qz * v[1], qz * v[0] - qx * v[2], qx * v[1] - qy * v[0]};
+  const Vec3 cc = {qy * c[2] - qz * c[1], qz * c[0] - qx * c[2], qx * c[1] - qy * c[0]};
+  return {v[0] + 2 * (w * c[0] + cc[0]), v[1] + 2 * (w * c[1] + cc[1]),
+          v[2] + 2 * (w * c[2] + cc[2])};
+}
+
 }  // namespace
 
 class WalkingEnv::Impl {
@@ -49,8 +58,8 @@ class WalkingEnv::Impl {
   explicit Impl(const EnvConfig& config)
       : config_(config),
         urdf_(LoadUrdf(config.ResolvedUrdf())),
-        nao_(urdf_, config_),
-        stepper_(config_, nao_),
+        engine_(MakePhysicsEngine(config_, urdf_)),
+        nao_(*engine_),
         n_(static_cast<int>(nao_.actuated().size())),
         clamp_targets_(!config_.profile.is_vrep() || config_.profile.vrep.clamp_targets) {}
 
@@ -76,20 +85,16 @@ class WalkingEnv::Impl {
                              nao_.upper()[i]);
       }
     }
-    nao_.contact().set_friction_scale(
-        ns.friction_rel_stddev > 0 ? std::max(0.1, 1.0 + ns.friction_rel_stddev * noise.Normal())
-                                   : 1.0);
-    nao_.push().set(Vec3(0), -1);
-    SimTK::State state = nao_.system().getDefaultState();
-    nao_.Pose(state, pose);
-    nao_.servos().set_targets(pose);
+    const double friction_scale = ns.friction_rel_stddev > 0
+                                      ? std::max(0.1, 1.0 + ns.friction_rel_stddev * noise.Normal())
+                                      : 1.0;
     info_ = {};
     done_ = false;
     torso_.clear();
     bodies_.clear();
     try {
-      stepper_.Initialize(state);
-      if (config_.episode.settle_time > 0) stepper_.Advance(config_.episode.settle_time);
+      nao_.Start(pose, friction_scale);
+      if (config_.episode.settle_time > 0) nao_.Advance(config_.episode.settle_time);
     } catch (const std::exception& e) {
       if (std::getenv("WALKOPT_DEBUG")) std::fprintf(stderr, "reset: %s\n", e.what());
       return BlowUp();
@@ -120,22 +125,21 @@ class WalkingEnv::Impl {
     for (int i = 0; i < n_; ++i) {
       double t = i < static_cast<int>(targets.size()) && std::isfinite(targets[i])
                      ? targets[i]
-                     : nao_.servos().targets()[i];
+                     : nao_.targets()[i];
       if (target_noise > 0) t += target_noise * noise_->Normal();
       clamped[i] = clamp_targets_ ? std::clamp(t, nao_.lower()[i], nao_.upper()[i]) : t;
     }
-    nao_.servos().set_targets(clamped);
     const double tick = config_.episode.control_tick;
     const double t_next = t0_ + (info_.ticks + 1) * tick;
     if (config_.noise.push_stddev > 0) {
-      nao_.push().set(Vec3(config_.noise.push_stddev * noise_->Normal(),
-                           config_.noise.push_stddev * noise_->Normal(), 0),
-                      t_next);
+      nao_.SetPush({config_.noise.push_stddev * noise_->Normal(),
+                    config_.noise.push_stddev * noise_->Normal(), 0},
+                   t_next);
     }
     bool ok = true;
     try {
-      stepper_.TargetsChanged();
-      stepper_.Advance(t_next);
+      nao_.SetTargets(clamped);
+      nao_.Advance(t_next);
     } catch (const std::exception& e) {
       if (std::getenv("WALKOPT_DEBUG")) std::fprintf(stderr, "step: %s\n", e.what());
       ok = false;
@@ -180,64 +184,40 @@ class WalkingEnv::Impl {
     return x < x_best_ - e.ramp_backwards;
   }
 
-  const SimTK::State& State() const { return stepper_.state(); }
-  double Now() const { return State().getTime(); }
+  double Now() const { return nao_.Now(); }
 
   std::vector<double> Observation() const {
     if (info_.blew_up) return std::vector<double>(13 + 2 * n_ + 2, 0.0);
     std::vector<double> o;
     o.reserve(13 + 2 * n_ + 2);
-    const SimTK::State& s = State();
-    nao_.system().realize(s, SimTK::Stage::Velocity);
-    const SimTK::Transform& X = nao_.torso().getBodyTransform(s);
-    const SimTK::Quaternion q = X.R().convertRotationToQuaternion();
-    const SimTK::SpatialVec& v = nao_.torso().getBodyVelocity(s);
-    for (int i = 0; i < 3; ++i) o.push_back(X.p()[i]);
-    for (int i = 0; i < 4; ++i) o.push_back(q[i]);
-    for (int i = 0; i < 3; ++i) o.push_back(v[1][i]);
-    for (int i = 0; i < 3; ++i) o.push_back(v[0][i]);
-    for (int i = 0; i < n_; ++i) o.push_back(JointQ(s, i));
-    for (int i = 0; i < n_; ++i) {
-      o.push_back(nao_.matter()
-                      .getMobilizedBody(nao_.actuated_body(i))
-                      .getOneU(s, SimTK::MobilizerUIndex(0)));
-    }
-    o.push_back(nao_.contact().foot_force(0));
-    o.push_back(nao_.contact().foot_force(1));
+    const TorsoState t = nao_.Torso();
+    o.insert(o.end(), t.position.begin(), t.position.end());
+    o.insert(o.end(), t.quaternion.begin(), t.quaternion.end());
+    o.insert(o.end(), t.velocity.begin(), t.velocity.end());
+    o.insert(o.end(), t.angular.begin(), t.angular.end());
+    for (int i = 0; i < n_; ++i) o.push_back(nao_.JointQ(i));
+    for (int i = 0; i < n_; ++i) o.push_back(nao_.JointU(i));
+    o.push_back(nao_.FootForce(0));
+    o.push_back(nao_.FootForce(1));
     return o;
   }
 
-  double JointQ(const SimTK::State& s, int i) const {
-    return nao_.matter()
-        .getMobilizedBody(nao_.actuated_body(i))
-        .getOneQ(s, SimTK::MobilizerQIndex(0));
-  }
-
-  Vec3 TorsoP() const {
-    const SimTK::State& s = State();
-    nao_.system().realize(s, SimTK::Stage::Position);
-    return nao_.torso().getBodyOriginLocation(s);
-  }
+  Vec3 TorsoP() const { return nao_.Torso().position; }
 
   bool Finite() const {
-    const SimTK::State& s = State();
-    // Raw numbers first: realizing a non-finite state throws inside Simbody.
-    for (int i = 0; i < s.getNQ(); ++i) {
-      if (!std::isfinite(s.getQ()[i])) return false;
-    }
-    for (int i = 0; i < s.getNU(); ++i) {
-      // Runaway energy: no NAO joint or body moves at 1000 rad/s or m/s.
-      if (!std::isfinite(s.getU()[i]) || std::abs(s.getU()[i]) > 1e3) return false;
-    }
+    // Raw numbers first: realizing a non-finite state throws inside Simbody. Runaway energy:
+    // no NAO joint or body moves at 1000 rad/s or m/s.
+    if (!nao_.StateFinite()) return false;
     try {
-      const Vec3 p = TorsoP();
+      const TorsoState t = nao_.Torso();
+      const Vec3& p = t.position;
       // Measured from the ground under the torso: a long ramp run climbs past 10 m of height.
       const double height = p[2] - nao_.terrain().HeightAt(p[0]);
       if (!(height > -1.0 && height < 10.0)) return false;
       // Runaway energy: a NAO's torso never moves at 5 m/s (a fall from standing height lands
       // at ~2.5 m/s); faster means the contact or a stop has thrown the robot, not a gait.
-      nao_.system().realize(s, SimTK::Stage::Velocity);
-      return nao_.torso().getBodyOriginVelocity(s).norm() < 5.0;
+      const Vec3& v = t.velocity;
+      return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) < 5.0;
     } catch (const std::exception&) {
       return false;
     }
@@ -260,27 +240,24 @@ class WalkingEnv::Impl {
     const Vec3 p = TorsoP();
     torso_.push_back({info_.ticks * config_.episode.control_tick, p[0], p[1], p[2]});
     if (!record_bodies_) return;
-    const SimTK::State& s = State();
     BodyPoses poses;
     poses.t = info_.ticks * config_.episode.control_tick;
-    for (SimTK::MobilizedBodyIndex b(1); b < nao_.matter().getNumBodies(); ++b) {
-      const SimTK::Transform& X = nao_.matter().getMobilizedBody(b).getBodyTransform(s);
-      const SimTK::Quaternion q = X.R().convertRotationToQuaternion();
-      poses.poses.push_back({X.p()[0], X.p()[1], X.p()[2], q[0], q[1], q[2], q[3]});
-    }
-    for (const ContactSphere& c : nao_.contact().spheres()) {
-      const Vec3 p = nao_.matter().getMobilizedBody(c.body).getBodyTransform(s) * c.station;
+    const int bodies = static_cast<int>(nao_.body_names().size());
+    for (int b = 0; b < bodies; ++b) poses.poses.push_back(nao_.BodyPose(b));
+    for (const ModelGeometry::Sphere& c : nao_.Geometry().spheres) {
+      const std::array<double, 7>& x = poses.poses[c.body];
+      const Vec3 p = Rotate(x, c.center);
       std::array<double, 3> normal;
-      poses.contacts.push_back(nao_.terrain().Penetration({p[0], p[1], p[2]}, c.radius, normal) >
-                               0);
+      poses.contacts.push_back(nao_.terrain().Penetration({x[0] + p[0], x[1] + p[1], x[2] + p[2]},
+                                                          c.radius, normal) > 0);
     }
     bodies_.push_back(std::move(poses));
   }
 
   EnvConfig config_;
   UrdfModel urdf_;
-  NaoSystem nao_;
-  Stepper stepper_;
+  std::unique_ptr<PhysicsEngine> engine_;
+  PhysicsEngine& nao_;
   std::unique_ptr<NoiseSource> noise_;
   int n_ = 0;
   bool clamp_targets_ = true;  // false: V-REP hands targets past a limit to its controller
@@ -321,8 +298,8 @@ ModelFacts WalkingEnv::Facts() {
   ModelFacts f;
   f.total_mass_kg = impl_->nao_.total_mass();
   f.urdf_links = static_cast<int>(impl_->urdf_.links.size());
-  f.simulated_bodies = impl_->nao_.body_count();
-  f.degrees_of_freedom = impl_->nao_.system().getDefaultState().getNU();
+  f.simulated_bodies = static_cast<int>(impl_->nao_.body_names().size());
+  f.degrees_of_freedom = impl_->nao_.degrees_of_freedom();
   f.actuated_joints = impl_->nao_.actuated();
   f.body_names = impl_->nao_.body_names();
   f.zero_pose_torso_height_m = impl_->nao_.zero_pose_torso_height();
@@ -335,11 +312,11 @@ ModelGeometry WalkingEnv::Geometry() const { return impl_->nao_.Geometry(); }
 
 std::vector<double> WalkingEnv::JointAngles() const {
   std::vector<double> q;
-  for (int i = 0; i < impl_->n_; ++i) q.push_back(impl_->JointQ(impl_->State(), i));
+  for (int i = 0; i < impl_->n_; ++i) q.push_back(impl_->nao_.JointQ(i));
   return q;
 }
 
-std::vector<double> WalkingEnv::JointTorques() const { return impl_->nao_.servos().last_torques(); }
+std::vector<double> WalkingEnv::JointTorques() const { return impl_->nao_.LastTorques(); }
 
 std::array<double, 3> WalkingEnv::TorsoPosition() const {
   if (impl_->info_.blew_up) {
@@ -347,12 +324,11 @@ std::array<double, 3> WalkingEnv::TorsoPosition() const {
     const TorsoSample& last = impl_->torso_.back();
     return {last.x, last.y, last.z};
   }
-  const Vec3 p = impl_->TorsoP();
-  return {p[0], p[1], p[2]};
+  return impl_->TorsoP();
 }
 
 void WalkingEnv::ApplyTorsoPush(const std::array<double, 3>& f, double duration_s) {
-  impl_->nao_.push().set(Vec3(f[0], f[1], f[2]), impl_->Now() + duration_s);
+  impl_->nao_.SetPush(f, impl_->Now() + duration_s);
 }
 
 double WalkingEnv::SimulatedSeconds() const { return impl_->Now(); }

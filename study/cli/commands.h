@@ -12,6 +12,7 @@ void RegisterOptimizeCommand(CLI::App& app, int& exit_code);   // study optimize
 void RegisterStudyCommands(CLI::App& app, int& exit_code);     // run, validate, replay, check
 void RegisterAnalysisCommands(CLI::App& app, int& exit_code);  // bench, plot
 void RegisterViewCommand(CLI::App& app, int& exit_code);       // view
+void RegisterEnginesCommand(CLI::App& app, int& exit_code);    // engines
 
 }  // namespace walkopt
 

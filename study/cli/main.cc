@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   walkopt::RegisterViewCommand(app, exit_code);
   walkopt::RegisterOptimizeCommand(app, exit_code);
   walkopt::RegisterEnvCommands(app, exit_code);
+  walkopt::RegisterEnginesCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

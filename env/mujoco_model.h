@@ -1,0 +1,25 @@
+#ifndef WALKOPT_ENV_MUJOCO_MODEL_H_
+#define WALKOPT_ENV_MUJOCO_MODEL_H_
+
+// Internal to env/: the MuJoCo model of the NAO, written as MJCF from the same merged body tree
+// the Simbody engine simulates (NaoSystem::merged_bodies), so both engines see one robot.
+
+#include <string>
+#include <vector>
+
+#include "env/env_config.h"
+#include "env/nao_system.h"
+
+namespace walkopt {
+
+// MJCF text: a free torso, one hinge per merged body (no MuJoCo limits, damping or armature:
+// the stops belong to walkopt's servo model), the bodies' mass properties as given, one sphere
+// geom per contact sphere (ModelGeometry::spheres order, named "sphere<i>") that collides with
+// the terrain only, and the terrain as MuJoCo planes: z = 0 and, on a ramp, the uphill plane
+// from ramp_start_x (their union is the Terrain's solid). Contacts use MuJoCo's default soft
+// constraint (solref, solimp) and pyramidal friction cones with the config's mu_static.
+std::string MujocoModelXml(const NaoSystem& nao, const EnvConfig& config);
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_ENV_MUJOCO_MODEL_H_

@@ -1,0 +1,114 @@
+// The reference engine: walkopt's NaoSystem (Simbody multibody system, sphere contact and servo
+// forces) advanced by its Stepper.
+
+#include <cmath>
+
+#include "env/nao_system.h"
+#include "env/physics_engine.h"
+#include "env/stepper.h"
+
+namespace walkopt {
+namespace {
+
+using SimTK::Vec3;
+
+class SimbodyEngine : public PhysicsEngine {
+ public:
+  SimbodyEngine(const EnvConfig& config, const UrdfModel& urdf)
+      : nao_(urdf, config), stepper_(config, nao_) {}
+
+  const std::vector<std::string>& actuated() const override { return nao_.actuated(); }
+  const std::vector<double>& lower() const override { return nao_.lower(); }
+  const std::vector<double>& upper() const override { return nao_.upper(); }
+  const std::vector<double>& initial_angles() const override { return nao_.initial_angles(); }
+  const std::vector<std::string>& body_names() const override { return nao_.body_names(); }
+  const ModelGeometry& Geometry() const override { return nao_.Geometry(); }
+  double total_mass() const override { return nao_.total_mass(); }
+  double zero_pose_torso_height() const override { return nao_.zero_pose_torso_height(); }
+  int degrees_of_freedom() const override { return nao_.system().getDefaultState().getNU(); }
+  const Terrain& terrain() const override { return nao_.terrain(); }
+
+  void Start(const std::vector<double>& pose, double friction_scale) override {
+    nao_.contact().set_friction_scale(friction_scale);
+    nao_.push().set(Vec3(0), -1);
+    SimTK::State state = nao_.system().getDefaultState();
+    nao_.Pose(state, pose);
+    nao_.servos().set_targets(pose);
+    stepper_.Initialize(state);
+  }
+  void SetTargets(const std::vector<double>& targets) override {
+    nao_.servos().set_targets(targets);
+    stepper_.TargetsChanged();
+  }
+  const std::vector<double>& targets() const override { return nao_.servos().targets(); }
+  void SetPush(const std::array<double, 3>& f, double until) override {
+    nao_.push().set(Vec3(f[0], f[1], f[2]), until);
+  }
+  void Advance(double t_end) override { stepper_.Advance(t_end); }
+
+  double Now() const override { return State().getTime(); }
+  bool StateFinite() const override {
+    const SimTK::State& s = State();
+    for (int i = 0; i < s.getNQ(); ++i) {
+      if (!std::isfinite(s.getQ()[i])) return false;
+    }
+    for (int i = 0; i < s.getNU(); ++i) {
+      if (!std::isfinite(s.getU()[i]) || std::abs(s.getU()[i]) > 1e3) return false;
+    }
+    return true;
+  }
+  TorsoState Torso() const override {
+    const SimTK::State& s = State();
+    nao_.system().realize(s, SimTK::Stage::Velocity);
+    const SimTK::Transform& X = nao_.torso().getBodyTransform(s);
+    const SimTK::Quaternion q = X.R().convertRotationToQuaternion();
+    const SimTK::SpatialVec& v = nao_.torso().getBodyVelocity(s);
+    TorsoState t;
+    for (int i = 0; i < 3; ++i) {
+      t.position[i] = X.p()[i];
+      t.velocity[i] = v[1][i];
+      t.angular[i] = v[0][i];
+    }
+    for (int i = 0; i < 4; ++i) t.quaternion[i] = q[i];
+    return t;
+  }
+  double JointQ(int i) const override {
+    return Joint(i).getOneQ(State(), SimTK::MobilizerQIndex(0));
+  }
+  double JointU(int i) const override {
+    return Joint(i).getOneU(State(), SimTK::MobilizerUIndex(0));
+  }
+  double FootForce(int foot) const override { return nao_.contact().foot_force(foot); }
+  std::array<double, 7> BodyPose(int b) const override {
+    const SimTK::State& s = State();
+    nao_.system().realize(s, SimTK::Stage::Position);
+    // Mobilized bodies follow Ground in body_names order.
+    const SimTK::Transform& X =
+        nao_.matter().getMobilizedBody(SimTK::MobilizedBodyIndex(b + 1)).getBodyTransform(s);
+    const SimTK::Quaternion q = X.R().convertRotationToQuaternion();
+    return {X.p()[0], X.p()[1], X.p()[2], q[0], q[1], q[2], q[3]};
+  }
+  const std::vector<double>& LastTorques() const override { return nao_.servos().last_torques(); }
+
+ private:
+  const SimTK::State& State() const { return stepper_.state(); }
+  const SimTK::MobilizedBody& Joint(int i) const {
+    return nao_.matter().getMobilizedBody(nao_.actuated_body(i));
+  }
+
+  NaoSystem nao_;
+  Stepper stepper_;
+};
+
+}  // namespace
+
+std::unique_ptr<PhysicsEngine> MakeSimbodyEngine(const EnvConfig& config, const UrdfModel& urdf) {
+  return std::make_unique<SimbodyEngine>(config, urdf);
+}
+
+std::unique_ptr<PhysicsEngine> MakePhysicsEngine(const EnvConfig& config, const UrdfModel& urdf) {
+  if (config.engine == "mujoco") return MakeMujocoEngine(config, urdf);
+  return MakeSimbodyEngine(config, urdf);
+}
+
+}  // namespace walkopt
