@@ -35,6 +35,7 @@ struct EngineCell {
 
 struct GaitRow {
   std::string gait, robot, terrain;
+  bool coupled_override = false;  // pinned to servo_solve diagonal, walked coupled
   std::vector<EngineCell> cells;
 };
 
@@ -58,6 +59,7 @@ EngineCell RunOn(const Individual& individual, const EnginesFlags& f, const std:
   options.seed = f.seed;
   options.threads = f.threads;
   options.settings = f.settings;
+  if (row.coupled_override) options.settings.push_back("env.servo_solve=coupled");
   options.settings.push_back("env.engine=" + engine);
   const auto start = std::chrono::steady_clock::now();
   const ReplayResult r = Replay(individual, options);
@@ -104,7 +106,8 @@ std::string FormatEngineTable(const std::vector<GaitRow>& rows) {
   for (size_t e = 1; e < first.size(); ++e) out << "---|";
   out << "\n";
   for (const GaitRow& row : rows) {
-    out << "| " << row.gait << " | " << row.robot << " | " << row.terrain << " |";
+    out << "| " << row.gait << (row.coupled_override ? " *" : "") << " | " << row.robot << " | "
+        << row.terrain << " |";
     for (const EngineCell& c : row.cells) {
       out << " " << c.falls << "/" << c.runs << " | " << Fixed(c.vx, 3) << " | "
           << Fixed(c.distance, 2) << " | " << Fixed(c.real_time_factor, 1) << " |";
@@ -115,13 +118,22 @@ std::string FormatEngineTable(const std::vector<GaitRow>& rows) {
     }
     out << "\n";
   }
+  bool any = false;
+  for (const GaitRow& row : rows) any |= row.coupled_override;
+  if (any) {
+    out << "\n* pinned to servo_solve diagonal, which only Simbody has: walked with "
+           "servo_solve coupled on every engine.\n";
+  }
   return out.str();
 }
 
 nlohmann::json EngineJson(const std::vector<GaitRow>& rows) {
   nlohmann::json out = nlohmann::json::array();
   for (const GaitRow& row : rows) {
-    nlohmann::json j = {{"gait", row.gait}, {"robot", row.robot}, {"terrain", row.terrain}};
+    nlohmann::json j = {{"gait", row.gait},
+                        {"robot", row.robot},
+                        {"terrain", row.terrain},
+                        {"servo_solve_overridden", row.coupled_override}};
     for (const EngineCell& c : row.cells) {
       j["engines"][c.engine] = {{"runs", c.runs},        {"falls", c.falls},
                                 {"vx_mean", c.vx},       {"distance_mean", c.distance},
@@ -155,6 +167,12 @@ void RegisterEnginesCommand(CLI::App& app, int& exit_code) {
     for (size_t g = 0; g < individuals.size(); ++g) {
       GaitRow row;
       row.gait = individuals[g].name;
+      // MuJoCo takes the coupled servo solve only; a gait pinned to the diagonal one is walked
+      // coupled on every engine, so the columns compare one motor model.
+      ReplayOptions probe;
+      probe.settings = f->settings;
+      row.coupled_override =
+          ReplayProblem(individuals[g], probe)->env_config().servo_solve == ServoSolve::kDiagonal;
       for (const std::string& engine : engines) {
         row.cells.push_back(RunOn(individuals[g], *f, engine, row));
       }
