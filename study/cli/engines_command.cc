@@ -9,9 +9,8 @@
 #include <vector>
 
 #include "env/config_reader.h"
-#include "study/commands.h"
-#include "study/replay.h"
-#include "study/results_writer.h"
+#include "study/cli/commands.h"
+#include "study/walking/replay.h"
 
 namespace walkopt {
 namespace {
