@@ -1,17 +1,17 @@
 name: paper_ramp_best
-source: study paper_ramp, evaluation 1345 (generation 12)
-fitness: 41.777523127412366
+source: study paper_ramp, evaluation 1527 (generation 14)
+fitness: 76.91638063637484
 genes:
-  T: 146.9834469646185
-  A: -0.24386411491169563
-  B: 0.021676738348079982
-  Oc: -0.33590386854494514
-  C: 0.3226060871195511
-  Oj: 1.6587321500670897
-  tj: 0.28712521456204504
-  Dp: 0.37159189600507636
-  Dn: 0.14831767901574072
-  E: -0.06303841405116987
+  T: 395.5316658572644
+  A: -0.6074296903033422
+  B: 0.08883431621056075
+  Oc: -0.3390210595507286
+  C: 1.1652784308576858
+  Oj: 1.6248790159660584
+  tj: 0.16210776381187186
+  Dp: 0.5021465107786665
+  Dn: 0.2530813759183229
+  E: -0.04306834047028829
   th: 0
   Os: 1.57
   ts: 0
@@ -20,6 +20,8 @@ genes:
   Eb: 0
   Ky: 0
   Kl: 0
+  Kp: 0
+  Pr: 0
   Oa: 0
   F: 0
   Fb: 0
@@ -34,6 +36,7 @@ problem:
     fall_drop: 0.15
   noise: {initial_joint_stddev: 0.01, target_stddev: 0.005, friction_rel_stddev: 0.05}
   env:
+    profile: datasheet
     servo_solve: coupled
     integrator:
       step: 0.001

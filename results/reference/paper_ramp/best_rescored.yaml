@@ -1,17 +1,17 @@
 name: paper_ramp_best_rescored
-source: "study rescore of results/paper_ramp: evaluation 1968, validated mean score 40.77161969329167 over 10 runs"
-fitness: 40.77161969329167
+source: "study rescore of results/paper_ramp: evaluation 1936, validated mean score 76.52869059291743 over 10 runs"
+fitness: 76.52869059291743
 genes:
-  T: 499.7360762239517
-  A: 0.4152068651405252
-  B: 0.05815890762634909
-  Oc: -0.6108905132502992
-  C: 0.05965622596781689
-  Oj: 1.6785858557722593
-  tj: 0.26777984816081796
-  Dp: 0.40921918032960336
-  Dn: 0.3996072434883465
-  E: 0
+  T: 81.13020517316016
+  A: -0.224308677201689
+  B: -0.035534679831338734
+  Oc: -0.40607089407549013
+  C: 0.8988935103690594
+  Oj: 1.0906715384469465
+  tj: 0.06100471115607997
+  Dp: 1.045318409647952
+  Dn: 0.007982054544466599
+  E: 0.004060670536828598
   th: 0
   Os: 1.57
   ts: 0
@@ -20,6 +20,8 @@ genes:
   Eb: 0
   Ky: 0
   Kl: 0
+  Kp: 0
+  Pr: 0
   Oa: 0
   F: 0
   Fb: 0
@@ -34,6 +36,7 @@ problem:
     fall_drop: 0.15
   noise: {initial_joint_stddev: 0.01, target_stddev: 0.005, friction_rel_stddev: 0.05}
   env:
+    profile: datasheet
     servo_solve: coupled
     integrator:
       step: 0.001

@@ -18,6 +18,7 @@ problem:
     target_stddev: 0.005
     friction_rel_stddev: 0.05
   env:
+    profile: datasheet
     servo_solve: coupled
     integrator:
       step: 0.001
