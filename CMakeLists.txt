@@ -25,6 +25,11 @@ if(WALKOPT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+option(WALKOPT_TSAN "Build with ThreadSanitizer" OFF)
+if(WALKOPT_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
 
 # Each dependency with the Debian package that provides it.
 macro(walkopt_require pkg debian)
@@ -57,7 +62,10 @@ add_subdirectory(env)
 add_subdirectory(problems)
 add_subdirectory(optimizers)
 add_subdirectory(study)
-add_subdirectory(python)  # -> optimizers, problems; not study
+option(WALKOPT_PYTHON_MODULE "Build the Python package (off in sanitizer builds)" ON)
+if(WALKOPT_PYTHON_MODULE)
+  add_subdirectory(python)  # -> optimizers, problems; not study
+endif()
 
 enable_testing()
 add_subdirectory(tests)

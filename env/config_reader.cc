@@ -1,7 +1,10 @@
 #include "env/config_reader.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 
 namespace walkopt {
@@ -27,6 +30,31 @@ size_t EditDistance(const std::string& a, const std::string& b) {
   return prev[b.size()];
 }
 
+// YAML requires a mapping's keys to be unique, but yaml-cpp keeps every pair and its lookups
+// see only one of them: a pasted second `seed:` would silently win or lose. So every mapping in
+// the file is scanned once, and the second occurrence of a key is an error.
+void CheckUniqueKeys(const YAML::Node& node, const std::string& file, const std::string& path) {
+  if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i) {
+      CheckUniqueKeys(node[i], file, path + "[" + std::to_string(i) + "]");
+    }
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> first_line;
+  for (const auto& kv : node) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "(complex key)";
+    const std::string key_path = path.empty() ? key : path + "." + key;
+    const int line = kv.first.Mark().line + 1;
+    const auto [it, inserted] = first_line.emplace(key, line);
+    if (!inserted) {
+      throw ConfigError(file + ": line " + std::to_string(line) + ": " + key_path +
+                        ": duplicate key (first at line " + std::to_string(it->second) + ")");
+    }
+    CheckUniqueKeys(kv.second, file, key_path);
+  }
+}
+
 }  // namespace
 
 std::string SuggestKey(const std::string& key, const std::vector<std::string>& candidates) {
@@ -49,8 +77,18 @@ ConfigReader::ConfigReader(YAML::Node node, std::string file, std::string path)
       used_(std::make_shared<std::set<std::string>>()) {}
 
 ConfigReader ConfigReader::FromFile(const std::string& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw ConfigError(file + ": is a directory");
+  // A config is a few kilobytes; a multi-megabyte file is a mistake (a results CSV, a binary)
+  // and parsing it would take long and much memory before failing anyway.
+  constexpr uintmax_t kMaxBytes = 4u << 20;
+  const uintmax_t size = std::filesystem::file_size(file, ec);
+  if (!ec && size > kMaxBytes) {
+    throw ConfigError(file + ": too large for a config (" + std::to_string(size) +
+                      " bytes, at most " + std::to_string(kMaxBytes) + ")");
+  }
   std::ifstream in(file);
-  if (!in) throw ConfigError(file + ": cannot open file");
+  if (!in) throw ConfigError(file + ": cannot open file: " + std::strerror(errno));
   YAML::Node root;
   try {
     root = YAML::Load(in);
@@ -58,6 +96,7 @@ ConfigReader ConfigReader::FromFile(const std::string& file) {
     throw ConfigError(file + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
   if (!root.IsMap()) throw ConfigError(file + ": expected a YAML mapping at the top level");
+  CheckUniqueKeys(root, file, "");
   return ConfigReader(root, file);
 }
 

@@ -195,6 +195,7 @@ void ParseEpisode(const ConfigReader& k, EpisodeSettings& e) {
   if (e.control_tick < 0.001 || e.control_tick > 0.2) {
     k.Fail("control_tick", "must be in [0.001, 0.2] s");
   }
+  if (e.time_limit < 0) k.Fail("time_limit", "must be >= 0 s (0 = no time limit)");
   if (e.fall_drop <= 0) k.Fail("fall_drop", "must be > 0");
   if (e.settle_time < 0) k.Fail("settle_time", "must be >= 0");
   if (e.max_distance < 0) k.Fail("max_distance", "must be >= 0");

@@ -88,7 +88,7 @@ struct TerrainSettings {
 
 struct EpisodeSettings {
   double control_tick = 0.025;  // s: targets set once per tick, held between
-  double time_limit = 15.0;     // s; <= 0 means no limit
+  double time_limit = 15.0;     // s; 0 = no limit (env only: a problem needs one)
   double fall_drop = 0.15;      // m below the running maximum torso height
   double ramp_max_drift = 1.0;  // m sideways (|dy|) before a ramp run stops
   double ramp_backwards = 0.3;  // m behind the best x reached that stops a ramp run

@@ -1,6 +1,12 @@
 #include "env/urdf_model.h"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <set>
 #include <sstream>
+#include <vector>
 
 #include <tinyxml2.h>
 
@@ -21,8 +27,9 @@ class UrdfParser {
     if (!text) return fallback;
     std::istringstream in(text);
     Vec3d v{};
-    if (!(in >> v[0] >> v[1] >> v[2])) Fail(where, "expected three numbers, got '" +
-                                                       std::string(text) + "'");
+    if (!(in >> v[0] >> v[1] >> v[2]) || !std::isfinite(v[0] + v[1] + v[2])) {
+      Fail(where, "expected three finite numbers, got '" + std::string(text) + "'");
+    }
     return v;
   }
 
@@ -30,11 +37,34 @@ class UrdfParser {
                      double fallback) const {
     if (!e || !e->Attribute(attr)) return fallback;
     double v;
-    if (e->QueryDoubleAttribute(attr, &v) != tinyxml2::XML_SUCCESS) {
-      Fail(where + "." + attr, "expected a number, got '" + std::string(e->Attribute(attr)) +
-                                   "'");
+    if (e->QueryDoubleAttribute(attr, &v) != tinyxml2::XML_SUCCESS || !std::isfinite(v)) {
+      Fail(where + "." + attr,
+           "expected a finite number, got '" + std::string(e->Attribute(attr)) + "'");
     }
     return v;
+  }
+
+  // A physical inertia matrix is symmetric positive semi-definite and its principal moments obey
+  // the triangle inequality; Simbody asserts on the first and integrates nonsense without the
+  // second, far from the file that caused it.
+  void CheckInertia(const std::array<double, 6>& i, const std::string& where) const {
+    for (double v : i) {
+      if (!std::isfinite(v)) Fail(where, "every entry must be a finite number");
+    }
+    const double xx = i[0], yy = i[1], zz = i[2], xy = i[3], xz = i[4], yz = i[5];
+    const double scale = std::max({xx, yy, zz, 1e-30});
+    const double tol = 1e-9 * scale;
+    const double det =
+        xx * (yy * zz - yz * yz) - xy * (xy * zz - yz * xz) + xz * (xy * yz - yy * xz);
+    if (xx < 0 || yy < 0 || zz < 0 || xx * yy - xy * xy < -tol * scale ||
+        xx * zz - xz * xz < -tol * scale || yy * zz - yz * yz < -tol * scale ||
+        det < -tol * scale * scale) {
+      Fail(where, "not positive semi-definite");
+    }
+    if (xy == 0 && xz == 0 && yz == 0 &&
+        (xx > yy + zz + tol || yy > xx + zz + tol || zz > xx + yy + tol)) {
+      Fail(where, "violates the triangle inequality (each moment <= the sum of the others)");
+    }
   }
 
   UrdfLink ParseLink(const tinyxml2::XMLElement* e) const {
@@ -47,7 +77,9 @@ class UrdfParser {
       const auto* mass = inertial->FirstChildElement("mass");
       if (!mass) Fail(where + ".inertial", "missing <mass>");
       link.mass = ParseDouble(mass, "value", where + ".inertial.mass", 0);
-      if (link.mass < 0) Fail(where + ".inertial.mass", "negative mass");
+      if (!(link.mass >= 0 && std::isfinite(link.mass))) {
+        Fail(where + ".inertial.mass", "must be a finite number >= 0");
+      }
       if (const auto* origin = inertial->FirstChildElement("origin")) {
         link.com = ParseVec3(origin->Attribute("xyz"), where + ".inertial.origin.xyz", {});
         const Vec3d rpy = ParseVec3(origin->Attribute("rpy"), where + ".inertial.origin.rpy", {});
@@ -61,6 +93,7 @@ class UrdfParser {
       for (int i = 0; i < 6; ++i) {
         link.inertia_com[i] = ParseDouble(in, keys[i], where + ".inertial.inertia", 0);
       }
+      CheckInertia(link.inertia_com, where + ".inertial.inertia");
     }
     for (const auto* c = e->FirstChildElement("collision"); c;
          c = c->NextSiblingElement("collision")) {
@@ -126,6 +159,46 @@ class UrdfParser {
   std::string file_;
 };
 
+// One root, every link reached from it exactly once: a link with two parents, a cycle or a
+// detached part would otherwise be dropped or loop in the model builder.
+void CheckTree(const UrdfModel& model, const UrdfParser& parser) {
+  std::map<std::string, std::string> parent_joint;  // child link -> joint
+  std::set<std::string> names;
+  for (const auto& l : model.links) {
+    if (!names.insert(l.name).second) parser.Fail("robot.link[" + l.name + "]", "duplicate link");
+  }
+  names.clear();
+  for (const auto& j : model.joints) {
+    const std::string where = "robot.joint[" + j.name + "]";
+    if (!names.insert(j.name).second) parser.Fail(where, "duplicate joint");
+    if (!model.FindLink(j.parent)) {
+      parser.Fail(where + ".parent", "unknown link '" + j.parent + "'");
+    }
+    if (!model.FindLink(j.child)) parser.Fail(where + ".child", "unknown link '" + j.child + "'");
+    if (!parent_joint.emplace(j.child, j.name).second) {
+      parser.Fail(where + ".child", "link '" + j.child + "' already has a parent (joint '" +
+                                        parent_joint[j.child] + "')");
+    }
+  }
+  const std::string root = model.RootLink();
+  if (root.empty()) parser.Fail("robot", "no root link (the joints form a cycle)");
+  std::set<std::string> reached{root};
+  std::vector<std::string> todo{root};
+  while (!todo.empty()) {
+    const std::string link = todo.back();
+    todo.pop_back();
+    for (const UrdfJoint* j : model.ChildJoints(link)) {
+      if (reached.insert(j->child).second) todo.push_back(j->child);
+    }
+  }
+  for (const auto& l : model.links) {
+    if (!reached.count(l.name)) {
+      parser.Fail("robot.link[" + l.name + "]",
+                  "not connected to the root link '" + root + "' (a cycle or a second tree)");
+    }
+  }
+}
+
 }  // namespace
 
 const UrdfLink* UrdfModel::FindLink(const std::string& n) const {
@@ -184,12 +257,7 @@ UrdfModel LoadUrdf(const std::string& file) {
        e = e->NextSiblingElement("joint")) {
     model.joints.push_back(parser.ParseJoint(e));
   }
-  for (const auto& j : model.joints) {
-    if (!model.FindLink(j.parent) || !model.FindLink(j.child)) {
-      parser.Fail("robot.joint[" + j.name + "]", "refers to an unknown link");
-    }
-  }
-  if (model.RootLink().empty()) parser.Fail("robot", "no root link (the tree has a cycle)");
+  CheckTree(model, parser);
   return model;
 }
 

@@ -1,8 +1,10 @@
 #include "problems/problem.h"
 
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace walkopt {
 
@@ -44,7 +46,20 @@ EvaluationRecord Problem::Evaluate(const std::vector<double>& x, uint64_t seed) 
       return r;
     }
   }
-  EvaluationRecord r = DoEvaluate(x, seed);
+  EvaluationRecord r;
+  // One evaluation that throws (a bad gene combination, a simulator error) is a scored failure
+  // with its message, never the end of the study running it.
+  try {
+    r = DoEvaluate(x, seed);
+  } catch (const std::exception& e) {
+    r = EvaluationRecord();
+    r.fitness = WorstFitness();
+    r.error = std::string("evaluation failed: ") + e.what();
+  } catch (...) {
+    r = EvaluationRecord();
+    r.fitness = WorstFitness();
+    r.error = "evaluation failed: unknown exception";
+  }
   if (!std::isfinite(r.fitness)) {
     r.fitness = WorstFitness();
     if (r.error.empty()) r.error = "objective was not finite";

@@ -32,6 +32,13 @@ std::unique_ptr<WalkingProblem> WalkingProblem::FromConfig(const ConfigReader& p
   const int64_t runs = problem.GetInt("runs", 3);
   if (runs < 1 || runs > 1000) problem.Fail("runs", "must be in [1, 1000]");
   EnvConfig env = ParseEnvConfigSections(problem);
+  // The env accepts 0 (no limit) for callers that step it themselves; a problem runs each
+  // episode to its end, and a gait that stands still would never end.
+  if (!(env.episode.time_limit > 0 && env.episode.time_limit <= 3600)) {
+    problem.Child("episode").Fail("time_limit",
+                                  "must be in (0, 3600] s for the walking problem (0 means no "
+                                  "limit, and an episode that never falls would never end)");
+  }
   GenomeSpec genome = problem.Has("genome") ? GenomeSpec::FromConfig(problem, "genome")
                                             : GenomeSpec::PaperDefault();
   problem.CheckNoUnknownKeys();

@@ -71,3 +71,16 @@ add_test(NAME ProjectLintSelfTest
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/project_lint_selftest.sh
                  ${CMAKE_CURRENT_SOURCE_DIR}/lint/project_lint.sh $<TARGET_FILE:study>)
 set_tests_properties(ProjectLintSelfTest PROPERTIES LABELS "fast;lint" TIMEOUT 120)
+# Reliability (docs/reliability.md): the bad-input corpus runs the real study binary on every
+# case of tests/reliability/bad_input_cases.txt; the fault harness kills and resumes studies
+# (slow); the sanitizer run rebuilds the tree under ASan+UBSan and TSan in build-sanitize*/ (slow).
+add_test(NAME BadInputCorpus
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability/bad_input_corpus.py
+                 $<TARGET_FILE:study>)
+set_tests_properties(BadInputCorpus PROPERTIES LABELS "fast;study;reliability" TIMEOUT 900)
+add_test(NAME FaultHarness
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability/fault_harness.py
+                 $<TARGET_FILE:study> --trials 10)
+set_tests_properties(FaultHarness PROPERTIES LABELS "slow;study;reliability" TIMEOUT 3600)
+add_test(NAME Sanitizers COMMAND ${WALKOPT_SOURCE_DIR}/scripts/sanitize)
+set_tests_properties(Sanitizers PROPERTIES LABELS "slow;reliability" TIMEOUT 14400)

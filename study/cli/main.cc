@@ -1,9 +1,28 @@
-#include <iostream>
-
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "env/config_reader.h"
 #include "study/cli/commands.h"
+
+namespace {
+
+// CLI11 reports a mistyped command as "A subcommand is required"; name it instead.
+std::optional<std::string> UnknownCommandMessage(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return std::nullopt;
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+  const std::string command = argv[1];
+  if (std::find(names.begin(), names.end(), command) != names.end()) return std::nullopt;
+  const std::string hint = walkopt::SuggestKey(command, names);
+  return "unknown command '" + command + "'" +
+         (hint.empty() ? std::string() : " (did you mean '" + hint + "'?)");
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"walkopt study: evolve and evaluate NAO walking gaits in Simbody"};
@@ -19,9 +38,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    // CLI11 returns 0 for --help/--version; any real parse error is bad input (2).
-    return code == 0 ? 0 : 2;
+    // --help and --version print and succeed; a real parse error is bad input: one line, 2.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "study: " << UnknownCommandMessage(app, argc, argv).value_or(e.what())
+              << " (see study --help)\n";
+    return 2;
   } catch (const walkopt::ConfigError& e) {
     std::cerr << "study: " << e.what() << "\n";
     return 2;

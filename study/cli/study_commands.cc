@@ -56,9 +56,11 @@ void RegisterRun(CLI::App& app, int& exit_code) {
   auto flags = std::make_shared<RunFlags>();
   CLI::App* run = app.add_subcommand("run", "Run a study described by a YAML file");
   run->add_option("config", flags->config, "Study YAML file")->required();
-  run->add_option("--threads", flags->threads, "Worker threads (0 = all cores)");
+  run->add_option("--threads", flags->threads, "Worker threads (0 = all cores)")
+      ->check(CLI::NonNegativeNumber);
   run->add_option("--out", flags->out, "Results folder (default: the file's output)");
-  run->add_option("--seed", flags->seed, "Seed (replaces the file's)");
+  run->add_option("--seed", flags->seed, "Seed (replaces the file's)")
+      ->check(CLI::NonNegativeNumber);
   run->add_flag("--resume", flags->resume, "Continue from the folder's last checkpoint");
   run->add_option("--debug-eval-delay-ms", flags->eval_delay_ms,
                   "Debug: sleep this long in every evaluation (kill/resume tests)")

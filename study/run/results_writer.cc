@@ -80,12 +80,20 @@ GenerationStats ComputeStats(const std::vector<double>& fitness, Sense sense) {
 
 void WriteFileAtomic(const std::filesystem::path& path, const std::string& content) {
   const std::filesystem::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
+  bool written = false;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << content;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    if (out) {
+      out << content;
+      out.flush();
+      written = static_cast<bool>(out);
+    }
+  }
+  // A full disk must leave the previous file and no half-written temporary behind.
+  if (!written) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error("cannot write " + path.string() + " (disk full or not writable)");
   }
   std::filesystem::rename(tmp, path);
 }

@@ -84,7 +84,25 @@ class StudyRunner : public Observer {
                         ": was written by a different config; resume with the config (and "
                         "--seed) it was started with");
     }
+    if (c) CheckCsvLengths(*c);
     return c;
+  }
+
+  // Resume cuts each CSV back to the length the checkpoint recorded; a shorter file lost rows
+  // the checkpoint counts (cut, replaced), and extending it would write zeros into results.
+  void CheckCsvLengths(const Checkpoint& c) const {
+    const std::pair<const char*, uint64_t> files[] = {
+        {"evaluations.csv", c.evaluations_csv_bytes}, {"residuals.csv", c.residuals_csv_bytes}};
+    for (const auto& [name, bytes] : files) {
+      const fs::path file = dir_ / name;
+      std::error_code ec;
+      const uint64_t size = fs::exists(file) ? fs::file_size(file, ec) : 0;
+      if (bytes > 0 && size < bytes) {
+        throw ConfigError(file.string() + ": holds " + std::to_string(size) +
+                          " bytes but the checkpoint counts " + std::to_string(bytes) +
+                          ": the file was cut or replaced, so these results cannot be resumed");
+      }
+    }
   }
 
   void Setup(const std::optional<Checkpoint>& checkpoint) {

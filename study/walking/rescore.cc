@@ -47,6 +47,18 @@ std::string Num(double v, int digits) {
   return buf;
 }
 
+// The recorded study's problem type, "" when config.yaml is absent or unreadable (the
+// individual checks that follow then name the problem).
+std::string StudyProblemType(const fs::path& dir) {
+  try {
+    const YAML::Node config = YAML::LoadFile((dir / "config.yaml").string());
+    const YAML::Node type = config["problem"]["type"];
+    return type && type.IsScalar() ? type.Scalar() : "";
+  } catch (const YAML::Exception&) {
+    return "";
+  }
+}
+
 }  // namespace
 
 uint64_t RescoreSelectionSeed(uint64_t study_seed) {
@@ -61,6 +73,10 @@ RescoreReport RunRescore(const std::string& results_dir, const RescoreOptions& o
   if (options.runs < 1) throw ConfigError("--runs: must be >= 1");
   const fs::path dir(results_dir);
   if (!fs::is_directory(dir)) throw ConfigError(results_dir + ": not a results folder");
+  if (const std::string type = StudyProblemType(dir); !type.empty() && type != "walking") {
+    throw ConfigError((dir / "config.yaml").string() +
+                      ": problem.type: rescore needs a walking study, got '" + type + "'");
+  }
   const Individual best = LoadReplayIndividual(results_dir);
   const uint64_t study_seed = StudySeed(dir);
   const CsvTable table = ReadCsv((dir / "evaluations.csv").string());
