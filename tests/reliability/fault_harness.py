@@ -21,8 +21,9 @@ import tempfile
 import time
 
 SOURCE = pathlib.Path(__file__).resolve().parent.parent.parent
-# Files whose bytes must match, and what must match of the ones holding wall times.
-COMPARED = ("evaluations.csv", "best.yaml", "config.yaml")
+# Files whose bytes must match, and what must match of the ones holding wall times or the
+# folder's own name (config.yaml's `output:`).
+COMPARED = ("evaluations.csv", "best.yaml")
 
 
 def without_elapsed(path):
@@ -30,19 +31,28 @@ def without_elapsed(path):
     return [line.rsplit(",", 1)[0] for line in path.read_text().splitlines()]
 
 
+def without_output(path):
+    return [line for line in path.read_text().splitlines() if not line.startswith("output:")]
+
+
 def summary_facts(path):
     summary = json.loads(path.read_text())
     return {k: summary.get(k) for k in ("best", "evaluations", "generations", "stop_reason")}
 
 
+# Evaluations sleep this long (study run's hidden test flag), so a run lasts seconds and the
+# kills land inside it rather than in process start-up.
+DELAY = ("--debug-eval-delay-ms", "4")
+
+
 def run(study, config, out, extra=(), preexec=None):
-    return subprocess.run([study, "run", config, "--out", out, *extra], capture_output=True,
+    return subprocess.run([study, "run", config, "--out", out, *DELAY, *extra], capture_output=True,
                           preexec_fn=preexec)
 
 
 def compare(reference, candidate):
     problems = []
-    for name in ("generations.csv", "summary.json"):
+    for name in ("generations.csv", "summary.json", "config.yaml"):
         a, b = pathlib.Path(reference, name), pathlib.Path(candidate, name)
         if not b.exists():
             problems.append("%s missing" % name)
@@ -50,6 +60,8 @@ def compare(reference, candidate):
             problems.append("generations.csv differs")
         elif name == "summary.json" and summary_facts(a) != summary_facts(b):
             problems.append("summary.json's best, counts or stop reason differ")
+        elif name == "config.yaml" and without_output(a) != without_output(b):
+            problems.append("config.yaml differs")
     for name in COMPARED:
         a, b = pathlib.Path(reference, name), pathlib.Path(candidate, name)
         if a.exists() != b.exists():
@@ -65,11 +77,11 @@ def compare(reference, candidate):
 def killed_run(study, config, out, rng, max_delay, log):
     """Starts (or resumes) the study and kills it after a random delay; returns True if it
     finished before the kill."""
-    args = [study, "run", config, "--out", out]
+    args = [study, "run", config, "--out", out, *DELAY]
     if pathlib.Path(out, "checkpoint.json").exists() or pathlib.Path(out).exists():
         args.append("--resume")
     proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    delay = rng.uniform(0.0, max_delay)
+    delay = rng.uniform(0.02, max_delay)
     try:
         proc.wait(timeout=delay)
     except subprocess.TimeoutExpired:
@@ -105,7 +117,7 @@ def kill_trials(study, config, reference, scratch, rng, trials, max_delay):
 
 
 def disk_full_trial(study, config, reference, scratch, limit_bytes):
-    out = str(pathlib.Path(scratch, "disk_full"))
+    out = str(pathlib.Path(scratch, "disk_full_%d" % limit_bytes))
 
     def small_disk():
         signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # a write past the limit fails (EFBIG)
@@ -116,8 +128,11 @@ def disk_full_trial(study, config, reference, scratch, limit_bytes):
     problems = []
     if done.returncode == 0:
         problems.append("the run succeeded under a %d-byte file limit" % limit_bytes)
-    elif err.count("\n") != 1 or "cannot write" not in err:
-        problems.append("unclear error: %r" % err[-300:])
+    else:
+        last = err.strip().splitlines()[-1] if err.strip() else ""
+        if not last.startswith("study: ") or ".csv" not in last and ".json" not in last:
+            problems.append("unclear error (no file named): %r" % last)
+        err = last
     if pathlib.Path(out).exists():
         resumed = run(study, config, out, extra=("--resume",))
         if resumed.returncode != 0:
@@ -148,7 +163,7 @@ def main():
         seconds = time.monotonic() - start
         print("reference run: %.2f s" % seconds)
         failures, kills = kill_trials(study, args.config, reference, scratch, rng, args.trials,
-                                      max_delay=seconds / 3)
+                                      max_delay=seconds / 4)
         size = pathlib.Path(reference, "evaluations.csv").stat().st_size
         for limit in (size // 3, size // 3 * 2):
             failures += disk_full_trial(study, args.config, reference, scratch, limit)

@@ -7,6 +7,6 @@ threads: 2
 problem: {type: rastrigin, dimension: 6, noise_stddev: 0.01}
 optimizer:
   name: cmaes
-  params: {population: 8}
+  params: {popsize: 8}
 budget:
   max_generations: 150
