@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <memory>
 #include <random>
@@ -58,6 +59,7 @@ inline Tally Check(int count, uint64_t seed) {
     EXPECT_TRUE(std::isfinite(r.fitness)) << "genome " << i;
     if (!r.error.empty()) {
       ++tally.errors;
+      if (tally.errors <= 3 || i % 4 != 3) std::cout << "genome " << i << ": " << r.error << "\n";
       EXPECT_EQ(r.fitness, problem->WorstFitness()) << "genome " << i << ": " << r.error;
       continue;
     }
@@ -68,9 +70,13 @@ inline Tally Check(int count, uint64_t seed) {
       EXPECT_FALSE(run.end_reason.empty()) << "genome " << i;
       tally.falls += run.fell;
       tally.blow_ups += run.blew_up;
-      if (run.blew_up) EXPECT_TRUE(run.fell) << "a blow-up is scored as a fall, genome " << i;
+      if (run.blew_up) {
+        EXPECT_TRUE(run.fell) << "a blow-up is scored as a fall, genome " << i;
+      }
     }
-    if (i % 4 == 3) EXPECT_FALSE(r.error.empty()) << "non-finite genome " << i << " not reported";
+    if (i % 4 == 3) {
+      EXPECT_FALSE(r.error.empty()) << "non-finite genome " << i << " not reported";
+    }
   }
   return tally;
 }
