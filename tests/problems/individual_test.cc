@@ -168,7 +168,7 @@ TEST_F(IndividualTest, LoadErrorsNameFileAndKey) {
     LoadIndividual(missing);
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), missing + ": cannot open file");
+    EXPECT_EQ(std::string(e.what()), missing + ": cannot open file: No such file or directory");
   }
 }
 

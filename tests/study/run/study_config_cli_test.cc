@@ -131,7 +131,7 @@ TEST(StudyConfigCliTest, MissingConfigFileIsAnError) {
   const std::string file = tmp / "absent.yaml";
   const CliResult r = RunStudyCli("run " + Quote(file));
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.err, "study: " + file + ": cannot open file\n");
+  EXPECT_EQ(r.err, "study: " + file + ": cannot open file: No such file or directory\n");
 }
 
 TEST(StudyConfigCliTest, ExistingResultsAreNotOverwrittenWithoutResume) {
