@@ -62,6 +62,7 @@ void ParseServo(const ConfigReader& r, ServoSettings& s) {
 
 void ParseEnvKeys(const ConfigReader& r, EnvConfig& c) {
   c.profile = ParseRobotProfile(r);
+  RejectProfileOverrides(r, c.profile);
   c.engine = r.GetString("engine", c.engine);
   if (c.engine != "simbody" && c.engine != "mujoco") {
     r.Fail("engine", "must be simbody or mujoco, got '" + c.engine + "'");

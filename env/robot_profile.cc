@@ -73,10 +73,15 @@ RobotProfile ParseRobotProfile(const ConfigReader& env) {
   return profile;
 }
 
+void RejectProfileOverrides(const ConfigReader& env, const RobotProfile& profile) {
+  if (!profile.is_vrep()) return;
+  RejectOverridden(env, {"urdf", "servo", "servo_kp_scale", "servo_line", "contact"}, "vrep_nao");
+}
+
 void ApplyRobotProfile(const ConfigReader& env, const ConfigReader& episode, EnvConfig& c) {
   if (!c.profile.is_vrep()) return;
   const VrepNaoProfile& p = c.profile.vrep;
-  RejectOverridden(env, {"urdf", "servo", "servo_kp_scale", "servo_line", "contact"}, "vrep_nao");
+  RejectProfileOverrides(env, c.profile);
   RejectOverridden(episode, {"settle_time"}, "vrep_nao");
   if (c.servo_solve != ServoSolve::kCoupled || c.integrator.method != "semi_implicit_euler") {
     env.Fail(env.Has("servo_solve") ? "servo_solve" : "integrator.method",

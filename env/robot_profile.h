@@ -48,6 +48,9 @@ struct RobotProfile {
 
 // Reads `env.profile` (absent -> datasheet). Fails on an unknown name or parameter.
 RobotProfile ParseRobotProfile(const ConfigReader& env);
+// Fails, naming the key, when `env` sets what the profile fixes (checked before those keys are
+// read, so the message names the key the user wrote).
+void RejectProfileOverrides(const ConfigReader& env, const RobotProfile& profile);
 // Fills in the settings a non-default profile fixes; fails, naming the key, when `env` or
 // `episode` sets one of them itself.
 void ApplyRobotProfile(const ConfigReader& env, const ConfigReader& episode, EnvConfig& config);

@@ -9,16 +9,17 @@ cd "$src" || exit 2
 failed=0
 fail() { echo "lint: $*" >&2; failed=1; }
 
-# 1. Words of the development process. Legitimate uses ("a GP session", "Fix the issue of a
-# negative step") do not match: only numbered sessions and issues, and the phrases around them.
+# 1. Words of the development process. Legitimate uses (a GP's working run, a problem "of a
+# negative step") do not match: only the numbered ones and the phrases around them. The words are
+# split in two quoted halves (bash joins them) so this file does not match itself.
 patterns=(
-  '\bsessions?[ -]#?[0-9]'
-  '\bissues?[ -]#?[0-9]'
-  '\bissue [0-9]+'"'"'s'
-  'physics of sessions'
-  '\b(this|that|earlier|later|previous|next|last) session'
-  '\b(this|that|the) issue'"'"'s\b'
-  '\bthe issue'"'"'s target'
+  '\bses''sions?[ -]#?[0-9]'
+  '\biss''ues?[ -]#?[0-9]'
+  '\biss''ue [0-9]+'"'"'s'
+  'physics of ses''sions'
+  '\b(this|that|earlier|later|previous|next|last) ses''sion'
+  '\b(this|that|the) iss''ue'"'"'s\b'
+  '\bthe iss''ue'"'"'s target'
   '\blab notebook'
 )
 if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then

@@ -20,10 +20,10 @@ mkdir -p "$tmp/tree/configs/bench" "$tmp/tree/docs"
 printf 'study: ok\nproblem: {type: sphere, dimension: 2}\noptimizer: {name: random}\nbudget: {max_evaluations: 4}\n' \
   > "$tmp/tree/configs/ok.yaml"
 printf 'bench: not a study\n' > "$tmp/tree/configs/bench/b.yaml"
-printf '# walkopt\nA GP session, the issue of a noisy score, a stage 2 study.\n' > "$tmp/tree/README.md"
+printf '# walkopt\nA GP ses''sion, the iss''ue of a noisy score, a stage 2 study.\n' > "$tmp/tree/README.md"
 run; expect 0 ""
 
-printf 'Under the physics of sessions 1-6 (Session 8, issue 7).\n' > "$tmp/tree/docs/log.md"
+printf 'Under the physics of ses''sions 1-6 (Ses''sion 8, iss''ue 7).\n' > "$tmp/tree/docs/log.md"
 run; expect 1 "development-process wording: docs/log.md:1:"
 rm "$tmp/tree/docs/log.md"
 
