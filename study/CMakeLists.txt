@@ -4,7 +4,8 @@
 #   <- cli (the `study` commands).
 function(walkopt_study_library name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cc)
-  list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cc)
+  list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cc
+       ${CMAKE_CURRENT_SOURCE_DIR}/run/cluster_mpi.cc ${CMAKE_CURRENT_SOURCE_DIR}/run/cluster_serial.cc)
   add_library(${name} STATIC ${sources})
   target_include_directories(${name} PUBLIC ${WALKOPT_SOURCE_DIR})
   target_link_libraries(${name} PUBLIC ${ARGN})
@@ -12,6 +13,14 @@ endfunction()
 
 walkopt_study_library(walkopt_study_run run walkopt_optimizers walkopt_problems
                       nlohmann_json::nlohmann_json yaml-cpp Threads::Threads)
+# The cluster: MPI when the build has it (WALKOPT_MPI), otherwise one process that refuses a
+# launch of several ranks.
+if(WALKOPT_MPI)
+  target_sources(walkopt_study_run PRIVATE run/cluster_mpi.cc)
+  target_link_libraries(walkopt_study_run PUBLIC MPI::MPI_CXX)
+else()
+  target_sources(walkopt_study_run PRIVATE run/cluster_serial.cc)
+endif()
 walkopt_study_library(walkopt_study_walking walking walkopt_study_run)
 walkopt_study_library(walkopt_study_benchmark benchmark walkopt_study_run)
 walkopt_study_library(walkopt_study_cli cli walkopt_study_walking walkopt_study_benchmark

@@ -1,13 +1,13 @@
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <iostream>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
 #include "env/config_reader.h"
 #include "study/cli/commands.h"
+#include "study/run/cluster.h"
 
 namespace {
 
@@ -23,9 +23,7 @@ std::optional<std::string> UnknownCommandMessage(const CLI::App& app, int argc, 
          (hint.empty() ? std::string() : " (did you mean '" + hint + "'?)");
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int RunCommand(int argc, char** argv) {
   CLI::App app{"walkopt study: evolve and evaluate NAO walking gaits in Simbody"};
   app.name("study");
   app.set_version_flag("--version", std::string("walkopt ") + WALKOPT_VERSION);
@@ -52,5 +50,23 @@ int main(int argc, char** argv) {
     std::cerr << "study: error: " << e.what() << "\n";
     return 1;
   }
+  return exit_code;
+}
+
+}  // namespace
+
+// Under mpirun, rank 0 runs the command and the other ranks serve its evaluations.
+int main(int argc, char** argv) {
+  if (const std::optional<std::string> refused = walkopt::cluster::Start(&argc, &argv)) {
+    if (!refused->empty()) std::cerr << "study: " << *refused << "\n";
+    return 2;
+  }
+  if (walkopt::cluster::Rank() != 0) return walkopt::cluster::Serve();
+  const int exit_code = RunCommand(argc, argv);
+  if (exit_code == 1 && walkopt::cluster::Size() > 1) {
+    // Other ranks may still be busy with a failed run's tasks: end them all.
+    walkopt::cluster::Abort(exit_code);
+  }
+  walkopt::cluster::Stop(exit_code);
   return exit_code;
 }

@@ -1,5 +1,7 @@
 #include "study/run/config.h"
 
+#include <sched.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -266,6 +268,9 @@ std::string EmitYaml(const YAML::Node& node) {
 
 int ResolveThreads(int configured) {
   if (configured > 0) return configured;
+  // The cores this process may run on: under mpirun, each rank is bound to its own.
+  cpu_set_t cpus;
+  if (sched_getaffinity(0, sizeof cpus, &cpus) == 0) return std::max(1, CPU_COUNT(&cpus));
   return std::max(1u, std::thread::hardware_concurrency());
 }
 

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "optimizers/types.h"
@@ -11,16 +12,23 @@
 
 namespace walkopt {
 
-// Evaluates batches of genomes on a pool of worker threads, each owning its own Clone() of the
-// problem (and so its own Simbody system). Evaluation i of a study always gets the seed
-// DeriveSeed(base_seed, first_index + i), so results do not depend on the thread count.
+// Evaluates batches of genomes on a pool of worker threads (and, under mpirun, the other
+// ranks' threads), each owning its own Clone() of the problem (and so its own Simbody system).
+// Evaluation i of a study always gets the seed DeriveSeed(base_seed, first_index + i), so
+// results depend on neither the thread nor the rank count.
 class ParallelEvaluator {
  public:
   ParallelEvaluator(const Problem& prototype, int threads);  // threads <= 0: all cores
   ~ParallelEvaluator();
   std::vector<EvaluationRecord> Evaluate(const std::vector<Vector>& xs, uint64_t base_seed,
                                          int64_t first_index);
+  // Evaluation slots: this process's threads and, once distributed, the other ranks'.
   int threads() const;
+  int ranks() const;
+  // Under mpirun, rank 0 also hands evaluations to the other ranks, which rebuild the problem
+  // from `spec` (task_server.h) with `threads_per_rank` threads each. Without a launch of
+  // several ranks it does nothing. Call set_eval_delay_ms first for the delay to reach them.
+  void Distribute(const nlohmann::json& spec, int threads_per_rank);
   const Problem& prototype() const;
 
   // Called from the calling thread while a batch runs, at most every `interval_s`, with the

@@ -115,9 +115,10 @@ void ProgressRecorder::OnStart(const RunStart& start) {
   dir_ = start.dir.string();
   std::ostringstream line;
   line << "study " << config.name << ": " << config.optimizer_name << " on "
-       << config.problem->Name() << " (" << config.problem->Dimension()
-       << " variables), budget " << config.DescribeBudget() << ", " << start.threads
-       << " threads -> " << dir_;
+       << config.problem->Name() << " (" << config.problem->Dimension() << " variables), budget "
+       << config.DescribeBudget() << ", " << start.threads << " threads"
+       << (start.ranks > 1 ? " on " + std::to_string(start.ranks) + " ranks" : "") << " -> "
+       << dir_;
   reporter_.Line(line.str());
   if (const std::optional<Checkpoint>& c = start.resumed_from) {
     reporter_.Line("resuming after generation " + std::to_string(c->generations) + " (" +

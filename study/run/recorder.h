@@ -19,8 +19,9 @@ namespace walkopt {
 struct RunStart {
   const StudyConfig& config;
   const std::filesystem::path& dir;
-  int threads;                                    // evaluator threads actually used
+  int threads;                                    // evaluation slots: threads of every rank
   const std::optional<Checkpoint>& resumed_from;  // set on --resume
+  int ranks = 1;                                  // processes of an mpirun launch
 };
 
 // One finished generation: its evaluations in order, its statistics, and the run's state

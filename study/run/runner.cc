@@ -12,6 +12,7 @@
 #include "study/run/problem_objective.h"
 #include "study/run/progress.h"
 #include "study/run/results_writer.h"
+#include "study/run/task_server.h"
 
 namespace walkopt {
 namespace {
@@ -91,8 +92,8 @@ class StudyRunner : public Observer {
   // Resume cuts each CSV back to the length the checkpoint recorded; a shorter file lost rows
   // the checkpoint counts (cut, replaced), and extending it would write zeros into results.
   void CheckCsvLengths(const Checkpoint& c) const {
-    const std::pair<const char*, uint64_t> files[] = {
-        {"evaluations.csv", c.evaluations_csv_bytes}, {"residuals.csv", c.residuals_csv_bytes}};
+    const std::pair<const char*, uint64_t> files[] = {{"evaluations.csv", c.evaluations_csv_bytes},
+                                                      {"residuals.csv", c.residuals_csv_bytes}};
     for (const auto& [name, bytes] : files) {
       const fs::path file = dir_ / name;
       std::error_code ec;
@@ -112,6 +113,7 @@ class StudyRunner : public Observer {
     optimizer_->Initialize({config_.problem->Lower(), config_.problem->Upper()}, config_.seed);
     evaluator_ = std::make_unique<ParallelEvaluator>(*config_.problem, config_.threads);
     evaluator_->set_eval_delay_ms(options_.eval_delay_ms);
+    evaluator_->Distribute(ProblemSpec(config_.problem_node), config_.threads);
     evaluator_->set_progress(
         [this](int64_t done, int64_t) {
           const int64_t evaluations =
@@ -133,7 +135,7 @@ class StudyRunner : public Observer {
     recorders_ = {evaluations_.get(), &generations_};
     recorders_.insert(recorders_.end(), options_.recorders.begin(), options_.recorders.end());
     recorders_.insert(recorders_.end(), {&results_, checkpoint_.get(), &progress_});
-    const RunStart start{config_, dir_, evaluator_->threads(), checkpoint};
+    const RunStart start{config_, dir_, evaluator_->threads(), checkpoint, evaluator_->ranks()};
     for (RunRecorder* r : recorders_) r->OnStart(start);
   }
 
