@@ -84,3 +84,11 @@ add_test(NAME FaultHarness
 set_tests_properties(FaultHarness PROPERTIES LABELS "slow;study;reliability" TIMEOUT 3600)
 add_test(NAME Sanitizers COMMAND ${WALKOPT_SOURCE_DIR}/scripts/sanitize)
 set_tests_properties(Sanitizers PROPERTIES LABELS "slow;reliability" TIMEOUT 14400)
+# Distributed evaluation under a real mpirun (2 ranks, oversubscribed, allowed as root as CI
+# runs): layouts compared byte for byte, a killed rank resumed, a hung rank reported.
+if(WALKOPT_MPI)
+  add_test(NAME MpiStudyTest
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study/run/mpi_study_test.py
+                   $<TARGET_FILE:study> ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(MpiStudyTest PROPERTIES LABELS "fast;study;mpi" TIMEOUT 600 RUN_SERIAL ON)
+endif()

@@ -109,8 +109,11 @@ std::optional<Message> Receive(int source, int tag, double wait_s) {
   }
 }
 
-// Bumped by every Connect: the other ranks hold the last spec set up only.
+// The other ranks hold the last setup only; Connect with the same one (a rescore's replays of
+// one study) reuses it rather than rebuilding every rank's problem.
 int64_t g_setup_generation = 0;
+nlohmann::json g_last_setup;
+std::map<int, int> g_last_capacity;
 int64_t g_next_ticket = 0;
 
 class MpiRemoteWorkers : public RemoteWorkers {
@@ -169,11 +172,18 @@ class MpiRemoteWorkers : public RemoteWorkers {
   };
 
   void SetUp() {
-    generation_ = ++g_setup_generation;
-    for (int r = 1; r < g_size; ++r) TheSender().Send(r, kSetup, setup_);
-    capacity_.clear();
     in_flight_.clear();
     outstanding_.clear();
+    if (g_setup_generation > 0 && setup_ == g_last_setup) {
+      generation_ = g_setup_generation;
+      capacity_ = g_last_capacity;
+      for (const auto& [rank, capacity] : capacity_) in_flight_[rank] = 0;
+      return;
+    }
+    generation_ = ++g_setup_generation;
+    g_last_setup = nlohmann::json();  // until every rank has answered
+    for (int r = 1; r < g_size; ++r) TheSender().Send(r, kSetup, setup_);
+    capacity_.clear();
     for (int r = 1; r < g_size; ++r) {
       std::optional<Message> m = Receive(r, kReady, timeout_s_);
       if (!m) {
@@ -187,15 +197,19 @@ class MpiRemoteWorkers : public RemoteWorkers {
       capacity_[r] = m->body.at("threads").get<int>();
       in_flight_[r] = 0;
     }
+    g_last_setup = setup_;
+    g_last_capacity = capacity_;
   }
 
   void CheckHang() const {
     const Clock::time_point now = Clock::now();
     for (const auto& [ticket, f] : outstanding_) {
       if (std::chrono::duration<double>(now - f.sent).count() > timeout_s_) {
-        throw std::runtime_error("rank " + std::to_string(f.rank) + " has not answered task " +
-                                 std::to_string(f.task) + " for " + FormatSeconds() +
-                                 " (WALKOPT_RANK_TIMEOUT_S)");
+        throw std::runtime_error(
+            "rank " + std::to_string(f.rank) + " has not answered task " + std::to_string(f.task) +
+            " for " + FormatSeconds() +
+            " (WALKOPT_RANK_TIMEOUT_S); the results folder keeps its last checkpoint, --resume "
+            "continues it");
       }
     }
   }

@@ -101,6 +101,8 @@ class BatchState {
  private:
   void Feed() {
     while (batch_.remote->HasFreeSlot()) {
+      // next_ only grows: once past first_remote_task, every later Take() is too.
+      if (next_.load() < batch_.first_remote_task) return;
       const int64_t task = Take();
       if (task < 0) return;
       batch_.remote->Submit(task, batch_.request(task));

@@ -19,6 +19,7 @@ struct TaskBatch {
   int local_workers = 1;
   std::function<void(int64_t task, int worker)> run_local;
   RemoteWorkers* remote = nullptr;
+  int64_t first_remote_task = 0;  // tasks before it run here only
   std::function<nlohmann::json(int64_t task)> request;
   std::function<void(int64_t task, const nlohmann::json& answer)> accept;
   // Called from the calling thread at most every interval_s with the tasks done so far.

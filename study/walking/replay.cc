@@ -1,19 +1,17 @@
 #include "study/walking/replay.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
-#include <exception>
 #include <filesystem>
 #include <fstream>
-#include <mutex>
-#include <thread>
 
 #include "env/config_reader.h"
 #include "env/walking_env.h"
 #include "problems/registry.h"
 #include "study/run/config.h"
 #include "study/run/results_writer.h"
+#include "study/run/task_scheduler.h"
+#include "study/run/task_server.h"
 
 namespace walkopt {
 namespace {
@@ -179,29 +177,28 @@ ReplayResult Replay(const Individual& individual, const ReplayOptions& options) 
   result.runs.resize(static_cast<size_t>(runs));
 
   const int workers = std::min(runs, ResolveThreads(options.threads));
-  std::atomic<int> next{0};
-  std::exception_ptr error;
-  std::mutex mutex;
-  auto work = [&]() {
-    std::unique_ptr<WalkingProblem> own = prototype->CloneWalking();
-    WalkingProblem& problem = *own;
-    for (int r = next++; r < runs; r = next++) {
-      try {
-        const uint64_t seed = WalkingProblem::RunSeed(options.seed, r);
-        result.runs[static_cast<size_t>(r)] =
-            r == 0 ? RunFirst(problem, individual.genes, seed, options, &result.joints)
-                   : problem.RunEpisode(individual.genes, seed);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!error) error = std::current_exception();
-      }
-    }
+  std::vector<std::unique_ptr<WalkingProblem>> clones;
+  for (int w = 0; w < workers; ++w) clones.push_back(prototype->CloneWalking());
+  // Under mpirun the other ranks walk runs 1.. too; run 0 (traces, recordings) stays here.
+  const std::unique_ptr<RemoteWorkers> remote =
+      runs > 1 ? RemoteWorkers::Connect(EpisodeSpec(*prototype), options.threads) : nullptr;
+  auto seed = [&](int64_t r) { return WalkingProblem::RunSeed(options.seed, static_cast<int>(r)); };
+  TaskBatch batch;
+  batch.total = runs;
+  batch.local_workers = workers;
+  batch.first_remote_task = 1;
+  batch.run_local = [&](int64_t r, int worker) {
+    WalkingProblem& problem = *clones[static_cast<size_t>(worker)];
+    result.runs[static_cast<size_t>(r)] =
+        r == 0 ? RunFirst(problem, individual.genes, seed(r), options, &result.joints)
+               : problem.RunEpisode(individual.genes, seed(r));
   };
-  std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  batch.remote = remote.get();
+  batch.request = [&](int64_t r) { return EpisodeRequest(individual.genes, seed(r)); };
+  batch.accept = [&](int64_t r, const nlohmann::json& answer) {
+    result.runs[static_cast<size_t>(r)] = RunFromAnswer(answer);
+  };
+  RunTasks(batch);
 
   double sum = 0;
   for (const auto& r : result.runs) sum += r.score;
