@@ -4,7 +4,6 @@
 #include "study/benchmark/bench.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -12,10 +11,12 @@
 #include <thread>
 
 #include "optimizers/registry.h"
+#include "study/benchmark/bench_jobs.h"
 #include "study/run/config.h"
 #include "study/run/parallel_evaluator.h"
 #include "study/run/problem_objective.h"
 #include "study/run/results_writer.h"
+#include "study/run/task_scheduler.h"
 
 namespace walkopt {
 
@@ -105,64 +106,48 @@ std::vector<BenchRun> RunBench(const BenchConfig& config, int threads, std::ostr
     }
     return out;
   };
-  std::atomic<size_t> next{0};
   std::mutex mutex;  // guards rows, finished, done and the log
-  auto work = [&] {
-    for (size_t i = next.fetch_add(1); i < jobs.size(); i = next.fetch_add(1)) {
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (finished[i]) continue;
-      }
-      const Job& job = jobs[i];
-      const BenchProblem& problem = config.problems[job.problem];
-      const BenchOptimizer& spec = config.optimizers[job.optimizer];
-      BenchRun row;  // filled here, stored under the lock: on_run reads all rows
-      row.optimizer = spec.label;
-      row.problem = problem.label;
-      row.dimension = problem.problem->Dimension();
-      row.seed = job.seed;
-      Budget budget;
-      budget.max_evaluations = config.max_evaluations;
-      std::optional<double> objective_target;
-      if (problem.target) {
-        objective_target = MinimizedObjective(problem.problem->sense(), *problem.target);
-      }
-      if (config.stop_at_target) budget.target = objective_target;
-      try {
-        std::unique_ptr<Optimizer> optimizer = MakeOptimizer(spec.name, spec.params);
-        optimizer->SetStartPoint(problem.start);
-        TracedRun run = RunTraced(*problem.problem, *optimizer, job.seed, budget, eval_threads);
-        row.best_fitness = run.best_fitness;
-        row.evaluations = run.result.evaluations;
-        row.stop_reason = run.result.stop_reason;
-        row.wall_seconds = run.result.wall_seconds;
-        row.message = run.result.message;
-        if (objective_target)
-          row.evals_to_target = EvaluationsToTarget(run.trace, *objective_target);
-        row.trace = std::move(run.trace);
-      } catch (const std::exception& e) {
-        row.stop_reason = StopReason::kFailure;
-        row.message = e.what();
-        row.best_fitness = problem.problem->WorstFitness();
-      }
-      std::lock_guard<std::mutex> lock(mutex);
-      rows[i] = std::move(row);
-      finished[i] = true;
-      ++done;
-      if (on_run) on_run(finished_rows());
-      if (log) {
-        const BenchRun& r = rows[i];
-        *log << "[" << done << "/" << jobs.size() << "] " << r.optimizer << " on " << r.problem
-             << " seed " << r.seed << ": best " << r.best_fitness << " after " << r.evaluations
-             << " evaluations (" << ToString(r.stop_reason) << ", " << r.wall_seconds << " s)\n"
-             << std::flush;
-      }
+  auto store = [&](size_t i, BenchRun row) {
+    std::lock_guard<std::mutex> lock(mutex);
+    rows[i] = std::move(row);
+    finished[i] = true;
+    ++done;
+    if (on_run) on_run(finished_rows());
+    if (log) {
+      const BenchRun& r = rows[i];
+      *log << "[" << done << "/" << jobs.size() << "] " << r.optimizer << " on " << r.problem
+           << " seed " << r.seed << ": best " << r.best_fitness << " after " << r.evaluations
+           << " evaluations (" << ToString(r.stop_reason) << ", " << r.wall_seconds << " s)\n"
+           << std::flush;
     }
   };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < run_threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+  // The runs still to do, in the bench's order; under mpirun the other ranks take whole runs.
+  std::vector<size_t> todo;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    if (!finished[i]) todo.push_back(i);
+  }
+  const std::unique_ptr<RemoteWorkers> remote =
+      RemoteWorkers::Connect(nlohmann::json::object(), threads);
+  TaskBatch batch;
+  batch.total = static_cast<int64_t>(todo.size());
+  batch.local_workers = run_threads;
+  auto job_of = [&](int64_t task) -> const Job& { return jobs[todo[static_cast<size_t>(task)]]; };
+  batch.run_local = [&](int64_t task, int) {
+    const Job& job = job_of(task);
+    store(todo[static_cast<size_t>(task)],
+          RunBenchJob(config.problems[job.problem], config.optimizers[job.optimizer], job.seed,
+                      config.max_evaluations, config.stop_at_target, eval_threads));
+  };
+  batch.remote = remote.get();
+  batch.request = [&](int64_t task) {
+    const Job& job = job_of(task);
+    return BenchJobRequest(config.problems[job.problem], config.optimizers[job.optimizer], job.seed,
+                           config.max_evaluations, config.stop_at_target);
+  };
+  batch.accept = [&](int64_t task, const nlohmann::json& answer) {
+    store(todo[static_cast<size_t>(task)], BenchRunFromAnswer(answer));
+  };
+  RunTasks(batch);
   return rows;
 }
 

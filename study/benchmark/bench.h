@@ -50,6 +50,7 @@ struct BenchProblem {
   std::shared_ptr<const Problem> problem;
   // `start`: every optimizer's warm start on this problem (none: each one's own default).
   std::optional<Vector> start;
+  YAML::Node settings;  // the entry's problem keys, to rebuild it on another rank
 };
 
 struct BenchConfig {

@@ -107,6 +107,8 @@ BenchProblem ReadProblem(const ConfigReader& entry) {
   }
   if (entry.Has("start")) p.start = ReadStartPoint(entry, *p.problem);
   entry.CheckNoUnknownKeys();
+  p.settings = YAML::Clone(entry.node());
+  for (const char* bench_key : {"label", "target", "start"}) p.settings.remove(bench_key);
   p.label = label.empty() ? p.problem->Name() : label;
   // The label names the problem's ECDF file.
   if (!std::all_of(p.label.begin(), p.label.end(), [](unsigned char c) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "env/config_reader.h"
+#include "study/benchmark/bench_jobs.h"
 #include "study/cli/commands.h"
 #include "study/run/cluster.h"
 
@@ -61,6 +62,7 @@ int main(int argc, char** argv) {
     if (!refused->empty()) std::cerr << "study: " << *refused << "\n";
     return 2;
   }
+  walkopt::RegisterBenchRequests();
   if (walkopt::cluster::Rank() != 0) return walkopt::cluster::Serve();
   const int exit_code = RunCommand(argc, argv);
   if (exit_code == 1 && walkopt::cluster::Size() > 1) {

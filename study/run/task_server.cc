@@ -1,5 +1,6 @@
 #include "study/run/task_server.h"
 
+#include <map>
 #include <stdexcept>
 
 #include "env/config_reader.h"
@@ -11,6 +12,11 @@ namespace walkopt {
 namespace {
 
 constexpr const char* kSpecFile = "spec from rank 0";
+
+std::map<std::string, RequestHandler>& Handlers() {
+  static std::map<std::string, RequestHandler> handlers;
+  return handlers;
+}
 
 }  // namespace
 
@@ -29,6 +35,7 @@ nlohmann::json EpisodeSpec(const WalkingProblem& problem) {
 }
 
 std::unique_ptr<Problem> BuildSpecProblem(const nlohmann::json& spec) {
+  if (!spec.contains("problem")) return nullptr;
   const YAML::Node node = YAML::Load(spec.at("problem").get<std::string>());
   const ConfigReader reader(node, kSpecFile, "problem");
   if (!spec.contains("walking")) return MakeProblem(reader);
@@ -50,9 +57,18 @@ nlohmann::json EpisodeRequest(const std::map<std::string, double>& genes, uint64
   return {{"kind", "episode"}, {"genes", genes}, {"seed", seed}};
 }
 
-nlohmann::json RunRequest(Problem& problem, const nlohmann::json& request) {
+void RegisterRequestKind(const std::string& kind, RequestHandler handler) {
+  Handlers()[kind] = std::move(handler);
+}
+
+nlohmann::json RunRequest(Problem* problem_or_null, const nlohmann::json& request) {
   try {
     const std::string kind = request.at("kind").get<std::string>();
+    if (const auto it = Handlers().find(kind); it != Handlers().end()) {
+      return it->second(request);
+    }
+    if (!problem_or_null) throw std::invalid_argument("a '" + kind + "' request needs a problem");
+    Problem& problem = *problem_or_null;
     const uint64_t seed = request.at("seed").get<uint64_t>();
     if (kind == "evaluate") {
       EvaluatedPoint point;

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -30,9 +31,15 @@ std::unique_ptr<Problem> BuildSpecProblem(const nlohmann::json& spec);
 nlohmann::json EvaluateRequest(const Vector& x, uint64_t seed);
 nlohmann::json EpisodeRequest(const std::map<std::string, double>& genes, uint64_t seed);
 
-// Answers one request on `problem` (the calling thread's own clone of the spec's problem).
-// Exceptions become {"error": what}, so one bad request does not take a rank down.
-nlohmann::json RunRequest(Problem& problem, const nlohmann::json& request);
+// Answers one request on `problem` (the calling thread's own clone of the spec's problem;
+// null for a spec without one). Exceptions become {"error": what}, so one bad request does
+// not take a rank down.
+nlohmann::json RunRequest(Problem* problem, const nlohmann::json& request);
+
+// More kinds of request, answered without the spec's problem (whole `study bench` runs).
+// Registered by the program before it serves (study/cli/main.cc), on every rank alike.
+using RequestHandler = std::function<nlohmann::json(const nlohmann::json& request)>;
+void RegisterRequestKind(const std::string& kind, RequestHandler handler);
 
 // Read back from an answer; throw std::runtime_error for an answer that carries an error.
 EvaluationRecord RecordFromAnswer(const nlohmann::json& answer);

@@ -16,14 +16,14 @@ nlohmann::json WorkerPool::SetUp(const nlohmann::json& setup) {
     std::unique_ptr<Problem> prototype = BuildSpecProblem(setup.at("spec"));
     const int n = ResolveThreads(setup.at("threads").get<int>());
     delay_ms_ = setup.value("delay_ms", 0);
-    for (int i = 0; i < n; ++i) clones_.push_back(prototype->Clone());
+    for (int i = 0; i < n; ++i) clones_.push_back(prototype ? prototype->Clone() : nullptr);
   } catch (const std::exception& e) {
     clones_.clear();
     return {{"error", e.what()}};
   }
   stopping_ = false;
-  for (auto& clone : clones_) threads_.emplace_back([this, p = clone.get()] { Work(*p); });
-  return {{"threads", threads()}};
+  for (auto& clone : clones_) threads_.emplace_back([this, p = clone.get()] { Work(p); });
+  return {{"threads", static_cast<int>(threads_.size())}};
 }
 
 void WorkerPool::Push(int64_t ticket, nlohmann::json request) {
@@ -57,7 +57,7 @@ void WorkerPool::Shutdown() {
   answers_.clear();
 }
 
-void WorkerPool::Work(Problem& problem) {
+void WorkerPool::Work(Problem* problem) {
   while (true) {
     std::pair<int64_t, nlohmann::json> task;
     {

@@ -38,9 +38,9 @@ class WorkerPool {
   int threads() const { return static_cast<int>(threads_.size()); }
 
  private:
-  void Work(Problem& problem);
+  void Work(Problem* problem);  // null for a spec without a problem
 
-  std::vector<std::unique_ptr<Problem>> clones_;
+  std::vector<std::unique_ptr<Problem>> clones_;  // one per thread, or nulls
   std::vector<std::thread> threads_;
   int delay_ms_ = 0;
   std::mutex mutex_;

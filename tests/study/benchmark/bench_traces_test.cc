@@ -43,7 +43,7 @@ BenchConfig PeakConfig() {
   config.max_evaluations = 200;
   config.optimizers = {{"random", "random", nlohmann::json::object()},
                        {"cmaes", "cmaes", {{"initial_mean", "random"}}}};
-  config.problems = {{"peak", 99.9, std::make_shared<PeakProblem>(), std::nullopt}};
+  config.problems = {{"peak", 99.9, std::make_shared<PeakProblem>(), std::nullopt, {}}};
   return config;
 }
 

@@ -77,6 +77,20 @@ def replay(study, mpirun):
     check(threaded.stdout == ranked.stdout and threaded.stdout, "replay on 2 ranks prints what 2 threads print")
 
 
+def bench(study, mpirun, tmp):
+    args = ["bench", str(HERE / "data" / "mpi_bench.yaml"), "--no-plot", "--quiet"]
+    threaded = launch(study, mpirun, 0, args + ["--out", str(tmp / "bench_t"), "--threads", "2"])
+    ranked = launch(study, mpirun, 2, args + ["--out", str(tmp / "bench_r"), "--threads", "1"])
+    check(threaded.returncode == 0 and ranked.returncode == 0, "bench runs on threads and ranks")
+    if threaded.returncode or ranked.returncode:
+        return
+    def runs(d):  # every column but wall_s
+        return [l.split(",")[:8] + l.split(",")[9:] for l in (d / "runs.csv").read_text().splitlines()]
+    check(runs(tmp / "bench_t") == runs(tmp / "bench_r"), "bench runs.csv on 2 ranks = 2 threads (but wall times)")
+    check((tmp / "bench_t" / "traces.csv").read_text() == (tmp / "bench_r" / "traces.csv").read_text(),
+          "bench traces.csv on 2 ranks = 2 threads")
+
+
 def rank_one_pid(root_pid):
     """The process of rank 1 under the mpirun `root_pid`."""
     for proc in pathlib.Path("/proc").iterdir():
@@ -147,6 +161,7 @@ def main():
         tmp = pathlib.Path(d)
         layouts(study, mpirun, tmp)
         replay(study, mpirun)
+        bench(study, mpirun, tmp)
         killed_rank(study, mpirun, tmp)
         hung_rank(study, mpirun, tmp)
     print("%d failure(s)" % len(failures))

@@ -40,7 +40,7 @@ TEST(TaskServerTest, ARebuiltWalkingProblemAnswersBitForBit) {
       BuildSpecProblem(FromWire(ToWire(ProblemSpec(original->Settings()))));
   const Vector x = Middle(*original);
   const EvaluationRecord direct = original->Evaluate(x, 77);
-  const nlohmann::json answer = FromWire(ToWire(RunRequest(*rebuilt, EvaluateRequest(x, 77))));
+  const nlohmann::json answer = FromWire(ToWire(RunRequest(rebuilt.get(), EvaluateRequest(x, 77))));
   const EvaluationRecord remote = RecordFromAnswer(answer);
   EXPECT_TRUE(SameBits(direct.fitness, remote.fitness));
   ASSERT_EQ(direct.runs.size(), remote.runs.size());
@@ -64,16 +64,16 @@ TEST(TaskServerTest, AnEpisodeSpecCarriesTheReplayAdjustments) {
   EXPECT_EQ(copy->runs(), 4);
   const std::map<std::string, double> genes = walking->NamedGenes(Middle(*walking));
   const RunRecord direct = walking->RunEpisode(genes, 5);
-  const RunRecord remote = RunFromAnswer(RunRequest(*rebuilt, EpisodeRequest(genes, 5)));
+  const RunRecord remote = RunFromAnswer(RunRequest(rebuilt.get(), EpisodeRequest(genes, 5)));
   EXPECT_TRUE(SameBits(direct.score, remote.score));
 }
 
 TEST(TaskServerTest, BadRequestsAreAnswersNotCrashes) {
   const std::unique_ptr<Problem> sphere = MakeTestProblem("sphere", 3);
-  const nlohmann::json unknown = RunRequest(*sphere, {{"kind", "dance"}, {"seed", 1}});
+  const nlohmann::json unknown = RunRequest(sphere.get(), {{"kind", "dance"}, {"seed", 1}});
   EXPECT_TRUE(unknown.contains("error"));
   EXPECT_THROW(RecordFromAnswer(unknown), std::runtime_error);
-  EXPECT_TRUE(RunRequest(*sphere, EpisodeRequest({}, 1)).contains("error"));
+  EXPECT_TRUE(RunRequest(sphere.get(), EpisodeRequest({}, 1)).contains("error"));
   EXPECT_THROW(BuildSpecProblem(ProblemSpec(YAML::Load("{type: no_such_problem}"))),
                std::exception);
 }
