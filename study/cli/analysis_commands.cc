@@ -17,6 +17,7 @@
 #include "study/cli/commands.h"
 #include "study/run/gnuplot.h"
 #include "study/run/results_writer.h"
+#include "study/walking/best_view.h"
 #include "study/walking/plot.h"
 
 namespace walkopt {
@@ -37,6 +38,7 @@ struct PlotArgs {
   std::string joints;
   std::string t_from = "0";
   std::string t_to = "3";
+  bool no_view = false;
 };
 
 double ParseNumberFlag(const std::string& flag, const std::string& text) {
@@ -133,6 +135,15 @@ int RunPlotCommand(PlotArgs args) {
   }
   const PlotResult result = PlotStudyResults(args.options);
   for (const std::string& png : result.written) std::cout << png << "\n";
+  if (!args.no_view) {
+    // Beside the figures, the best individual walking in 3-D.
+    const std::string results = args.options.results_dir;
+    if (std::filesystem::exists(std::filesystem::path(results) / "best.yaml")) {
+      std::cout << WriteBestView(results, results, 0) << "\n";
+    } else {
+      std::cerr << "study plot: no view_best.html: " << results << " has no best.yaml\n";
+    }
+  }
   // stdout stays a list of PNGs; what was left out goes beside the progress and errors.
   for (const std::string& note : result.skipped) std::cerr << "study plot: " << note << "\n";
   return 0;
@@ -173,6 +184,8 @@ void RegisterAnalysisCommands(CLI::App& app, int& exit_code) {
                    "Comma-separated joints (default LHipPitch,LKneePitch,LShoulderPitch,LHipRoll)");
   plot->add_option("--t-from", p->t_from, "Start of the joint plot window, s (default 0)");
   plot->add_option("--t-to", p->t_to, "End of the joint plot window, s (default 3)");
+  plot->add_flag("--no-view", p->no_view,
+                 "Do not write view_best.html (the best individual's 3-D replay)");
   plot->callback([p, &exit_code] { exit_code = RunPlotCommand(*p); });
 }
 

@@ -9,6 +9,7 @@
 #include "study/run/config.h"
 #include "study/run/results_writer.h"
 #include "study/run/runner.h"
+#include "study/walking/best_view.h"
 #include "study/walking/check.h"
 #include "study/walking/replay.h"
 #include "study/walking/rescore.h"
@@ -120,9 +121,10 @@ void RegisterReplay(CLI::App& app, int& exit_code) {
   replay->add_option("--max-distance", f->max_distance, "End a run after this distance (m)");
   replay->add_option("--threads", f->threads, "Runs in parallel (0 = all cores)");
   replay->add_flag("--json", f->json, "Print JSON instead of the table");
-  replay->add_option("--set", f->settings,
-                     "KEY=VALUE inside the individual's problem, e.g. env.servo_line=dc, "
-                     "episode.start_pose=gait, noise.push_stddev=1.5 (repeatable)")
+  replay
+      ->add_option("--set", f->settings,
+                   "KEY=VALUE inside the individual's problem, e.g. env.servo_line=dc, "
+                   "episode.start_pose=gait, noise.push_stddev=1.5 (repeatable)")
       ->allow_extra_args(false);
   replay->callback([f, &exit_code] {
     const Individual individual = LoadReplayIndividual(f->input);
@@ -176,15 +178,25 @@ void RegisterCheck(CLI::App& app, int& exit_code) {
   check->add_option("--threads", options->threads, "Episodes in parallel (0 = all cores)");
   check->add_flag("--rescored", options->rescored,
                   "Check the rescore pick (best_rescored.yaml) instead of best.yaml");
-  check->add_option("--set", options->settings,
-                    "KEY=VALUE inside the study's problem for every test, e.g. "
-                    "noise.push_stddev=0 (repeatable; recorded in the report)")
+  check
+      ->add_option("--set", options->settings,
+                   "KEY=VALUE inside the study's problem for every test, e.g. "
+                   "noise.push_stddev=0 (repeatable; recorded in the report)")
       ->allow_extra_args(false);
-  check->callback([dir, json, options, &exit_code] {
+  auto no_view = std::make_shared<bool>(false);
+  check->add_flag("--no-view", *no_view,
+                  "Do not write view_best.html (the checked individual's 3-D replay)");
+  check->callback([dir, json, options, no_view, &exit_code] {
     if (options->long_runs < 0) throw ConfigError("--long-runs: must be >= 0");
     if (options->fresh_runs < 0) throw ConfigError("--fresh-runs: must be >= 0");
     if (!(options->long_time_cap > 0)) throw ConfigError("--long-time-cap: must be > 0");
-    const CheckReport report = RunCheck(*dir, *options);
+    CheckReport report = RunCheck(*dir, *options);
+    if (!*no_view) {
+      const std::string checked =
+          options->rescored ? (std::filesystem::path(*dir) / "best_rescored.yaml").string() : *dir;
+      WriteBestView(*dir, checked, options->threads);
+      report.view_page = kBestViewFile;
+    }
     WriteCheckFiles(report, *dir);
     std::cout << (*json ? CheckJson(report).dump(2) + "\n" : CheckMarkdown(report));
     exit_code = 0;

@@ -234,6 +234,10 @@ std::string CheckMarkdown(const CheckReport& r) {
       md += "**This gait walks backwards**: mean dx " + Num(dx) + " m over its " + label + ".\n\n";
     }
   }
+  if (!r.view_page.empty()) {
+    md += "Watch it walk: [" + r.view_page + "](" + r.view_page +
+          ") (a 3-D replay of one run, `study view`).\n\n";
+  }
   if (!r.settings.empty()) {
     md += "Settings changed from the study's (`--set`):";
     for (const auto& setting : r.settings) md += " `" + setting + "`";
@@ -272,6 +276,7 @@ nlohmann::json CheckJson(const CheckReport& r) {
   j["terrain"] = r.terrain;
   j["walks_backwards"] = Mean(r.main.runs, &RunRecord::dx) < 0;
   j["settings"] = r.settings;
+  if (!r.view_page.empty()) j["view"] = r.view_page;
   j["rows"] = nlohmann::json::array();
   for (const auto& row : r.rows) {
     j["rows"].push_back({{"test", row.published.test},

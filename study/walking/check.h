@@ -52,7 +52,7 @@ constexpr double kLongTestCapMeters = 200.0;
 constexpr double kLongTestDefaultTimeCapSeconds = 2000.0;
 
 struct CheckOptions {
-  int long_runs = 10;  // 0 skips the long test
+  int long_runs = 10;                                     // 0 skips the long test
   double long_time_cap = kLongTestDefaultTimeCapSeconds;  // s of simulated time per long run
   // The best of a noisy search is partly luck (its recorded 3 runs are the ones it was picked
   // on): the fresh test walks it again under noise seeds the study never used. 0 skips it.
@@ -68,9 +68,9 @@ struct CheckOptions {
 struct CheckReport {
   std::string results_dir;
   std::string individual;
-  std::string terrain;  // the study's
+  std::string terrain;                // the study's
   std::vector<std::string> settings;  // CheckOptions::settings, recorded in the report
-  ReplayResult main;    // 3 runs of 15 s on the study's terrain
+  ReplayResult main;                  // 3 runs of 15 s on the study's terrain
   bool has_fresh = false;
   ReplayResult fresh;  // fresh_runs runs of 15 s on the study's terrain, new noise seeds
   uint64_t fresh_seed = 0;
@@ -79,6 +79,7 @@ struct CheckReport {
   bool has_transfer = false;
   ReplayResult transfer;  // the flat individual on the ramp
   std::vector<CheckRow> rows;
+  std::string view_page;  // the 3-D replay written beside check.md (file name), if any
 };
 
 // Rows for a replay of the main test (flat or ramp), the long test and the transfer test.

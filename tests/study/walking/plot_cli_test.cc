@@ -201,5 +201,22 @@ TEST(PlotHelpersTest, CsvFieldsRoundTripThroughTheReader) {
   EXPECT_EQ(t.Column("c"), -1);
 }
 
+// Beside the figures, the best individual's 3-D replay: listed on stdout with the PNGs.
+TEST_F(PlotCliTest, WritesTheBestIndividualsView) {
+  WriteResults();
+  fs::copy_file(std::string(WALKOPT_SOURCE_DIR) + "/configs/individuals/paper_table4_flat.yaml",
+                dir_ / "results/best.yaml");
+  const fs::path results = dir_ / "results";
+  const CliResult o = RunStudyCli("plot " + results.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  const fs::path page = results / "view_best.html";
+  EXPECT_NE(o.out.find(page.string() + "\n"), std::string::npos) << o.out;
+  EXPECT_NE(ReadFile(page).find("<html"), std::string::npos);
+  const CliResult none = RunStudyCli("plot " + results.string() + " --no-view --out " +
+                                     (dir_ / "plots2").string());
+  ASSERT_EQ(none.code, 0) << none.err;
+  EXPECT_EQ(none.out.find("view_best.html"), std::string::npos) << none.out;
+}
+
 }  // namespace
 }  // namespace walkopt::study_test

@@ -228,6 +228,12 @@ TEST(StudyWalkingRunCliTest, TinyStudyReplayAndCheck) {
   EXPECT_EQ(c["rows"].size(), 4u + 3 + 2 + 1);
   EXPECT_TRUE(fs::exists(dir / "check.md"));
   EXPECT_EQ(Json(ReadFile(dir / "check.json")), c);
+  // The checked individual's 3-D replay, linked from check.md.
+  EXPECT_EQ(c["view"], "view_best.html");
+  EXPECT_NE(ReadFile(dir / "check.md").find("](view_best.html)"), std::string::npos);
+  const std::string page = ReadFile(dir / "view_best.html");
+  EXPECT_NE(page.find("<html"), std::string::npos);
+  EXPECT_LT(page.size(), 5u << 20);
 
   // The long runs' data for `study plot`'s Figure 13, the same runs as in check.json.
   const auto long_rows = Lines(ReadFile(dir / "long_runs.csv"));
