@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "env/data_dir.h"
+
 namespace walkopt {
 namespace {
 
@@ -233,7 +235,7 @@ void ParseNoise(const ConfigReader& k, NoiseSettings& n) {
 
 std::string EnvConfig::ResolvedUrdf() const {
   if (!urdf.empty()) return urdf;
-  return std::string(WALKOPT_SOURCE_DIR) + "/env/models/nao_h25.urdf";
+  return DataPath("env/models/nao_h25.urdf");
 }
 
 ServoLine ParseServoLine(const std::string& name) {

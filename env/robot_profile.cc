@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "env/config_reader.h"
+#include "env/data_dir.h"
 #include "env/env_config.h"
 
 namespace walkopt {
@@ -88,7 +89,7 @@ void ApplyRobotProfile(const ConfigReader& env, const ConfigReader& episode, Env
              "env.profile vrep_nao needs servo_solve coupled and integrator.method "
              "semi_implicit_euler (its velocity servos are solved there)");
   }
-  if (p.body == "vrep") c.urdf = std::string(WALKOPT_SOURCE_DIR) + "/env/models/nao_h25_vrep.urdf";
+  if (p.body == "vrep") c.urdf = DataPath("env/models/nao_h25_vrep.urdf");
   c.contact.stiffness = p.contact_stiffness;
   c.contact.damping = p.contact_damping;
   c.contact.mu_static = c.contact.mu_dynamic = p.friction;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "env/config_reader.h"
+#include "env/data_dir.h"
 #include "env/walking_env.h"
 #include "problems/individual.h"
 #include "problems/walking_problem.h"
@@ -159,8 +160,7 @@ void RegisterEnvCommands(CLI::App& app, int& exit_code) {
 
   struct BenchArgs {
     std::string config;
-    std::string individual =
-        std::string(WALKOPT_SOURCE_DIR) + "/configs/individuals/paper_table4_flat.yaml";
+    std::string individual = DataPath("configs/individuals/paper_table4_flat.yaml");
     int random_gaits = 0;
     uint64_t seed = 1;
   };
