@@ -7,7 +7,7 @@ function(walkopt_study_library name folder)
   list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cc
        ${CMAKE_CURRENT_SOURCE_DIR}/run/cluster_mpi.cc ${CMAKE_CURRENT_SOURCE_DIR}/run/cluster_serial.cc)
   add_library(${name} STATIC ${sources})
-  target_include_directories(${name} PUBLIC ${WALKOPT_SOURCE_DIR})
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${WALKOPT_SOURCE_DIR}>)
   target_link_libraries(${name} PUBLIC ${ARGN})
 endfunction()
 

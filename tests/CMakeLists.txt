@@ -92,3 +92,10 @@ if(WALKOPT_MPI)
                    $<TARGET_FILE:study> ${MPIEXEC_EXECUTABLE})
   set_tests_properties(MpiStudyTest PROPERTIES LABELS "fast;study;mpi" TIMEOUT 600 RUN_SERIAL ON)
 endif()
+# The installed CMake package: cmake --install into a temporary prefix, examples/consumer built
+# against it from outside the tree, its score against the installed `study replay`.
+add_test(NAME CMakePackage
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cmake/package_test.py
+                 --build ${CMAKE_BINARY_DIR} --source ${WALKOPT_SOURCE_DIR}
+                 --cmake ${CMAKE_COMMAND} --cxx ${CMAKE_CXX_COMPILER})
+set_tests_properties(CMakePackage PROPERTIES LABELS "slow;package" TIMEOUT 1800)

@@ -1,0 +1,69 @@
+# The installed CMake package (docs/cmake-package.md): `cmake --install build --prefix P`, then
+# in any other project find_package(walkopt REQUIRED) and walkopt::env, walkopt::problems,
+# walkopt::optimizers, walkopt::study_run, ... The same names work in-tree (ALIAS targets).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(WALKOPT_INSTALL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/walkopt)
+set(WALKOPT_INSTALL_INCLUDE_DIR ${CMAKE_INSTALL_INCLUDEDIR}/walkopt)
+set(WALKOPT_INSTALL_DATA_DIR ${CMAKE_INSTALL_DATADIR}/walkopt)
+
+# Each library exported as walkopt::<name without walkopt_>; walkopt::study is all of study/.
+set(WALKOPT_PACKAGE_LIBRARIES walkopt_env walkopt_problems walkopt_optimizers walkopt_study_run
+    walkopt_study_walking walkopt_study_benchmark walkopt_study_cli walkopt_study)
+foreach(target ${WALKOPT_PACKAGE_LIBRARIES})
+  string(REPLACE "walkopt_" "" name ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  add_library(walkopt::${name} ALIAS ${target})
+  # The headers include each other as in the tree ("env/env_config.h"); a program may write
+  # either "env/walking_env.h" or <walkopt/env/walking_env.h>.
+  target_include_directories(${target} INTERFACE $<INSTALL_INTERFACE:${WALKOPT_INSTALL_INCLUDE_DIR}>
+                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  if(target STREQUAL "walkopt_env")
+    target_compile_features(${target} INTERFACE cxx_std_17)  # itself C++17: Simbody
+  else()
+    target_compile_features(${target} INTERFACE cxx_std_20)
+  endif()
+endforeach()
+
+# env/data_dir.cc's last resort: this build's configured install folder.
+set_property(SOURCE ${WALKOPT_SOURCE_DIR}/env/data_dir.cc DIRECTORY ${WALKOPT_SOURCE_DIR}/env APPEND
+             PROPERTY COMPILE_DEFINITIONS
+             WALKOPT_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/walkopt")
+
+install(TARGETS ${WALKOPT_PACKAGE_LIBRARIES} EXPORT walkopt-targets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS study RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Headers under include/walkopt/<folder>/. env/'s internal headers (the engines, the servo
+# solve) include Simbody, MuJoCo or their neighbours: they stay in the tree, so no installed
+# header needs Simbody's (C++17-only, NDEBUG-sensitive) headers.
+set(WALKOPT_INTERNAL_HEADERS env/nao_system.h env/stepper.h env/mujoco_model.h
+    env/physics_engine.h env/servo_solver.h)
+foreach(folder env problems optimizers study/run study/walking study/benchmark study/cli)
+  file(GLOB headers RELATIVE ${WALKOPT_SOURCE_DIR} CONFIGURE_DEPENDS
+       ${WALKOPT_SOURCE_DIR}/${folder}/*.h)
+  list(REMOVE_ITEM headers ${WALKOPT_INTERNAL_HEADERS})
+  install(FILES ${headers} DESTINATION ${WALKOPT_INSTALL_INCLUDE_DIR}/${folder})
+endforeach()
+
+# Data under share/walkopt/, laid out as in the tree (env/data_dir.h finds it at run time):
+# the URDFs, the individuals, the entry-point and benchmark configs (configs/experiments/ cite
+# results/reference/ of a clone).
+install(DIRECTORY env/models DESTINATION ${WALKOPT_INSTALL_DATA_DIR}/env)
+install(DIRECTORY configs/individuals configs/bench DESTINATION ${WALKOPT_INSTALL_DATA_DIR}/configs)
+file(GLOB WALKOPT_ENTRY_CONFIGS CONFIGURE_DEPENDS ${WALKOPT_SOURCE_DIR}/configs/*.yaml)
+install(FILES ${WALKOPT_ENTRY_CONFIGS} DESTINATION ${WALKOPT_INSTALL_DATA_DIR}/configs)
+
+install(EXPORT walkopt-targets NAMESPACE walkopt:: DESTINATION ${WALKOPT_INSTALL_CMAKE_DIR})
+configure_package_config_file(
+  ${WALKOPT_SOURCE_DIR}/cmake/walkopt-config.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/walkopt-config.cmake INSTALL_DESTINATION ${WALKOPT_INSTALL_CMAKE_DIR}
+  PATH_VARS WALKOPT_INSTALL_DATA_DIR)
+# 0.x: a minor version may change the interfaces.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/walkopt-config-version.cmake
+                                 VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/walkopt-config.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/walkopt-config-version.cmake
+              ${WALKOPT_SOURCE_DIR}/cmake/walkopt_data_dir.cc
+        DESTINATION ${WALKOPT_INSTALL_CMAKE_DIR})
