@@ -161,7 +161,7 @@ void RegisterReplay(CLI::App& app, int& exit_code) {
 void RegisterCheck(CLI::App& app, int& exit_code) {
   auto dir = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
-  auto options = std::make_shared<CheckOptions>();
+  auto options = std::make_shared<PaperCheckOptions>();
   CLI::App* check =
       app.add_subcommand("check", "Replay a study's best as the paper did and compare");
   check->add_option("results", *dir, "Results folder of a walking study")->required();

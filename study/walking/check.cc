@@ -167,7 +167,7 @@ std::vector<CheckRow> TransferRows(const ReplayResult& transfer) {
   return {row};
 }
 
-CheckReport RunCheck(const std::string& results_dir, const CheckOptions& options) {
+CheckReport RunCheck(const std::string& results_dir, const PaperCheckOptions& options) {
   if (!std::filesystem::is_directory(results_dir)) {
     throw ConfigError(results_dir + ": not a results folder");
   }

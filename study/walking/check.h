@@ -51,7 +51,7 @@ constexpr double kLongTestCapMeters = 200.0;
 // start after 300 s.
 constexpr double kLongTestDefaultTimeCapSeconds = 2000.0;
 
-struct CheckOptions {
+struct PaperCheckOptions {
   int long_runs = 10;  // 0 skips the long test
   double long_time_cap = kLongTestDefaultTimeCapSeconds;  // s of simulated time per long run
   // The best of a noisy search is partly luck (its recorded 3 runs are the ones it was picked
@@ -69,7 +69,7 @@ struct CheckReport {
   std::string results_dir;
   std::string individual;
   std::string terrain;  // the study's
-  std::vector<std::string> settings;  // CheckOptions::settings, recorded in the report
+  std::vector<std::string> settings;  // PaperCheckOptions::settings, recorded in the report
   ReplayResult main;    // 3 runs of 15 s on the study's terrain
   bool has_fresh = false;
   ReplayResult fresh;  // fresh_runs runs of 15 s on the study's terrain, new noise seeds
@@ -92,7 +92,7 @@ std::vector<CheckRow> TransferRows(const ReplayResult& transfer);
 
 // Replays the study's best as the paper did and compares. Throws ConfigError for a folder
 // without best.yaml.
-CheckReport RunCheck(const std::string& results_dir, const CheckOptions& options);
+CheckReport RunCheck(const std::string& results_dir, const PaperCheckOptions& options);
 std::string CheckMarkdown(const CheckReport& report);
 nlohmann::json CheckJson(const CheckReport& report);
 

@@ -5,9 +5,9 @@ Installs the build tree into a temporary prefix (`cmake --install`), moves the p
 package is relocatable), then from outside the tree: compiles every installed header in one
 C++20 translation unit with NDEBUG and without Simbody's include path, configures and builds
 examples/consumer against the prefix, and checks that
-  * walk_individual walks the paper's Table 4 individual with the URDF and individual file of
-    the prefix, and prints the same score as the installed `study replay --json` of the same
-    individual and seed;
+  * walk_individual walks the paper's Table 4 individual (datasheet robot, and the authors'
+    V-REP robot with its noise) with the URDF and individual file of the prefix, and prints
+    the same score as the installed `study replay --json` of the same individual and seed;
   * the installed `study` reads its URDF from the prefix (`study env info`);
   * minimize (CMA-ES through the Optimizer interface) finds the Rosenbrock minimum.
 Prints the install tree's size and the time of each step.
@@ -98,25 +98,30 @@ def parse_score(output):
     return float(match.group(1))
 
 
-def check_walk(build, prefix, tmp):
-    individual = prefix / "share/walkopt/configs/individuals/paper_table4_flat.yaml"
-    output = run("walk_individual", [build / "walk_individual", individual, SEED], cwd=tmp)
+def compare_walk(build, prefix, tmp, individual, seed, urdf):
+    """walk_individual's score against the installed study replay's fitness, exactly; with no
+    individual and seed, walk_individual's defaults (Table 4 from the prefix, seed 0)."""
+    command = [build / "walk_individual"] + ([individual, seed] if seed is not None else [])
+    output = run("walk_individual", command, cwd=tmp)
     print(output, end="")
-    robot = re.search(r"^robot: (\S+)$", output, re.M)
-    if not robot or not robot.group(1).startswith(str(prefix)):
-        fail(f"walk_individual's robot is not the prefix's URDF:\n{output}")
-    # Without an argument it finds the individual in the prefix too.
-    default = run("walk_individual", [build / "walk_individual"], cwd=tmp)
+    robot = re.search(r"^robot: (\S+)", output, re.M)
+    if not robot or robot.group(1) != str(prefix / "share/walkopt/env/models" / urdf):
+        fail(f"walk_individual's robot is not the prefix's {urdf}:\n{output}")
     replay = json.loads(run("study replay", [prefix / "bin/study", "replay", individual,
-                                             "--seed", SEED, "--json"], cwd=tmp))
+                                             "--seed", seed or 0, "--json"], cwd=tmp))
     consumer = parse_score(output)
-    print(f"walk_individual score {consumer!r}, study replay fitness {replay['fitness']!r}")
+    print(f"  = study replay --seed {seed or 0}: {replay['fitness']!r}")
     if consumer != replay["fitness"]:
-        fail("walk_individual and study replay disagree")
-    replay0 = json.loads(run("study replay", [prefix / "bin/study", "replay", individual,
-                                              "--json"], cwd=tmp))
-    if parse_score(default) != replay0["fitness"]:
-        fail("walk_individual (its default individual, seed 0) and study replay disagree")
+        fail(f"walk_individual ({consumer!r}) and study replay ({replay['fitness']!r}) disagree")
+
+
+def check_walks(build, prefix, tmp):
+    individuals = prefix / "share/walkopt/configs/individuals"
+    compare_walk(build, prefix, tmp, individuals / "paper_table4_flat.yaml", None, "nao_h25.urdf")
+    compare_walk(build, prefix, tmp, individuals / "paper_table4_flat.yaml", SEED, "nao_h25.urdf")
+    # The authors' V-REP robot: its own URDF, and noise, so the seed matters.
+    compare_walk(build, prefix, tmp, individuals / "paper_table4_flat_vrep.yaml", SEED,
+                 "nao_h25_vrep.urdf")
 
 
 def check_study(prefix, tmp):
@@ -153,7 +158,7 @@ def main():
         configure(args, pathlib.Path(args.source) / "examples/consumer", build, prefix,
                   "consumer configure")
         run("consumer build", [args.cmake, "--build", build, "-j", args.jobs])
-        check_walk(build, prefix, tmp)
+        check_walks(build, prefix, tmp)
         check_study(prefix, tmp)
         check_minimize(build, tmp)
     print(f"install tree {size / 1e6:.1f} MB; {headers} headers compiled without Simbody")
