@@ -55,6 +55,11 @@ install(DIRECTORY configs/individuals configs/bench DESTINATION ${WALKOPT_INSTAL
 file(GLOB WALKOPT_ENTRY_CONFIGS CONFIGURE_DEPENDS ${WALKOPT_SOURCE_DIR}/configs/*.yaml)
 install(FILES ${WALKOPT_ENTRY_CONFIGS} DESTINATION ${WALKOPT_INSTALL_DATA_DIR}/configs)
 
+# Optional dependencies a build may link (the MPI evaluator): re-found by the config when used.
+set(WALKOPT_PACKAGE_FIND_OPTIONAL "")
+if(TARGET MPI::MPI_CXX)
+  string(APPEND WALKOPT_PACKAGE_FIND_OPTIONAL "find_dependency(MPI COMPONENTS CXX)\n")
+endif()
 install(EXPORT walkopt-targets NAMESPACE walkopt:: DESTINATION ${WALKOPT_INSTALL_CMAKE_DIR})
 configure_package_config_file(
   ${WALKOPT_SOURCE_DIR}/cmake/walkopt-config.cmake.in

@@ -66,6 +66,9 @@ def install(args, tmp):
                      "share/walkopt/configs/individuals/paper_table4_flat.yaml"]:
         if not (prefix / required).is_file():
             fail(f"the install tree has no {required}")
+    for config in (prefix / "lib/cmake/walkopt").glob("*.cmake"):
+        if str(stage) in config.read_text():
+            fail(f"{config} names the prefix it was installed to")
     return prefix
 
 
