@@ -1,19 +1,16 @@
 // `study view`: which episodes to walk, and walking them with every body's pose recorded.
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <filesystem>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 #include "env/config_reader.h"
 #include "problems/walking_problem.h"
 #include "study/run/config.h"
 #include "study/run/csv_table.h"
+#include "study/run/task_scheduler.h"
 #include "study/walking/replay.h"
 #include "study/walking/view.h"
 
@@ -132,44 +129,35 @@ std::vector<ViewEpisode> RecordEpisodes(const std::vector<ViewJob>& jobs,
     group[j] = it->second;
   }
   std::vector<ViewEpisode> episodes(tasks.size());
-  std::atomic<size_t> next{0};
-  std::exception_ptr error;
-  std::mutex mutex;
-  auto work = [&]() {
-    std::map<size_t, std::unique_ptr<WalkingProblem>> own;  // per group, recording switched on
-    for (size_t i = next++; i < tasks.size(); i = next++) {
-      try {
-        const ViewJob& job = jobs[tasks[i].job];
-        std::unique_ptr<WalkingProblem>& slot = own[group[tasks[i].job]];
-        if (!slot) slot = prototypes[group[tasks[i].job]]->CloneWalking();
-        WalkingProblem& problem = *slot;
-        const uint64_t seed = WalkingProblem::RunSeed(job.seed, tasks[i].run);
-        problem.Env().set_record_bodies(true);
-        ViewEpisode& e = episodes[i];
-        e.run = problem.RunEpisode(job.individual.genes, seed);
-        e.label =
-            job.runs > 1 ? job.label + ", run " + std::to_string(tasks[i].run + 1) : job.label;
-        e.individual = job.individual.name;
-        e.seed = seed;
-        e.control_tick = problem.env_config().episode.control_tick;
-        e.terrain = TerrainOf(problem.env_config());
-        e.model = problem.env()->Geometry();
-        e.frames = problem.env()->body_trajectory();
-        if (e.frames.empty()) {  // the only way: a blow-up while settling, before frame 0
-          throw std::runtime_error(e.label + ": the simulation blew up before the first tick");
-        }
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!error) error = std::current_exception();
-      }
+  const int workers = std::min(static_cast<int>(tasks.size()), ResolveThreads(options.threads));
+  // Per worker and problem group, a clone with recording switched on.
+  std::vector<std::map<size_t, std::unique_ptr<WalkingProblem>>> own(
+      static_cast<size_t>(std::max(1, workers)));
+  TaskBatch batch;
+  batch.total = static_cast<int64_t>(tasks.size());
+  batch.local_workers = workers;
+  batch.run_local = [&](int64_t task, int worker) {
+    const size_t i = static_cast<size_t>(task);
+    const ViewJob& job = jobs[tasks[i].job];
+    std::unique_ptr<WalkingProblem>& slot = own[static_cast<size_t>(worker)][group[tasks[i].job]];
+    if (!slot) slot = prototypes[group[tasks[i].job]]->CloneWalking();
+    WalkingProblem& problem = *slot;
+    const uint64_t seed = WalkingProblem::RunSeed(job.seed, tasks[i].run);
+    problem.Env().set_record_bodies(true);
+    ViewEpisode& e = episodes[i];
+    e.run = problem.RunEpisode(job.individual.genes, seed);
+    e.label = job.runs > 1 ? job.label + ", run " + std::to_string(tasks[i].run + 1) : job.label;
+    e.individual = job.individual.name;
+    e.seed = seed;
+    e.control_tick = problem.env_config().episode.control_tick;
+    e.terrain = TerrainOf(problem.env_config());
+    e.model = problem.env()->Geometry();
+    e.frames = problem.env()->body_trajectory();
+    if (e.frames.empty()) {  // the only way: a blow-up while settling, before frame 0
+      throw std::runtime_error(e.label + ": the simulation blew up before the first tick");
     }
   };
-  const int workers = std::min(static_cast<int>(tasks.size()), ResolveThreads(options.threads));
-  std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  RunTasks(batch);
   return episodes;
 }
 
