@@ -53,7 +53,11 @@ Eigen::VectorXd Cmaes::RandomMean() {
 }
 
 void Cmaes::StartRun(int lambda, double sigma, const Eigen::VectorXd& mean) {
-  run_ = CmaesRun(mean, sigma, lambda);
+  // Mirrored candidates were never drawn from N(m, sigma^2 C): negative weights on them
+  // degenerate C (a corner optimum: 0 of 40 seeds found it), so mirror keeps the update passive.
+  const bool active =
+      options_.active && options_.bound_handling != CmaesOptions::BoundHandling::kMirror;
+  run_ = CmaesRun(mean, sigma, lambda, active);
   run_evaluations_ = 0;
   samples_.clear();
   used_.clear();

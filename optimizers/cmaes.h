@@ -28,6 +28,7 @@ struct CmaesOptions {
   int popsize = 0;                   // lambda; 0 = 4 + floor(3 ln n)
   double sigma0 = 0.3;               // initial step size relative to each coordinate's range
   bool random_initial_mean = false;  // false: centre of the bounds
+  bool active = true;                // negative weights for the worst half in the covariance update
   Restarts restarts = Restarts::kNone;
   int max_restarts = 9;  // IPOP restarts; for BIPOP the large-regime ones (small ones interleave)
   double popsize_factor = 2.0;  // IPOP / BIPOP large-regime growth
@@ -41,6 +42,7 @@ struct CmaesOptions {
   static void Fields(O& o, V& v) {
     v.Integer("popsize", o.popsize, 0, 1000000);
     v.NumberAbove("sigma0", o.sigma0, 0.0, 10.0);
+    v.Flag("active", o.active);
     v.OneOf("initial_mean", o.random_initial_mean, {{"center", false}, {"random", true}});
     v.OneOf("restarts", o.restarts,
             {{"none", Restarts::kNone}, {"ipop", Restarts::kIpop}, {"bipop", Restarts::kBipop}});

@@ -31,8 +31,8 @@ int CmaesRun::DefaultLambda(int n) {
   return 4 + static_cast<int>(std::floor(3.0 * std::log(static_cast<double>(n))));
 }
 
-CmaesRun::CmaesRun(const Eigen::VectorXd& mean, double sigma, int lambda)
-    : lambda_(std::max(2, lambda)), mean_(mean), sigma_(sigma), sigma0_(sigma) {
+CmaesRun::CmaesRun(const Eigen::VectorXd& mean, double sigma, int lambda, bool active)
+    : lambda_(std::max(2, lambda)), active_(active), mean_(mean), sigma_(sigma), sigma0_(sigma) {
   const int n = dimension();
   SetStrategyParameters();
   pc_ = ps_ = Eigen::VectorXd::Zero(n);
@@ -48,11 +48,34 @@ void CmaesRun::SetStrategyParameters() {
   weights_ /= weights_.sum();
   mueff_ = 1.0 / weights_.squaredNorm();
   cc_ = (4 + mueff_ / n) / (n + 4 + 2 * mueff_ / n);
-  cs_ = (mueff_ + 2) / (n + mueff_ + 5);
+  cs_ = (mueff_ + 2) / (n + mueff_ + 3);  // pycma's and Hansen's C code's (the tutorial: + 5)
   c1_ = 2 / ((n + 1.3) * (n + 1.3) + mueff_);
   cmu_ = std::min(1 - c1_, 2 * (mueff_ - 2 + 1 / mueff_) / ((n + 2) * (n + 2) + mueff_));
   damps_ = 1 + 2 * std::max(0.0, std::sqrt((mueff_ - 1) / (n + 1)) - 1) + cs_;
   chi_n_ = std::sqrt(n) * (1 - 1 / (4 * n) + 1 / (21 * n * n));
+
+  // Active CMA (tutorial, Table 1): the raw weights of the worst lambda - mu, scaled so they
+  // sum to -min(alpha_mu, alpha_mueff, alpha_posdef). alpha_mu = 1 + c1/cmu makes the decay
+  // of C vanish; alpha_mueff bounds the negative update's variance like the positive one's;
+  // alpha_posdef keeps C positive definite given the Mahalanobis rescaling of the steps.
+  negative_weights_ = Eigen::VectorXd::Zero(lambda_ - mu_);
+  weight_sum_ = 1;
+  if (!active_) return;
+  for (int i = mu_; i < lambda_; ++i) {
+    negative_weights_[i - mu_] = std::log((lambda_ + 1) / 2.0) - std::log(i + 1.0);
+  }
+  const double raw_sum = -negative_weights_.sum();
+  const double raw_squares = negative_weights_.squaredNorm();
+  if (raw_sum <= 0 || cmu_ <= 0) {  // mu = 1: no rank-mu update to make active
+    negative_weights_.setZero();
+    return;
+  }
+  const double mueff_minus = raw_sum * raw_sum / raw_squares;
+  const double alpha_mu = 1 + c1_ / cmu_;
+  const double alpha_mueff = 1 + 2 * mueff_minus / (mueff_ + 2);
+  const double alpha_posdef = (1 - c1_ - cmu_) / (n * cmu_);
+  negative_weights_ *= std::min({alpha_mu, alpha_mueff, alpha_posdef}) / raw_sum;
+  weight_sum_ = 1 + negative_weights_.sum();
 }
 
 size_t CmaesRun::HistoryLength() const {
@@ -90,10 +113,14 @@ void CmaesRun::Update(const std::vector<Eigen::VectorXd>& xs, const std::vector<
   const bool hsig = ps_norm / hsig_denominator / chi_n_ < 1.4 + 2.0 / (n + 1);
   pc_ = (1 - cc_) * pc_ + (hsig ? std::sqrt(cc_ * (2 - cc_) * mueff_) : 0.0) * y_w;
 
-  // Rank-one plus rank-mu update; (1 - hsig) term keeps C's scale when pc is stalled.
+  // Rank-one plus rank-mu update; (1 - hsig) term keeps C's scale when pc is stalled. With
+  // negative weights C decays by less (weight_sum_ < 1) and loses the worst steps' directions.
   const double delta_hsig = hsig ? 0.0 : cc_ * (2 - cc_);
-  C_ = (1 - c1_ - cmu_) * C_ + c1_ * (pc_ * pc_.transpose() + delta_hsig * C_) +
+  const Eigen::MatrixXd negative =
+      active_ ? NegativeRankMu(xs, order, old_mean) : Eigen::MatrixXd();
+  C_ = (1 - c1_ - cmu_ * weight_sum_) * C_ + c1_ * (pc_ * pc_.transpose() + delta_hsig * C_) +
        cmu_ * steps * weights_.asDiagonal() * steps.transpose();
+  if (active_) C_ += cmu_ * negative;
   sigma_ *= std::exp((cs_ / damps_) * (ps_norm / chi_n_ - 1));
 
   // Flat fitness: with the best and the ceil(0.1 + lambda/4)-th equal, ranks carry no
@@ -106,6 +133,21 @@ void CmaesRun::Update(const std::vector<Eigen::VectorXd>& xs, const std::vector<
   if (best_history_.size() > HistoryLength()) best_history_.erase(best_history_.begin());
   last_range_ = fitness[order[lambda_ - 1]] - fitness[order[0]];
   if (generation_ - eigen_generation_ > lambda_ / (c1_ + cmu_) / n / 10) UpdateEigensystem();
+}
+
+// sum_i w_i^- y_i y_i^T over the worst steps, each rescaled to Mahalanobis length sqrt(n)
+// (y sqrt(n) / ||C^-1/2 y||): long bad steps then cannot drive C indefinite.
+Eigen::MatrixXd CmaesRun::NegativeRankMu(const std::vector<Eigen::VectorXd>& xs,
+                                         const std::vector<int>& order,
+                                         const Eigen::VectorXd& old_mean) const {
+  const int n = dimension();
+  Eigen::MatrixXd steps = Eigen::MatrixXd::Zero(n, lambda_ - mu_);
+  for (int k = mu_; k < lambda_; ++k) {
+    const Eigen::VectorXd y = (xs[order[k]] - old_mean) / sigma_;
+    const double mahalanobis = (B_.transpose() * y).cwiseQuotient(D_).norm();
+    if (mahalanobis > 0) steps.col(k - mu_) = y * (std::sqrt(static_cast<double>(n)) / mahalanobis);
+  }
+  return steps * negative_weights_.asDiagonal() * steps.transpose();
 }
 
 void CmaesRun::UpdateEigensystem() {
@@ -154,6 +196,7 @@ std::string CmaesRun::Termination(const CmaesTolerances& tol) const {
 
 nlohmann::json CmaesRun::Save() const {
   return {{"lambda", lambda_},
+          {"active", active_},
           {"mean", EigenToJson(mean_)},
           {"pc", EigenToJson(pc_)},
           {"ps", EigenToJson(ps_)},
@@ -171,6 +214,7 @@ nlohmann::json CmaesRun::Save() const {
 
 void CmaesRun::Load(const nlohmann::json& state) {
   lambda_ = state.at("lambda").get<int>();
+  active_ = state.value("active", false);  // states saved before the active update had none
   mean_ = EigenFromJson(state.at("mean"));
   const int n = dimension();
   SetStrategyParameters();

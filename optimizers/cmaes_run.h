@@ -20,16 +20,23 @@ struct CmaesTolerances {
 };
 
 // One CMA-ES run without restarts or bounds, following Hansen, "The CMA Evolution Strategy:
-// A Tutorial" (2016): weighted recombination with positive weights, cumulative step-size
+// A Tutorial" (2016): weighted recombination of the mu best, cumulative step-size
 // adaptation, rank-one plus rank-mu covariance update, lazily updated eigen decomposition.
-// All strategy parameters are the tutorial's defaults for (n, lambda).
+// With `active` the rank-mu update also gets negative weights for the lambda - mu worst
+// (the tutorial's active CMA, as in pycma and libcmaes): C shrinks along directions that
+// failed. All strategy parameters are the tutorial's defaults for (n, lambda).
 class CmaesRun {
  public:
   CmaesRun() = default;
-  CmaesRun(const Eigen::VectorXd& mean, double sigma, int lambda);
+  CmaesRun(const Eigen::VectorXd& mean, double sigma, int lambda, bool active);
 
   int dimension() const { return static_cast<int>(mean_.size()); }
   int lambda() const { return lambda_; }
+  bool active() const { return active_; }
+  // Recombination weights by rank: the mu best get positive ones summing to 1, the
+  // lambda - mu others non-positive ones (all zero without the active update).
+  const Eigen::VectorXd& weights() const { return weights_; }
+  const Eigen::VectorXd& negative_weights() const { return negative_weights_; }
   int64_t generation() const { return generation_; }
   double sigma() const { return sigma_; }
   const Eigen::VectorXd& mean() const { return mean_; }
@@ -50,12 +57,17 @@ class CmaesRun {
  private:
   void SetStrategyParameters();
   void UpdateEigensystem();
+  Eigen::MatrixXd NegativeRankMu(const std::vector<Eigen::VectorXd>& xs,
+                                 const std::vector<int>& order,
+                                 const Eigen::VectorXd& old_mean) const;
   size_t HistoryLength() const;
 
   // Strategy parameters, derived from (n, lambda).
   int lambda_ = 0;
   int mu_ = 0;
-  Eigen::VectorXd weights_;
+  bool active_ = false;
+  Eigen::VectorXd weights_, negative_weights_;
+  double weight_sum_ = 1;  // of all lambda weights: 1 without the active update
   double mueff_ = 0, cc_ = 0, cs_ = 0, c1_ = 0, cmu_ = 0, damps_ = 0, chi_n_ = 0;
   // State.
   Eigen::VectorXd mean_, pc_, ps_, D_;

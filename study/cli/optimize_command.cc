@@ -6,9 +6,9 @@
 #include <iostream>
 #include <limits>
 #include <memory>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
 
 #include "env/config_reader.h"
 #include "optimizers/registry.h"
@@ -30,6 +30,8 @@ struct OptimizeArgs {
   std::string noise = "0";
   std::string params = "{}";
   std::string threads = "1";
+  std::string x0;
+  std::string sigma0;
   bool json = false;
 };
 
@@ -68,6 +70,61 @@ std::string Suggest(const std::string& name, const std::vector<std::string>& nam
   return s.empty() ? "" : " (did you mean '" + s + "'?)";
 }
 
+// --x0: one number for every coordinate, or a JSON list of `dim` numbers, inside the bounds.
+Vector ParseStart(const std::string& text, const Problem& problem) {
+  const int dim = problem.Dimension();
+  Vector x;
+  char* end = nullptr;
+  const double scalar = std::strtod(text.c_str(), &end);
+  if (!text.empty() && *end == '\0') {
+    x.assign(dim, scalar);
+  } else {
+    nlohmann::json list;
+    try {
+      list = nlohmann::json::parse(text);
+    } catch (const nlohmann::json::exception&) {
+      throw ConfigError("--x0: expected a number or a JSON list of numbers, got '" + text + "'");
+    }
+    if (!list.is_array() || static_cast<int>(list.size()) != dim) {
+      throw ConfigError("--x0: expected a number or a list of " + std::to_string(dim) +
+                        " numbers, got '" + text + "'");
+    }
+    for (const nlohmann::json& v : list) {
+      if (!v.is_number()) throw ConfigError("--x0: expected numbers, got " + v.dump());
+      x.push_back(v.get<double>());
+    }
+  }
+  const Vector lower = problem.Lower(), upper = problem.Upper();
+  for (int i = 0; i < dim; ++i) {
+    if (!std::isfinite(x[i]) || x[i] < lower[i] || x[i] > upper[i]) {
+      throw ConfigError("--x0: coordinate " + std::to_string(i) + " = " + FormatDouble(x[i]) +
+                        " is outside the bounds [" + FormatDouble(lower[i]) + ", " +
+                        FormatDouble(upper[i]) + "]");
+    }
+  }
+  return x;
+}
+
+// --sigma0 is in the problem's units, as in pycma; cmaes takes it relative to each
+// coordinate's range, which is one number only when all ranges are equal.
+void SetSigma0(const std::string& text, const std::string& optimizer, const Problem& problem,
+               nlohmann::json& params) {
+  const double sigma0 = ParseDouble("--sigma0", text);
+  if (sigma0 <= 0) throw ConfigError("--sigma0: must be > 0, got " + text);
+  if (optimizer != "cmaes") throw ConfigError("--sigma0: only cmaes has an initial step size");
+  if (params.contains("sigma0")) throw ConfigError("--sigma0: also given in --params");
+  const Vector lower = problem.Lower(), upper = problem.Upper();
+  const double width = upper[0] - lower[0];
+  for (size_t i = 1; i < lower.size(); ++i) {
+    if (upper[i] - lower[i] != width) {
+      throw ConfigError(
+          "--sigma0: needs equal ranges in every coordinate; use --params "
+          "'{\"sigma0\": ...}' (relative to each range)");
+    }
+  }
+  params["sigma0"] = sigma0 / width;
+}
+
 void ListOptimizers() {
   for (const std::string& name : OptimizerNames()) {
     const std::string description = DescribeOptimizer(name);
@@ -100,8 +157,8 @@ int RunOptimize(const OptimizeArgs& args) {
                       Suggest(args.optimizer, optimizers) + "; see study optimize --list");
   }
   const int dim = static_cast<int>(ParseInt("--dim", args.dim, 1, 100000));
-  const auto seed = static_cast<uint64_t>(
-      ParseInt("--seed", args.seed, 0, std::numeric_limits<int64_t>::max()));
+  const auto seed =
+      static_cast<uint64_t>(ParseInt("--seed", args.seed, 0, std::numeric_limits<int64_t>::max()));
   Budget budget;
   budget.max_evaluations =
       ParseInt("--max-evals", args.max_evals, 1, std::numeric_limits<int64_t>::max());
@@ -120,6 +177,9 @@ int RunOptimize(const OptimizeArgs& args) {
   if (!args.target.empty()) {
     budget.target = MinimizedObjective(problem->sense(), ParseDouble("--target", args.target));
   }
+  if (!args.sigma0.empty()) SetSigma0(args.sigma0, args.optimizer, *problem, params);
+  std::optional<Vector> start;
+  if (!args.x0.empty()) start = ParseStart(args.x0, *problem);
   std::unique_ptr<Optimizer> optimizer;
   try {
     optimizer = MakeOptimizer(args.optimizer, params);
@@ -128,6 +188,7 @@ int RunOptimize(const OptimizeArgs& args) {
                                       : "--params: " + e.key() + ": " + e.what());
   }
 
+  optimizer->SetStartPoint(start);
   const TracedRun run = RunTraced(*problem, *optimizer, seed, budget, threads);
   if (args.json) {
     std::cout << RunSummaryJson(run, *problem, threads).dump(2) << "\n";
@@ -138,8 +199,8 @@ int RunOptimize(const OptimizeArgs& args) {
               << "seed         " << seed << "\n"
               << "stop_reason  " << ToString(r.stop_reason)
               << (r.message.empty() ? "" : " (" + r.message + ")") << "\n"
-              << "evaluations  " << r.evaluations << " in " << r.generations
-              << " generations, " << FormatDouble(r.wall_seconds) << " s\n"
+              << "evaluations  " << r.evaluations << " in " << r.generations << " generations, "
+              << FormatDouble(r.wall_seconds) << " s\n"
               << "best fitness " << FormatDouble(run.best_fitness) << "\n"
               << "best x       [";
     for (size_t i = 0; i < r.best_x.size(); ++i) {
@@ -168,6 +229,11 @@ void RegisterOptimizeCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--noise", args->noise, "Stddev of additive Gaussian noise (default 0)");
   cmd->add_option("--params", args->params, "Optimizer parameters as a JSON object");
   cmd->add_option("--threads", args->threads, "Evaluation threads, 0 = all cores (default 1)");
+  cmd->add_option("--x0", args->x0,
+                  "Start point: one number for every coordinate or a JSON list (default: the "
+                  "optimizer's own)");
+  cmd->add_option("--sigma0", args->sigma0,
+                  "cmaes: initial step size in the problem's units (pycma's sigma0)");
   cmd->add_flag("--json", args->json, "Print the result as JSON (summary.json's keys)");
   cmd->callback([args, &exit_code] { exit_code = RunOptimize(*args); });
 }

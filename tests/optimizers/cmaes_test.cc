@@ -41,11 +41,77 @@ TEST(CmaesTest, SolvesIllConditionedEllipsoid) {
 }
 
 TEST(CmaesTest, SolvesRosenbrock5D) {
-  Cmaes cmaes;
-  cmaes.Initialize(Box(5, -5, 5), 4);
-  testing::RecordingObjective objective(testing::Rosenbrock);
-  const OptimizeResult r = Solve(cmaes, objective, 6000, 1e-6);
-  EXPECT_EQ(r.stop_reason, StopReason::kTargetReached) << r.message;
+  // 5-D Rosenbrock has a local minimum near (-1, 1, 1, 1, 1) that some runs converge to.
+  int solved = 0;
+  for (uint64_t seed = 1; seed <= 10; ++seed) {
+    Cmaes cmaes;
+    cmaes.Initialize(Box(5, -5, 5), seed);
+    testing::RecordingObjective objective(testing::Rosenbrock);
+    solved += Solve(cmaes, objective, 6000, 1e-6).stop_reason == StopReason::kTargetReached;
+  }
+  EXPECT_GE(solved, 7);
+}
+
+TEST(CmaesTest, ActiveWeightsFollowTheTutorialRules) {
+  // n = 10, lambda = 10: the five worst get negative weights summing to
+  // -min(1 + c1/cmu, 1 + 2 mueff^- / (mueff + 2), (1 - c1 - cmu) / (n cmu)).
+  const CmaesRun run(Eigen::VectorXd::Zero(10), 0.3, 10, /*active=*/true);
+  ASSERT_EQ(run.weights().size(), 5);
+  ASSERT_EQ(run.negative_weights().size(), 5);
+  EXPECT_NEAR(run.weights().sum(), 1.0, 1e-15);
+  Eigen::VectorXd raw(10);
+  for (int i = 0; i < 10; ++i) raw[i] = std::log(5.5) - std::log(i + 1.0);
+  const Eigen::VectorXd positive = raw.head(5), negative = raw.tail(5);
+  const double mueff = positive.sum() * positive.sum() / positive.squaredNorm();
+  const double mueff_minus = negative.sum() * negative.sum() / negative.squaredNorm();
+  const double c1 = 2 / (11.3 * 11.3 + mueff);
+  const double cmu = std::min(1 - c1, 2 * (mueff - 2 + 1 / mueff) / (144 + mueff));
+  const double scale =
+      std::min({1 + c1 / cmu, 1 + 2 * mueff_minus / (mueff + 2), (1 - c1 - cmu) / (10 * cmu)});
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_LT(run.negative_weights()[i], 0);
+    EXPECT_NEAR(run.negative_weights()[i], scale * negative[i] / -negative.sum(), 1e-14);
+  }
+  // Ordered by rank: the worst candidate gets the most negative weight.
+  EXPECT_LT(run.negative_weights()[4], run.negative_weights()[0]);
+  const CmaesRun passive(Eigen::VectorXd::Zero(10), 0.3, 10, /*active=*/false);
+  EXPECT_EQ(passive.negative_weights(), Eigen::VectorXd::Zero(5));
+}
+
+TEST(CmaesTest, ActiveIsTheDefaultAndCanBeSwitchedOff) {
+  EXPECT_TRUE(CmaesOptions().active);
+  EXPECT_FALSE(CmaesOptions::FromJson({{"active", false}}).active);
+  Cmaes on, off(CmaesOptions::FromJson({{"active", false}}));
+  on.Initialize(Box(4, -5, 5), 1);
+  off.Initialize(Box(4, -5, 5), 1);
+  EXPECT_TRUE(on.run().active());
+  EXPECT_FALSE(off.run().active());
+  // Mirrored candidates keep the update passive.
+  Cmaes mirror(CmaesOptions::FromJson({{"bound_handling", "mirror"}}));
+  mirror.Initialize(Box(4, -5, 5), 1);
+  EXPECT_FALSE(mirror.run().active());
+}
+
+TEST(CmaesTest, ActiveNeedsFewerEvaluationsOnRosenbrock10D) {
+  // pycma's setting (docs/benchmarks/cmaes-vs-pycma.md), 5 seeds: the sum of evaluations to
+  // 1e-8 drops with negative weights (by ~17% over 40 seeds).
+  int64_t total[2] = {0, 0};
+  for (bool active : {false, true}) {
+    for (uint64_t seed = 1; seed <= 5; ++seed) {
+      CmaesOptions options;
+      options.active = active;
+      options.sigma0 = 0.02;
+      options.bound_handling = CmaesOptions::BoundHandling::kNone;
+      Cmaes cmaes(options);
+      cmaes.SetStartPoint(Vector(10, 0.1));
+      cmaes.Initialize(Box(10, -5, 10), seed);
+      testing::RecordingObjective objective(testing::Rosenbrock);
+      const OptimizeResult r = Solve(cmaes, objective, 20000, 1e-8);
+      ASSERT_EQ(r.stop_reason, StopReason::kTargetReached) << r.message;
+      total[active] += r.evaluations;
+    }
+  }
+  EXPECT_LT(total[1], 0.95 * total[0]);
 }
 
 TEST(CmaesTest, ConvergesOnItsOwnWithoutRestarts) {

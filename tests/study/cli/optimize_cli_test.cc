@@ -97,6 +97,14 @@ TEST(OptimizeCliTest, BadInputIsOneLineAndExitCodeTwo) {
       {base + "--optimizer cmaes --params '[1]'", "--params: expected a JSON object"},
       {base + "--optimizer cmaes --params '{\"no_such_param\": 1}'", "--params: no_such_param"},
       {"optimize --optimizer cmaes", "--problem: required"},
+      {base + "--optimizer cmaes --x0 abc", "--x0: expected a number or a JSON list"},
+      {base + "--optimizer cmaes --dim 2 --x0 '[1, 2, 3]'",
+       "--x0: expected a number or a list of 2"},
+      {base + "--optimizer cmaes --x0 99", "--x0: coordinate 0 = 99 is outside the bounds"},
+      {base + "--optimizer cmaes --sigma0 0", "--sigma0: must be > 0"},
+      {base + "--optimizer random --sigma0 0.3", "--sigma0: only cmaes"},
+      {base + "--optimizer cmaes --sigma0 0.3 --params '{\"sigma0\": 0.1}'",
+       "--sigma0: also given in --params"},
   };
   for (const auto& c : cases) {
     const CliResult o = RunStudyCli(c.args);
@@ -105,6 +113,26 @@ TEST(OptimizeCliTest, BadInputIsOneLineAndExitCodeTwo) {
     EXPECT_NE(o.err.find(c.expect), std::string::npos) << c.args << "\n" << o.err;
     EXPECT_TRUE(o.out.empty()) << c.args;
   }
+}
+
+// pycma's setting: x0 = 0.1 everywhere, sigma0 = 0.3 in the problem's units ([-5, 10]: 0.02 of
+// the range); a list x0 is the same start as the scalar.
+TEST(OptimizeCliTest, StartPointAndSigma0RunPycmasSetting) {
+  const std::string base =
+      "optimize --problem rosenbrock --dim 10 --optimizer cmaes --seed 3 --target 1e-8 "
+      "--max-evals 20000 --json ";
+  const CliResult flags = RunStudyCli(base +
+                                      "--x0 0.1 --sigma0 0.3 --params "
+                                      "'{\"bound_handling\": \"none\"}'");
+  ASSERT_EQ(flags.code, 0) << flags.err;
+  const nlohmann::json a = nlohmann::json::parse(flags.out);
+  EXPECT_EQ(a.at("stop_reason"), "target_reached");
+  const CliResult list =
+      RunStudyCli(base +
+                  "--x0 '[0.1,0.1,0.1,0.1,0.1,0.1,0.1,0.1,0.1,0.1]' --sigma0 0.3 "
+                  "--params '{\"bound_handling\": \"none\"}'");
+  ASSERT_EQ(list.code, 0) << list.err;
+  EXPECT_EQ(nlohmann::json::parse(list.out).at("evaluations"), a.at("evaluations"));
 }
 
 }  // namespace
