@@ -7,6 +7,7 @@ target_link_libraries(walkopt_env PUBLIC Eigen3::Eigen yaml-cpp tinyxml2::tinyxm
 # so the tree's own targets see Simbody's headers.
 target_link_libraries(walkopt_env PRIVATE ${Simbody_LIBRARIES} ${WALKOPT_MUJOCO_LIBRARY})
 target_include_directories(walkopt_env SYSTEM PUBLIC $<BUILD_INTERFACE:${Simbody_INCLUDE_DIR}>)
+target_compile_definitions(walkopt_env PRIVATE ${WALKOPT_SIMBODY_DEFINITIONS})
 target_include_directories(walkopt_env SYSTEM PRIVATE ${WALKOPT_MUJOCO_INCLUDE_DIR})
 # Simbody 3.7's headers do not compile as C++20 (C++20's reversed operator== makes its index
 # comparisons ambiguous), so env/ is C++17 and keeps Simbody out of its public headers (pimpl):

@@ -17,6 +17,7 @@ foreach(dir env problems optimizers study)
     target_link_libraries(${dir}_tests PRIVATE ${libs} GTest::gtest GTest::gtest_main)
     if(dir STREQUAL "env")
       set_target_properties(${dir}_tests PROPERTIES CXX_STANDARD 17)  # includes Simbody
+      target_compile_definitions(${dir}_tests PRIVATE ${WALKOPT_SIMBODY_DEFINITIONS})
     endif()
     gtest_discover_tests(${dir}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "fast;${dir}"
                          TIMEOUT 600)
@@ -26,6 +27,7 @@ foreach(dir env problems optimizers study)
     target_link_libraries(${dir}_slow_tests PRIVATE ${libs} GTest::gtest GTest::gtest_main)
     if(dir STREQUAL "env")
       set_target_properties(${dir}_slow_tests PROPERTIES CXX_STANDARD 17)
+      target_compile_definitions(${dir}_slow_tests PRIVATE ${WALKOPT_SIMBODY_DEFINITIONS})
     endif()
     gtest_discover_tests(${dir}_slow_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "slow;${dir}"
                          TIMEOUT 3600)

@@ -1,16 +1,42 @@
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include "SimTKsimbody.h"
 
-// Debian's Simbody 3.7 was compiled without NDEBUG; code that includes its headers with
-// NDEBUG defined sees different class layouts and crashes while realizing the topology.
-// This test fails at once if a build type ever reintroduces -DNDEBUG.
-TEST(NdebugGuardTest, BuiltWithoutNdebug) {
+// Simbody's headers change class layouts with NDEBUG, so env/ must include them with the
+// setting its Simbody library was built with (env/simbody.cmake): Debian's libsimbody-dev
+// without NDEBUG, scripts/build-simbody's cache with it. A mismatch crashes while realizing
+// the topology, or fails to link; these tests name it instead.
+namespace {
+
 #ifdef NDEBUG
-  FAIL() << "walkopt must be compiled without NDEBUG against Debian's Simbody";
+constexpr bool kHeadersNdebug = true;
 #else
-  SUCCEED();
+constexpr bool kHeadersNdebug = false;
 #endif
+
+// Declared by the headers and exported by the library only without NDEBUG.
+constexpr const char* kDebugOnlySymbol =
+    "_ZNK5SimTK14CacheEntryInfo28validatePrerequisiteVersionsERKNS_9StateImplE";
+constexpr const char* kStateConstructor = "_ZN5SimTK5StateC1Ev";  // in every build
+
+TEST(NdebugGuardTest, HeadersSeeTheConfiguredSetting) {
+  EXPECT_EQ(kHeadersNdebug, WALKOPT_SIMBODY_NDEBUG == 1)
+      << "env/ must see Simbody's headers with NDEBUG exactly when its library has it";
+}
+
+TEST(NdebugGuardTest, LoadedLibraryMatchesTheHeaders) {
+  // The library loaded at run time, whichever the loader found (RPATH, LD_LIBRARY_PATH).
+  const SimTK::State probe;  // keeps libSimTKcommon linked in
+  const bool library_debug = dlsym(RTLD_DEFAULT, kDebugOnlySymbol) != nullptr;
+  Dl_info info{};
+  void* constructor = dlsym(RTLD_DEFAULT, kStateConstructor);
+  ASSERT_NE(constructor, nullptr) << "libSimTKcommon is not loaded";
+  dladdr(constructor, &info);
+  EXPECT_EQ(library_debug, !kHeadersNdebug)
+      << (info.dli_fname ? info.dli_fname : "libSimTKcommon") << " was built "
+      << (library_debug ? "without" : "with") << " NDEBUG, the headers were included "
+      << (kHeadersNdebug ? "with" : "without") << " it";
 }
 
 TEST(NdebugGuardTest, SimbodyRealizesTopology) {
@@ -25,3 +51,5 @@ TEST(NdebugGuardTest, SimbodyRealizesTopology) {
   system.realize(state, SimTK::Stage::Acceleration);
   EXPECT_EQ(state.getNU(), 1);
 }
+
+}  // namespace
