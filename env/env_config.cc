@@ -177,16 +177,88 @@ void ParseEnvKeys(const ConfigReader& r, EnvConfig& c) {
   }
 }
 
+// Course segments are at least this long, so a contact sphere near a kink only ever meets
+// the two faces that meet there (env/terrain.cc).
+constexpr double kMinSegmentLength = 0.5;  // m
+
+void ParseSegments(const ConfigReader& k, TerrainSettings& t) {
+  const YAML::Node list = k.node()["segments"];
+  k.Allow("segments");
+  if (!list.IsSequence() || list.size() == 0) {
+    k.Fail("segments", "expected a non-empty list like [{length: 2}, {length: 3, angle_deg: 5}]");
+  }
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string path = k.KeyPath("segments") + "[" + std::to_string(i) + "]";
+    if (!list[i].IsMap()) {
+      throw ConfigError(k.file() + ": " + path +
+                        ": expected a mapping like {length: 3, angle_deg: 5}");
+    }
+    const ConfigReader seg(list[i], k.file(), path);
+    TerrainSegment s;
+    s.length = seg.RequireDouble("length");
+    s.angle_deg = seg.GetDouble("angle_deg", 0.0);
+    if (!(s.length >= kMinSegmentLength && s.length <= 1000)) {
+      seg.Fail("length", "must be in [0.5, 1000] m (measured along the segment's surface)");
+    }
+    if (!(s.angle_deg >= -30 && s.angle_deg <= 30))
+      seg.Fail("angle_deg", "must be within [-30, 30]");
+    seg.CheckNoUnknownKeys();
+    t.segments.push_back(s);
+  }
+}
+
+void ParseCourse(const ConfigReader& k, TerrainSettings& t) {
+  for (const char* key : {"ramp_angle_deg", "ramp_start_x"}) {
+    if (k.Has(key)) k.Fail(key, "applies to type ramp; a course takes `course` or `segments`");
+  }
+  if (k.Has("course") == k.Has("segments")) {
+    k.Fail(k.Has("course") ? "segments" : "course",
+           "a course takes either `course` (a name) or `segments` (a list), exactly one");
+  }
+  if (k.Has("segments")) return ParseSegments(k, t);
+  t.course = k.GetString("course", "");
+  const std::vector<TerrainSegment>* named = NamedCourse(t.course);
+  if (named == nullptr) {
+    const std::vector<std::string> names = CourseNames();
+    const std::string hint = SuggestKey(t.course, names);
+    std::string all;
+    for (const std::string& n : names) all += (all.empty() ? "" : ", ") + n;
+    k.Fail("course", "unknown course '" + t.course + "'" +
+                         (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                         "; courses: " + all);
+  }
+  t.segments = *named;
+}
+
 void ParseTerrain(const ConfigReader& k, TerrainSettings& t) {
   t.type = k.GetString("type", t.type);
-  if (t.type != "flat" && t.type != "ramp") k.Fail("type", "must be flat or ramp");
-  t.ramp_angle_deg = k.GetDouble("ramp_angle_deg", t.ramp_angle_deg);
-  t.ramp_start_x = k.GetDouble("ramp_start_x", t.ramp_start_x);
-  if (t.ramp_angle_deg < -30 || t.ramp_angle_deg > 30) {
-    k.Fail("ramp_angle_deg", "must be within [-30, 30]");
+  if (t.type != "flat" && t.type != "ramp" && t.type != "course") {
+    k.Fail("type", "must be flat, ramp or course");
   }
-  if (t.ramp_start_x < 0.2) k.Fail("ramp_start_x", "must be >= 0.2 m (the feet start at 0)");
+  if (t.type == "course") {
+    ParseCourse(k, t);
+  } else {
+    if (k.Has("course") || k.Has("segments")) {
+      k.Fail(k.Has("course") ? "course" : "segments", "applies to type course only");
+    }
+    t.ramp_angle_deg = k.GetDouble("ramp_angle_deg", t.ramp_angle_deg);
+    t.ramp_start_x = k.GetDouble("ramp_start_x", t.ramp_start_x);
+    if (t.ramp_angle_deg < -30 || t.ramp_angle_deg > 30) {
+      k.Fail("ramp_angle_deg", "must be within [-30, 30]");
+    }
+    if (t.ramp_start_x < 0.2) k.Fail("ramp_start_x", "must be >= 0.2 m (the feet start at 0)");
+  }
   k.CheckNoUnknownKeys();
+}
+
+// MuJoCo's terrain is planes (env/mujoco_model.cc): their union is the uphill ramp's solid, not
+// a downhill or a course's.
+void CheckTerrainEngine(const ConfigReader& k, const EnvConfig& c) {
+  if (c.engine != "mujoco") return;
+  if (c.terrain.type == "course") k.Fail("type", "a course needs engine simbody");
+  if (c.terrain.type == "ramp" && c.terrain.ramp_angle_deg < 0) {
+    k.Fail("ramp_angle_deg", "a downhill ramp needs engine simbody");
+  }
 }
 
 void ParseEpisode(const ConfigReader& k, EpisodeSettings& e) {
@@ -238,6 +310,39 @@ std::string EnvConfig::ResolvedUrdf() const {
   return DataPath("env/models/nao_h25.urdf");
 }
 
+namespace {
+
+struct NamedCourseEntry {
+  const char* name;
+  std::vector<TerrainSegment> segments;
+};
+
+// Each slope 3 m or more along its surface, flats of 2 m between them.
+const std::vector<NamedCourseEntry>& Courses() {
+  static const std::vector<NamedCourseEntry> courses = {
+      {"hill", {{2, 0}, {3, 5}, {2, 0}, {3, -5}, {2, 0}}},
+      {"valley", {{2, 0}, {3, -5}, {2, 0}, {3, 5}, {2, 0}}},
+      {"long_hill", {{2, 0}, {6, 5}, {3, 0}, {6, -5}, {2, 0}}},
+      {"rolling", {{2, 0}, {3, 3}, {3, -3}, {3, 5}, {3, -5}, {2, 0}}},
+  };
+  return courses;
+}
+
+}  // namespace
+
+const std::vector<TerrainSegment>* NamedCourse(const std::string& name) {
+  for (const NamedCourseEntry& c : Courses()) {
+    if (name == c.name) return &c.segments;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> CourseNames() {
+  std::vector<std::string> names;
+  for (const NamedCourseEntry& c : Courses()) names.push_back(c.name);
+  return names;
+}
+
 ServoLine ParseServoLine(const std::string& name) {
   if (name == "cutoff") return ServoLine::kCutoff;
   if (name == "dc") return ServoLine::kDc;
@@ -276,7 +381,10 @@ ServoSettings EnvConfig::ServoFor(const std::string& joint) const {
 EnvConfig ParseEnvConfig(const ConfigReader& env) {
   EnvConfig c;
   ParseEnvKeys(env, c);
-  if (env.Has("terrain")) ParseTerrain(env.Child("terrain"), c.terrain);
+  if (env.Has("terrain")) {
+    ParseTerrain(env.Child("terrain"), c.terrain);
+    CheckTerrainEngine(env.Child("terrain"), c);
+  }
   const ConfigReader episode = env.Child("episode");
   ParseEpisode(episode, c.episode);
   if (env.Has("noise")) ParseNoise(env.Child("noise"), c.noise);
@@ -291,6 +399,7 @@ EnvConfig ParseEnvConfigSections(const ConfigReader& problem) {
   ParseEnvKeys(env, c);
   env.CheckNoUnknownKeys();
   ParseTerrain(problem.Child("terrain"), c.terrain);
+  CheckTerrainEngine(problem.Child("terrain"), c);
   const ConfigReader episode = problem.Child("episode");
   ParseEpisode(episode, c.episode);
   ParseNoise(problem.Child("noise"), c.noise);

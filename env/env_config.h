@@ -80,11 +80,27 @@ struct ContactSettings {
   double transition_velocity = 0.05;    // m/s (regularized model)
 };
 
-struct TerrainSettings {
-  std::string type = "flat";    // flat | ramp
-  double ramp_angle_deg = 5.0;  // uphill along +x
-  double ramp_start_x = 0.5;    // m ahead of the start, flat before
+// One stretch of a course: `length` m measured along its surface, rising at angle_deg along +x
+// (0 flat, > 0 uphill, < 0 downhill).
+struct TerrainSegment {
+  double length = 0;
+  double angle_deg = 0;
 };
+
+struct TerrainSettings {
+  std::string type = "flat";    // flat | ramp | course
+  double ramp_angle_deg = 5.0;  // uphill along +x (< 0: downhill)
+  double ramp_start_x = 0.5;    // m ahead of the start, flat before
+  // type course: the segments in order from x = 0 (the robot's start), either listed in
+  // `segments` or named by `course` (NamedCourse). The first segment also extends behind the
+  // start and the last one past the finish, the end of the last segment.
+  std::string course;
+  std::vector<TerrainSegment> segments;
+};
+
+// The built-in courses by name ("hill", "valley", ...); null for an unknown name.
+const std::vector<TerrainSegment>* NamedCourse(const std::string& name);
+std::vector<std::string> CourseNames();
 
 struct EpisodeSettings {
   double control_tick = 0.025;  // s: targets set once per tick, held between

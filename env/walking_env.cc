@@ -21,6 +21,13 @@ double PaperScore(int ticks, double dx, double dy) {
   return 1.0 + 15.0 * ticks / 600.0 + 10.0 * distance + 20.0 * std::max(dx, 0.0);
 }
 
+double CourseScore(double along, bool completed, bool stopped, double time, double time_limit) {
+  double score = 10.0 * along;
+  if (completed && time_limit > 0) score += 2.0 * std::max(0.0, time_limit - time);
+  if (stopped) score -= 20.0;
+  return score;
+}
+
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -103,9 +110,10 @@ class WalkingEnv::Impl {
     const Vec3 p = TorsoP();
     x0_ = p[0];
     y0_ = p[1];
-    z_max_ = p[2];
+    z_max_ = Elevation(p);
     x_best_ = p[0];
     dx_ = dy_ = 0;
+    along_ = 0;
     Record();
     return Observation();
   }
@@ -119,7 +127,7 @@ class WalkingEnv::Impl {
       r.info = info_;
       return r;
     }
-    const double before = PaperScore(info_.ticks, dx_, dy_);
+    const double before = CurrentScore();
     std::vector<double> clamped(n_);
     const double target_noise = config_.noise.target_stddev;
     for (int i = 0; i < n_; ++i) {
@@ -151,16 +159,20 @@ class WalkingEnv::Impl {
       const Vec3 p = TorsoP();
       dx_ = p[0] - x0_;
       dy_ = p[1] - y0_;
-      z_max_ = std::max(z_max_, p[2]);
+      const Terrain& terrain = nao_.terrain();
+      if (terrain.is_course()) along_ = terrain.SurfaceDistance(x0_, p[0]);
+      z_max_ = std::max(z_max_, Elevation(p));
       x_best_ = std::max(x_best_, p[0]);
       Record();
       const EpisodeSettings& e = config_.episode;
-      if (p[2] < z_max_ - e.fall_drop) {
+      if (Elevation(p) < z_max_ - e.fall_drop) {
         End(true, "fall");
-      } else if (nao_.terrain().is_ramp() && std::abs(dy_) > e.ramp_max_drift) {
+      } else if (InLane() && std::abs(dy_) > e.ramp_max_drift) {
         End(true, "ramp_drift");
       } else if (WentBackwards(p[0])) {
         End(true, "ramp_backwards");
+      } else if (terrain.is_course() && p[0] >= terrain.finish_x()) {
+        End(false, "course_complete");
       } else if (e.max_distance > 0 && std::hypot(dx_, dy_) >= e.max_distance) {
         End(false, "max_distance");
       } else if (e.time_limit > 0 && info_.ticks * tick >= e.time_limit - 1e-9) {
@@ -169,19 +181,39 @@ class WalkingEnv::Impl {
     }
     info_.time = info_.ticks * tick;
     r.observation = Observation();
-    r.reward = PaperScore(info_.ticks, dx_, dy_) - before;
+    r.reward = CurrentScore() - before;
     r.terminated = done_ && (info_.fell);
     r.truncated = done_ && !info_.fell;
     r.info = info_;
     return r;
   }
 
-  // EpisodeSettings::ramp_backwards_rule.
+  // The ramp's stop rules (drift, backwards) hold on a ramp and on a course.
+  bool InLane() const { return nao_.terrain().is_ramp() || nao_.terrain().is_course(); }
+
+  // EpisodeSettings::ramp_backwards_rule; on a course on_ramp means anywhere.
   bool WentBackwards(double x) const {
     const EpisodeSettings& e = config_.episode;
-    if (!nao_.terrain().is_ramp() || e.ramp_backwards_rule == "off") return false;
-    if (e.ramp_backwards_rule == "on_ramp" && x <= nao_.terrain().ramp_start_x()) return false;
+    if (!InLane() || e.ramp_backwards_rule == "off") return false;
+    if (e.ramp_backwards_rule == "on_ramp" && nao_.terrain().is_ramp() &&
+        x <= nao_.terrain().ramp_start_x()) {
+      return false;
+    }
     return x < x_best_ - e.ramp_backwards;
+  }
+
+  // The torso height the fall rule watches: above the ground under it on a course or a
+  // downhill ramp (which go down), the world height on flat ground and uphill (as every
+  // published result measured it).
+  double Elevation(const Vec3& p) const {
+    const Terrain& t = nao_.terrain();
+    return t.vertices().empty() ? p[2] : p[2] - t.HeightAt(p[0]);
+  }
+
+  double CurrentScore() const {
+    if (!nao_.terrain().is_course()) return PaperScore(info_.ticks, dx_, dy_);
+    return CourseScore(along_, info_.end_reason == "course_complete", done_ && info_.fell,
+                       info_.ticks * config_.episode.control_tick, config_.episode.time_limit);
   }
 
   double Now() const { return nao_.Now(); }
@@ -263,7 +295,7 @@ class WalkingEnv::Impl {
   bool clamp_targets_ = true;  // false: V-REP hands targets past a limit to its controller
   StepResult::Info info_;
   bool done_ = true;
-  double t0_ = 0, x0_ = 0, y0_ = 0, z_max_ = 0, x_best_ = 0, dx_ = 0, dy_ = 0;
+  double t0_ = 0, x0_ = 0, y0_ = 0, z_max_ = 0, x_best_ = 0, dx_ = 0, dy_ = 0, along_ = 0;
   bool record_bodies_ = false;
   std::vector<TorsoSample> torso_;
   std::vector<BodyPoses> bodies_;
@@ -283,7 +315,9 @@ std::vector<double> WalkingEnv::Reset(uint64_t seed, const std::vector<double>& 
   return impl_->Reset(seed, pose);
 }
 StepResult WalkingEnv::Step(const std::vector<double>& targets) { return impl_->Step(targets); }
-double WalkingEnv::Score() const { return PaperScore(impl_->info_.ticks, impl_->dx_, impl_->dy_); }
+double WalkingEnv::Score() const { return impl_->CurrentScore(); }
+double WalkingEnv::along() const { return impl_->along_; }
+bool WalkingEnv::completed() const { return impl_->info_.end_reason == "course_complete"; }
 bool WalkingEnv::done() const { return impl_->done_; }
 double WalkingEnv::time() const { return impl_->info_.ticks * impl_->config_.episode.control_tick; }
 int WalkingEnv::ticks() const { return impl_->info_.ticks; }

@@ -30,7 +30,7 @@ struct StepResult {
     bool fell = false;
     bool blew_up = false;
     std::string end_reason;  // "", time_limit, fall, blow_up, ramp_drift, ramp_backwards,
-                             // max_distance
+                             // max_distance, course_complete
   } info;
 };
 
@@ -106,8 +106,13 @@ class WalkingEnv {
   // Holds `targets` (rad, action order; clamped to the joint limits) for one control tick.
   // Never throws: a simulation blow-up ends the episode as a fall with info.blew_up.
   StepResult Step(const std::vector<double>& targets);
-  // Paper equation 5 for the episode so far: 1 + 15 ticks/600 + 10 D + 20 max(dx, 0).
+  // Paper equation 5 for the episode so far: 1 + 15 ticks/600 + 10 D + 20 max(dx, 0); on a
+  // course, CourseScore.
   double Score() const;
+  // On a course: the distance covered along its surface since Reset (m, < 0 backwards; the
+  // torso's x projected onto the profile), and whether the torso has passed the finish.
+  double along() const;
+  bool completed() const;
 
   bool done() const;
   double time() const;      // simulated seconds since Reset (settling excluded)
@@ -137,6 +142,9 @@ class WalkingEnv {
 
 // The paper's equation 5.
 double PaperScore(int ticks, double dx, double dy);
+// A course's score: 10 per metre along the course, + 2 per second left of the time limit
+// when completed, - 20 when the run stopped (a fall, a 1 m drift, walking back).
+double CourseScore(double along, bool completed, bool stopped, double time, double time_limit);
 
 }  // namespace walkopt
 

@@ -1,7 +1,10 @@
 #include "problems/genome.h"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
+
+#include "problems/gait_library.h"
 
 namespace walkopt {
 namespace {
@@ -128,7 +131,53 @@ GenomeSpec GenomeSpec::PaperDefault() {
 }
 
 GenomeSpec GenomeSpec::FromConfig(const ConfigReader& parent, const std::string& key) {
-  GenomeSpec spec = PaperDefault();
+  return FromConfig(parent, key, PaperDefault());
+}
+
+GenomeSpec GenomeSpec::Library(const std::map<std::string, double>& genes) {
+  GenomeSpec spec;
+  for (const std::string& name : WalkingGeneNames(genes)) {
+    auto it = genes.find(name);
+    double value = 0.0;
+    if (it != genes.end()) {
+      value = it->second;
+    } else {
+      for (const auto& [n, v] : GaitLibrary::SwitchDefaults()) {
+        if (n == name) value = v;
+      }
+    }
+    spec.genes_.push_back(Fixed(name, value, ""));
+  }
+  const GenomeSpec paper = PaperDefault();
+  for (GeneSpec& g : spec.genes_) {
+    const std::string base = g.name.substr(g.name.find('.') + 1);
+    for (const GeneSpec& p : paper.genes_) {
+      if (p.name == base) g.description = p.description;
+    }
+  }
+  return spec;
+}
+
+std::vector<std::string> WalkingGeneNames(const std::map<std::string, double>& genes) {
+  const GenomeSpec paper = GenomeSpec::PaperDefault();
+  std::vector<std::string> base;
+  for (const GeneSpec& g : paper.genes()) base.push_back(g.name);
+  std::vector<std::string> names = base;
+  if (!GaitLibrary::IsLibrary(genes)) return names;
+  for (const std::string prefix : {"up.", "down."}) {
+    const bool present = std::any_of(genes.begin(), genes.end(), [&](const auto& g) {
+      return g.first.compare(0, prefix.size(), prefix) == 0;
+    });
+    if (!present) continue;
+    for (const std::string& b : base) names.push_back(prefix + b);
+  }
+  for (const auto& [name, value] : GaitLibrary::SwitchDefaults()) names.push_back(name);
+  return names;
+}
+
+GenomeSpec GenomeSpec::FromConfig(const ConfigReader& parent, const std::string& key,
+                                  GenomeSpec base) {
+  GenomeSpec spec = std::move(base);
   parent.Allow(key);
   if (!parent.Has(key)) return spec;
   const YAML::Node list = parent.node()[key];

@@ -30,6 +30,12 @@ class GenomeSpec {
   // Reads a `genome:` list; each entry overrides or frees/fixes a default gene by name.
   // Unknown gene names, lower > upper, missing bounds are ConfigErrors with the key path.
   static GenomeSpec FromConfig(const ConfigReader& parent, const std::string& key);
+  // The same on top of `base` instead of the paper's defaults.
+  static GenomeSpec FromConfig(const ConfigReader& parent, const std::string& key, GenomeSpec base);
+  // A gait library's genome (problems/gait_library.h): every gene of `genes` fixed at its
+  // value, the flat gait's in the paper's order, then the up. and down. gaits' and the switching
+  // genes (defaults for any missing). `genome:` entries then free the ones to optimise.
+  static GenomeSpec Library(const std::map<std::string, double>& genes);
 
   const std::vector<GeneSpec>& genes() const { return genes_; }
   std::vector<std::string> FreeNames() const;
@@ -45,6 +51,10 @@ class GenomeSpec {
  private:
   std::vector<GeneSpec> genes_;
 };
+
+// The genes a walking individual lists: the gait's (PaperDefault's names) and, when `genes` is
+// a gait library's, its up. and down. gaits' and the switching genes.
+std::vector<std::string> WalkingGeneNames(const std::map<std::string, double>& genes);
 
 }  // namespace walkopt
 

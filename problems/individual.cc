@@ -9,6 +9,8 @@
 #include <stdexcept>
 
 #include "env/config_reader.h"
+#include "env/data_dir.h"
+#include "problems/gait_library.h"
 #include "problems/genome.h"
 
 namespace walkopt {
@@ -61,13 +63,19 @@ Individual LoadIndividual(const std::string& file) {
     ind.problem = YAML::Clone(problem);
   }
 
+  if (root.Has("library")) {
+    if (root.Has("genes")) root.Fail("library", "an individual takes either genes or a library");
+    ind.genes = ReadGaitLibrary(root.Child("library"));
+    root.CheckNoUnknownKeys();
+    return ind;
+  }
   if (!root.Has("genes")) root.Fail("genes", "required mapping of gene name to value is missing");
   const ConfigReader genes = root.Child("genes");
   for (const auto& key : genes.Keys()) ind.genes[key] = genes.RequireDouble(key);
   if (ind.genes.empty()) root.Fail("genes", "no genes");
 
   if (IsWalking(ind.genes, ind.problem)) {
-    const std::vector<std::string> known = GeneNames();
+    const std::vector<std::string> known = WalkingGeneNames(ind.genes);
     for (const auto& key : genes.Keys()) {
       if (Contains(known, key)) continue;
       const std::string suggestion = SuggestKey(key, known);
@@ -80,7 +88,11 @@ Individual LoadIndividual(const std::string& file) {
     static const std::map<std::string, double> kLaterGenes = {{"Ky", 0.0}, {"Kl", 0.0}, {"Oa", 0.0},
                                                               {"F", 0.0},  {"Fb", 0.0}, {"ta", 0.0},
                                                               {"Kp", 0.0}, {"Pr", 0.0}};
-    for (const auto& [name, value] : kLaterGenes) ind.genes.emplace(name, value);
+    for (const auto& [name, value] : kLaterGenes) {
+      for (const char* prefix : {"", "up.", "down."}) {
+        if (Contains(known, prefix + name)) ind.genes.emplace(prefix + name, value);
+      }
+    }
     // Every gene, free and fixed, so a replay never depends on today's defaults.
     for (const auto& name : known) {
       if (!ind.genes.count(name)) genes.Fail(name, "gene is missing (files list every gene)");
@@ -88,6 +100,45 @@ Individual LoadIndividual(const std::string& file) {
   }
   root.CheckNoUnknownKeys();
   return ind;
+}
+
+// A `library:` mapping: {flat: FILE, up: FILE, down: FILE, switch: {Su, Sd, Sf, Sb}}, each
+// FILE an individual (up and down optional); its genes as GaitLibrary names them.
+std::map<std::string, double> ReadGaitLibrary(const ConfigReader& library) {
+  std::map<std::string, double> genes;
+  if (!library.Has("flat"))
+    library.Fail("flat", "a gait library needs its flat gait (an individual file)");
+  if (!library.Has("up") && !library.Has("down")) {
+    library.Fail("up", "a gait library needs an up or a down gait besides the flat one");
+  }
+  for (const char* terrain : {"flat", "up", "down"}) {
+    if (!library.Has(terrain)) continue;
+    // Relative to the working directory, else to the data folder (configs/individuals/...).
+    std::string file = library.GetString(terrain, "");
+    if (!std::filesystem::exists(file) && std::filesystem::path(file).is_relative() &&
+        std::filesystem::exists(DataPath(file))) {
+      file = DataPath(file);
+    }
+    Individual gait;
+    try {
+      gait = LoadIndividual(file);
+    } catch (const ConfigError& e) {
+      library.Fail(terrain, e.what());
+    }
+    if (GaitLibrary::IsLibrary(gait.genes))
+      library.Fail(terrain, file + " is a gait library, not one gait");
+    const std::string prefix = std::string(terrain) == "flat" ? "" : std::string(terrain) + ".";
+    for (const auto& [name, value] : gait.genes) genes[prefix + name] = value;
+  }
+  const ConfigReader rule = library.Child("switch");
+  for (const auto& [name, fallback] : GaitLibrary::SwitchDefaults()) {
+    genes[name] = rule.GetDouble(name, fallback);
+    // Z: a reading, either sign; the rest are thresholds, a time and a count.
+    if (name[0] != 'Z' && !(genes[name] >= 0)) rule.Fail(name, "must be >= 0");
+  }
+  rule.CheckNoUnknownKeys();
+  library.CheckNoUnknownKeys();
+  return genes;
 }
 
 void SaveIndividual(const Individual& individual, const std::string& file) {
@@ -98,7 +149,8 @@ void SaveIndividual(const Individual& individual, const std::string& file) {
     }
   }
   const bool walking = IsWalking(individual.genes, individual.problem);
-  const std::vector<std::string> known = walking ? GeneNames() : std::vector<std::string>();
+  const std::vector<std::string> known =
+      walking ? WalkingGeneNames(individual.genes) : std::vector<std::string>();
   // Refused here because LoadIndividual would refuse the file.
   for (const auto& [name, value] : individual.genes) {
     if (walking && !Contains(known, name)) {

@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include "env/config_reader.h"
+
 namespace walkopt {
 
 // An individual file (configs/individuals/*.yaml, a study's best.yaml):
@@ -25,7 +27,13 @@ struct Individual {
   YAML::Node problem;  // may be null: then replay uses the default walking settings
 };
 
+// A gait library instead of `genes` (problems/gait_library.h):
+//   library: {flat: FILE, up: FILE, down: FILE, switch: {Su: 0.044, Sd: 0.044, Sf: 0.026, Sb:
+//   0.25}}
+// each FILE one gait's individual file (up or down may be left out, switch too).
 Individual LoadIndividual(const std::string& file);                          // throws ConfigError
+// The genes of a `library:` mapping (above), as GaitLibrary names them. Throws ConfigError.
+std::map<std::string, double> ReadGaitLibrary(const ConfigReader& library);
 void SaveIndividual(const Individual& individual, const std::string& file);  // atomic write
 
 }  // namespace walkopt

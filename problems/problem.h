@@ -12,6 +12,14 @@
 
 namespace walkopt {
 
+// A gait library's switch during a run (problems/gait_library.h).
+struct GaitSwitch {
+  double time = 0;   // s
+  double x = 0;      // torso x at the switch (m): where on the course it happened
+  std::string gait;  // the gait switched to: flat, up, down
+  double slope = 0;  // the sensed slope that made it (rad)
+};
+
 // One episode of a walking evaluation (the columns of the paper's Tables 3 and 5).
 struct RunRecord {
   uint64_t seed = 0;
@@ -23,7 +31,10 @@ struct RunRecord {
   bool fell = false;
   bool blew_up = false;    // simulation became non-finite or unstable; scored as a fall
   std::string end_reason;  // "time_limit", "fall", "ramp_drift", "ramp_backwards", ...
-  double score = 0;        // paper equation 5
+  double score = 0;        // paper equation 5; on a course, CourseScore (env/walking_env.h)
+  double along = 0;        // course: distance covered along its surface (m)
+  bool completed = false;  // course: the torso passed the finish
+  std::vector<GaitSwitch> switches;  // gait library only
 };
 
 // The result of one Evaluate(): fitness in the problem's own sense plus what produced it.

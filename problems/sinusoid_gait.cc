@@ -113,6 +113,15 @@ void SinusoidGait::Reset() {
   pitch_started_ = false;
 }
 
+void SinusoidGait::StartSteady() {
+  Reset();
+  const double hip_phase0 = oscillators_[kHipPitch].phase0;
+  for (auto& o : oscillators_) {
+    o.phase = WrapUnit(o.phase0 - hip_phase0);
+    o.ramp = 1.0;
+  }
+}
+
 std::vector<double> SinusoidGait::NextTargets(double torso_yaw, double lateral_offset,
                                               double torso_pitch) {
   std::vector<double> targets;
@@ -155,6 +164,7 @@ std::vector<double> SinusoidGait::NextTargets(double torso_yaw, double lateral_o
     const bool wrapped = oscillators_[i].Advance(dphase);
     if (i == kHipPitch) left_hip_wrapped = wrapped;
   }
+  cycle_ended_ = left_hip_wrapped;
   if (heading_gain_ != 0.0) {
     yaw_sum_ += torso_yaw + lateral_gain_ * lateral_offset;
     ++yaw_count_;

@@ -45,6 +45,12 @@ class SinusoidGait {
   std::vector<double> NextTargets(double torso_yaw = 0.0, double lateral_offset = 0.0,
                                   double torso_pitch = 0.0);
   bool uses_feedback() const { return heading_gain_ != 0.0 || pitch_gain_ != 0.0; }
+  // Whether the last NextTargets ended a gait cycle (the left hip pitch's phase wrapped).
+  bool cycle_ended() const { return cycle_ended_; }
+  // Restarts the gait at the start of a cycle (left hip pitch at phase 0, every joint at its
+  // phase relative to it) at full amplitude, with its loops' filters restarted: a gait
+  // library switches to it at the previous gait's cycle boundary (problems/gait_library.h).
+  void StartSteady();
   static constexpr double kMaxPitchCorrection = 0.3;  // rad
   double time() const;                                // time of the next tick (s)
 
@@ -69,6 +75,7 @@ class SinusoidGait {
   double pitch_filtered_ = 0.0;
   bool pitch_started_ = false;  // the filter starts at the first pitch read
   int tick_ = 0;
+  bool cycle_ended_ = false;
 };
 
 }  // namespace walkopt

@@ -8,6 +8,8 @@
 
 #include "env/urdf_model.h"
 #include "env/walking_env.h"
+#include "problems/gait_library.h"
+#include "problems/individual.h"
 #include "problems/sinusoid_gait.h"
 
 namespace walkopt {
@@ -39,8 +41,12 @@ std::unique_ptr<WalkingProblem> WalkingProblem::FromConfig(const ConfigReader& p
                                   "must be in (0, 3600] s for the walking problem (0 means no "
                                   "limit, and an episode that never falls would never end)");
   }
-  GenomeSpec genome = problem.Has("genome") ? GenomeSpec::FromConfig(problem, "genome")
-                                            : GenomeSpec::PaperDefault();
+  GenomeSpec genome =
+      problem.Has("library")
+          ? GenomeSpec::FromConfig(problem, "genome",
+                                   GenomeSpec::Library(ReadGaitLibrary(problem.Child("library"))))
+      : problem.Has("genome") ? GenomeSpec::FromConfig(problem, "genome")
+                              : GenomeSpec::PaperDefault();
   problem.CheckNoUnknownKeys();
   // Check the robot now, naming the config key, rather than in a worker thread later.
   const UrdfModel urdf = LoadUrdf(env.ResolvedUrdf());
@@ -118,13 +124,67 @@ WalkingEnv& WalkingProblem::Env() {
   return *walking_env_;
 }
 
+namespace {
+
+// Where the library's senses are in the observation (env/walking_env.h's layout).
+struct SenseIndex {
+  int leg[2][3] = {{-1, -1, -1}, {-1, -1, -1}};  // hip, knee, ankle pitch; left, right
+  int force[2] = {0, 0};
+  explicit SenseIndex(const std::vector<std::string>& actuated) {
+    const int n = static_cast<int>(actuated.size());
+    const char* joints[2][3] = {{"LHipPitch", "LKneePitch", "LAnklePitch"},
+                                {"RHipPitch", "RKneePitch", "RAnklePitch"}};
+    for (int side = 0; side < 2; ++side) {
+      for (int j = 0; j < 3; ++j) {
+        auto it = std::find(actuated.begin(), actuated.end(), joints[side][j]);
+        if (it == actuated.end()) {
+          throw std::invalid_argument(std::string("gait library: needs joint ") + joints[side][j] +
+                                      " actuated");
+        }
+        leg[side][j] = 13 + static_cast<int>(it - actuated.begin());
+      }
+      force[side] = 13 + 2 * n + side;
+    }
+  }
+};
+
+// A foot bears the weight when it carries most of the contact force (single support).
+constexpr double kStanceShare = 0.7;
+constexpr double kStanceMinForce = 20.0;  // N; the NAO weighs ~53 N
+
+GaitSenses ReadSenses(const std::vector<double>& o, const SenseIndex& at, const WalkingEnv& env) {
+  GaitSenses s;
+  s.torso_yaw = TorsoYaw(o);
+  s.lateral_offset = env.dy();
+  s.torso_pitch = TorsoPitch(o);
+  const double left = o[at.force[0]], right = o[at.force[1]];
+  const int foot = left >= right ? 0 : 1;
+  const double load = std::max(left, right), total = left + right;
+  s.stance = total > kStanceMinForce && load >= kStanceShare * total;
+  // Pitch joints share the y axis: the foot's pitch is the torso's plus the leg's angles.
+  s.stance_foot_pitch =
+      s.torso_pitch + o[at.leg[foot][0]] + o[at.leg[foot][1]] + o[at.leg[foot][2]];
+  return s;
+}
+
+}  // namespace
+
 RunRecord WalkingProblem::RunEpisode(const std::map<std::string, double>& genes, uint64_t seed,
                                      const TraceFn& trace, const StepFn& after_step) {
   WalkingEnv& env = Env();
   const double tick = env_.episode.control_tick;
-  SinusoidGait gait(genes, tick);
+  const bool library = GaitLibrary::IsLibrary(genes);
+  // The flat gait of a library starts the episode; its genes are the unprefixed ones.
+  std::map<std::string, double> first_genes = genes;
+  if (library)
+    std::erase_if(first_genes,
+                  [](const auto& g) { return g.first.find('.') != std::string::npos; });
+  SinusoidGait gait(first_genes, tick);
+  std::unique_ptr<GaitLibrary> gaits =
+      library ? std::make_unique<GaitLibrary>(genes, tick) : nullptr;
   const std::vector<std::string>& gait_joints = SinusoidGait::JointNames();
   const std::vector<std::string>& actuated = env.ActuatedJoints();
+  std::unique_ptr<SenseIndex> senses = library ? std::make_unique<SenseIndex>(actuated) : nullptr;
   // Gait output index of every actuated joint (-1: not driven by the gait, held).
   std::vector<int> source(actuated.size(), -1);
   for (size_t a = 0; a < actuated.size(); ++a) {
@@ -136,7 +196,7 @@ RunRecord WalkingProblem::RunEpisode(const std::map<std::string, double>& genes,
     // The gait's first targets (its neutral pose: the ramp-in factor is 0 in the first cycle),
     // from a copy so the gait itself starts at its first tick; joints it does not drive keep
     // the initial pose (NaN).
-    SinusoidGait probe(genes, tick);
+    SinusoidGait probe(first_genes, tick);
     const std::vector<double> first = probe.NextTargets();
     start_pose.assign(actuated.size(), std::numeric_limits<double>::quiet_NaN());
     for (size_t a = 0; a < actuated.size(); ++a) {
@@ -145,12 +205,18 @@ RunRecord WalkingProblem::RunEpisode(const std::map<std::string, double>& genes,
   }
   std::vector<double> observation = env.Reset(seed, start_pose);
   std::vector<double> action = env.JointAngles();
+  std::vector<GaitSwitch> switches;
   while (!env.done()) {
     const double t = env.time();
     const std::vector<double> targets =
-        gait.uses_feedback()
+        gaits ? gaits->NextTargets(ReadSenses(observation, *senses, env))
+        : gait.uses_feedback()
             ? gait.NextTargets(TorsoYaw(observation), env.dy(), TorsoPitch(observation))
             : gait.NextTargets();
+    if (gaits && gaits->switches().size() > switches.size()) {
+      const GaitLibrary::Switch& w = gaits->switches().back();
+      switches.push_back({w.time, env.TorsoPosition()[0], GaitLibrary::TerrainName(w.to), w.slope});
+    }
     if (trace) trace(t, gait_joints, targets);
     for (size_t a = 0; a < actuated.size(); ++a) {
       if (source[a] >= 0) action[a] = targets[source[a]];
@@ -169,6 +235,9 @@ RunRecord WalkingProblem::RunEpisode(const std::map<std::string, double>& genes,
   r.blew_up = env.info().blew_up;
   r.end_reason = env.info().end_reason;
   r.score = env.Score();
+  r.along = env.along();
+  r.completed = env.completed();
+  r.switches = std::move(switches);
   return r;
 }
 

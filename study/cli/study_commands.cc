@@ -11,6 +11,7 @@
 #include "study/run/runner.h"
 #include "study/walking/best_view.h"
 #include "study/walking/check.h"
+#include "study/walking/course_report.h"
 #include "study/walking/replay.h"
 #include "study/walking/rescore.h"
 #include "study/walking/trajectory_recorder.h"
@@ -143,14 +144,14 @@ void RegisterReplay(CLI::App& app, int& exit_code) {
     if (f->json) {
       std::cout << ReplayJson(result).dump(2) << "\n";
     } else {
-      std::cout << result.individual << " on " << result.terrain << ", "
-                << (result.time_limit > 0 ? FormatDouble(result.time_limit) + " s"
-                                          : "no time limit")
-                << (result.max_distance > 0 ? ", up to " + FormatDouble(result.max_distance) + " m"
-                                            : "")
-                << "\n\n"
-                << FormatRunTable(result.runs)
-                << "\nfitness (mean score): " << FormatDouble(result.fitness) << "\n";
+      std::cout
+          << result.individual << " on " << result.terrain << ", "
+          << (result.time_limit > 0 ? FormatDouble(result.time_limit) + " s" : "no time limit")
+          << (result.max_distance > 0 ? ", up to " + FormatDouble(result.max_distance) + " m" : "")
+          << "\n\n"
+          << (result.terrain == "course" ? FormatCourseTable(result.runs, result.terrain_settings)
+                                         : FormatRunTable(result.runs))
+          << "\nfitness (mean score): " << FormatDouble(result.fitness) << "\n";
       if (!result.joints.empty()) {
         std::cout << "\nservos, run 1 (saturated: torque at the motor's torque-speed line):\n\n"
                   << FormatJointSummary(result.joints);

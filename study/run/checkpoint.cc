@@ -21,10 +21,21 @@ double NumFrom(const nlohmann::json& j) {
 }
 
 nlohmann::json RunToJson(const RunRecord& r) {
-  return {{"seed", r.seed},         {"duration_s", Num(r.duration_s)}, {"dx", Num(r.dx)},
-          {"dy", Num(r.dy)},        {"distance", Num(r.distance)},     {"vx", Num(r.vx)},
-          {"fell", r.fell},         {"blew_up", r.blew_up},            {"end_reason", r.end_reason},
-          {"score", Num(r.score)}};
+  nlohmann::json j = {{"seed", r.seed},
+                      {"duration_s", Num(r.duration_s)},
+                      {"dx", Num(r.dx)},
+                      {"dy", Num(r.dy)},
+                      {"distance", Num(r.distance)},
+                      {"vx", Num(r.vx)},
+                      {"fell", r.fell},
+                      {"blew_up", r.blew_up},
+                      {"end_reason", r.end_reason},
+                      {"score", Num(r.score)}};
+  if (r.along != 0 || r.completed) {  // course runs only: other checkpoints keep their layout
+    j["along"] = Num(r.along);
+    j["completed"] = r.completed;
+  }
+  return j;
 }
 
 RunRecord RunFromJson(const nlohmann::json& j) {
@@ -39,6 +50,8 @@ RunRecord RunFromJson(const nlohmann::json& j) {
   r.blew_up = j.at("blew_up").get<bool>();
   r.end_reason = j.at("end_reason").get<std::string>();
   r.score = NumFrom(j.at("score"));
+  if (j.contains("along")) r.along = NumFrom(j.at("along"));
+  if (j.contains("completed")) r.completed = j.at("completed").get<bool>();
   return r;
 }
 

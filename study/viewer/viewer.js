@@ -76,27 +76,41 @@
     return t;
   }
 
-  // A strip of ground of one lane: flat, or flat up to the ramp's start and uphill after it.
+  // A strip of ground of one lane: flat; flat up to the ramp's start and uphill after it; or a
+  // course's faces between its profile's vertices (the first extended back, the last ahead).
   function terrainStrip(terrain, x0, x1, width) {
     const group = new THREE.Group();
     const cell = 0.5;  // one checker period: 0.25 m squares
-    function plane(from, to, angle) {
+    // The face from x = from to x = to, rising at `angle`, through height z0 at x = from.
+    function plane(from, to, angle, z0) {
       const run = to - from;
       if (run <= 0) return;
       const length = run / Math.cos(angle);
-      const mesh = new THREE.Mesh(new THREE.PlaneBufferGeometry(length, width),
-        new THREE.MeshLambertMaterial({ map: checkerTexture(length / cell, width / cell, angle > 0) }));
-      const z0 = terrain.type === 'ramp' ? Math.max(0, from - terrain.ramp_start_x) * Math.tan(angle) : 0;
+      const mesh = new THREE.Mesh(
+          new THREE.PlaneBufferGeometry(length, width),
+          new THREE.MeshLambertMaterial(
+              {map: checkerTexture(length / cell, width / cell, angle !== 0)}));
       mesh.position.set(from + run / 2, 0, z0 + run / 2 * Math.tan(angle));
       mesh.rotation.y = -angle;
       group.add(mesh);
     }
-    if (terrain.type === 'ramp') {
+    const profile = terrain.profile || [];
+    if (profile.length >= 2) {
+      for (let k = 0; k + 1 < profile.length; ++k) {
+        const a = profile[k], b = profile[k + 1];
+        const angle = Math.atan2(b[1] - a[1], b[0] - a[0]);
+        const from = k === 0 ? Math.min(x0, a[0]) : a[0];
+        const to = k + 2 === profile.length ? Math.max(x1, b[0]) : b[0];
+        plane(from, to, angle, a[1] + (from - a[0]) * Math.tan(angle));
+      }
+    } else if (terrain.type === 'ramp') {
       const start = terrain.ramp_start_x;
-      plane(x0, Math.min(start, x1), 0);
-      plane(Math.max(start, x0), x1, terrain.ramp_angle_deg * Math.PI / 180);
+      const angle = terrain.ramp_angle_deg * Math.PI / 180;
+      plane(x0, Math.min(start, x1), 0, 0);
+      const from = Math.max(start, x0);
+      plane(from, x1, angle, (from - start) * Math.tan(angle));
     } else {
-      plane(x0, x1, 0);
+      plane(x0, x1, 0, 0);
     }
     return group;
   }
@@ -174,6 +188,9 @@
       xmax = Math.max(xmax, x);
     }
     const y0 = ep.torso(0)[1];
+    // A course is drawn whole, to its finish, wherever the robot stopped.
+    const profile = ep.meta.terrain.profile || [];
+    if (profile.length) xmax = Math.max(xmax, profile[profile.length - 1][0]);
     const strip = terrainStrip(ep.meta.terrain, Math.floor(xmin - 1), Math.ceil(xmax + 1.5),
       laneSpacing - 0.05);
     strip.position.y = y0;

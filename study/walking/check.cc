@@ -10,6 +10,7 @@
 #include "problems/individual.h"
 #include "study/run/csv_table.h"
 #include "study/run/results_writer.h"
+#include "study/walking/course_report.h"
 
 namespace walkopt {
 namespace {
@@ -177,6 +178,7 @@ CheckReport RunCheck(const std::string& results_dir, const PaperCheckOptions& op
   }
   const Individual best =
       options.rescored ? LoadIndividual(pick.string()) : LoadReplayIndividual(results_dir);
+  if (IsCourse(best, options)) return RunCourseCheck(best, results_dir, options);
   CheckReport report;
   report.results_dir = results_dir;
   report.individual = best.name;
@@ -223,6 +225,7 @@ CheckReport RunCheck(const std::string& results_dir, const PaperCheckOptions& op
 }
 
 std::string CheckMarkdown(const CheckReport& r) {
+  if (r.course) return CourseCheckMarkdown(r);
   std::string md = "# Reproducibility check: " + r.individual + "\n\n";
   md += "Results folder: `" + r.results_dir + "`; robot: " + r.main.robot +
         "; terrain: " + r.terrain +
@@ -269,6 +272,7 @@ std::string CheckMarkdown(const CheckReport& r) {
 }
 
 nlohmann::json CheckJson(const CheckReport& r) {
+  if (r.course) return CourseCheckJson(r);
   nlohmann::json j;
   j["results_dir"] = r.results_dir;
   j["individual"] = r.individual;

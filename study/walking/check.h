@@ -80,6 +80,7 @@ struct CheckReport {
   ReplayResult transfer;  // the flat individual on the ramp
   std::vector<CheckRow> rows;
   std::string view_page;  // the 3-D replay written beside check.md (file name), if any
+  bool course = false;    // a course study: main and fresh runs on its course, no paper rows
 };
 
 // Rows for a replay of the main test (flat or ramp), the long test and the transfer test.

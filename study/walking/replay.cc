@@ -12,6 +12,7 @@
 #include "study/run/results_writer.h"
 #include "study/run/task_scheduler.h"
 #include "study/run/task_server.h"
+#include "study/walking/course_report.h"
 
 namespace walkopt {
 namespace {
@@ -171,6 +172,7 @@ ReplayResult Replay(const Individual& individual, const ReplayOptions& options) 
   result.individual = individual.name;
   result.robot = DescribeProfile(prototype->env_config().profile);
   result.terrain = prototype->env_config().terrain.type;
+  result.terrain_settings = prototype->env_config().terrain;
   result.time_limit = prototype->env_config().episode.time_limit;
   result.max_distance = prototype->env_config().episode.max_distance;
   const int runs = prototype->runs();
@@ -255,6 +257,8 @@ nlohmann::json ReplayJson(const ReplayResult& result) {
   j["max_distance"] = result.max_distance;
   j["runs"] = nlohmann::json::array();
   for (const auto& r : result.runs) j["runs"].push_back(RunJson(r));
+  if (result.terrain == "course")
+    j["course"] = CourseRunsJson(result.runs, result.terrain_settings);
   j["fitness"] = result.fitness;
   if (!result.joints.empty()) j["joints"] = JointSummaryJson(result.joints);
   return j;

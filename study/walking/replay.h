@@ -36,6 +36,7 @@ struct ReplayResult {
   std::string individual;  // name
   std::string robot;       // the robot profile (DescribeProfile)
   std::string terrain;
+  TerrainSettings terrain_settings;  // a course's segments
   double time_limit = 0;
   double max_distance = 0;
   std::vector<RunRecord> runs;

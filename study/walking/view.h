@@ -1,6 +1,7 @@
 #ifndef WALKOPT_STUDY_WALKING_VIEW_H_
 #define WALKOPT_STUDY_WALKING_VIEW_H_
 
+#include <array>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -17,9 +18,12 @@ namespace walkopt {
 // one self-contained HTML page (three.js and the recording inlined) that replays them in 3-D.
 
 struct ViewTerrain {
-  std::string type = "flat";  // flat | ramp
+  std::string type = "flat";  // flat | ramp | course
   double ramp_angle_deg = 0;
   double ramp_start_x = 0;
+  // A course or a downhill ramp: the profile's vertices (x, z), the first face extended behind
+  // the first vertex and the last past the last (Terrain::vertices()).
+  std::vector<std::array<double, 2>> profile;
 };
 
 // One recorded episode: the run's numbers, the model it walked and its poses per tick.

@@ -86,7 +86,7 @@ json ContactsJson(const std::vector<BodyPoses>& frames, size_t spheres) {
   return out;
 }
 
-json RunRecordJson(const RunRecord& r) {
+json RunNumbersJson(const RunRecord& r) {
   return {{"duration_s", r.duration_s},
           {"dx", r.dx},
           {"dy", r.dy},
@@ -95,6 +95,15 @@ json RunRecordJson(const RunRecord& r) {
           {"blew_up", r.blew_up},
           {"score", r.score},
           {"end_reason", r.end_reason}};
+}
+
+json RunRecordJson(const RunRecord& r) {
+  json j = RunNumbersJson(r);
+  if (r.along != 0 || r.completed) {
+    j["along"] = r.along;
+    j["completed"] = r.completed;
+  }
+  return j;
 }
 
 }  // namespace
@@ -116,6 +125,7 @@ json ViewJson(const std::vector<ViewEpisode>& episodes) {
     j["terrain"] = {{"type", e.terrain.type},
                     {"ramp_angle_deg", e.terrain.ramp_angle_deg},
                     {"ramp_start_x", e.terrain.ramp_start_x}};
+    if (!e.terrain.profile.empty()) j["terrain"]["profile"] = e.terrain.profile;
     j["run"] = RunRecordJson(e.run);
     j["model"] = index;
     j["frames"] = e.frames.size();
@@ -268,6 +278,22 @@ void ParseFrames(const Reader& in, const json& j, const std::string& path, doubl
   }
 }
 
+// The optional profile of a course: [[x, z], ...] with x increasing.
+void ParseProfile(const Reader& in, const json& terrain, const std::string& path, ViewTerrain& t) {
+  if (!terrain.contains("profile")) return;
+  const json& list = in.Array(terrain, path, "profile");
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string p = path + ".profile[" + std::to_string(i) + "]";
+    if (!list[i].is_array() || list[i].size() != 2 || !list[i][0].is_number() ||
+        !list[i][1].is_number()) {
+      in.Fail(p, "expected [x, z]");
+    }
+    const std::array<double, 2> v = {list[i][0].get<double>(), list[i][1].get<double>()};
+    if (!t.profile.empty() && !(v[0] > t.profile.back()[0])) in.Fail(p, "x must increase");
+    t.profile.push_back(v);
+  }
+}
+
 ViewEpisode ParseEpisode(const Reader& in, const json& j, const std::string& path,
                          const std::vector<ModelGeometry>& models, double pose_scale) {
   ViewEpisode e;
@@ -285,11 +311,12 @@ ViewEpisode ParseEpisode(const Reader& in, const json& j, const std::string& pat
   if (!(e.control_tick > 0)) in.Fail(path + ".control_tick", "must be > 0");
   const json& terrain = in.Field(j, path, "terrain");
   e.terrain.type = in.String(terrain, path + ".terrain", "type");
-  if (e.terrain.type != "flat" && e.terrain.type != "ramp") {
-    in.Fail(path + ".terrain.type", "expected flat or ramp, got '" + e.terrain.type + "'");
+  if (e.terrain.type != "flat" && e.terrain.type != "ramp" && e.terrain.type != "course") {
+    in.Fail(path + ".terrain.type", "expected flat, ramp or course, got '" + e.terrain.type + "'");
   }
   e.terrain.ramp_angle_deg = in.Number(terrain, path + ".terrain", "ramp_angle_deg");
   e.terrain.ramp_start_x = in.Number(terrain, path + ".terrain", "ramp_start_x");
+  ParseProfile(in, terrain, path + ".terrain", e.terrain);
   const json& run = in.Field(j, path, "run");
   const std::string rp = path + ".run";
   e.run.seed = e.seed;
@@ -302,6 +329,8 @@ ViewEpisode ParseEpisode(const Reader& in, const json& j, const std::string& pat
   e.run.blew_up = in.Bool(run, rp, "blew_up");
   e.run.score = in.Number(run, rp, "score");
   e.run.end_reason = in.String(run, rp, "end_reason");
+  if (run.contains("along")) e.run.along = in.Number(run, rp, "along");
+  if (run.contains("completed")) e.run.completed = in.Bool(run, rp, "completed");
   const long long model = in.Integer(in.Field(j, path, "model"), path + ".model");
   if (model < 0 || model >= static_cast<long long>(models.size())) {
     in.Fail(path + ".model", "no such model");

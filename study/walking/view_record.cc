@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "env/config_reader.h"
+#include "env/terrain.h"
 #include "problems/walking_problem.h"
 #include "study/run/config.h"
 #include "study/run/csv_table.h"
@@ -75,6 +76,7 @@ ViewTerrain TerrainOf(const EnvConfig& env) {
     t.ramp_angle_deg = env.terrain.ramp_angle_deg;
     t.ramp_start_x = env.terrain.ramp_start_x;
   }
+  t.profile = Terrain(env.terrain).vertices();
   return t;
 }
 

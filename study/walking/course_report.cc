@@ -1,0 +1,211 @@
+#include "study/walking/course_report.h"
+
+#include <cstdio>
+
+#include "study/walking/replay.h"
+
+namespace walkopt {
+namespace {
+
+std::string Fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
+  return buf;
+}
+
+std::string Pad(const std::string& s, size_t width) {
+  return s.size() >= width ? s : std::string(width - s.size(), ' ') + s;
+}
+
+std::string SegmentKind(const TerrainSegment& s) {
+  if (s.angle_deg == 0) return "flat";
+  char buf[48];
+  std::snprintf(buf, sizeof(buf), "%s %g deg", s.angle_deg > 0 ? "up" : "down",
+                s.angle_deg > 0 ? s.angle_deg : -s.angle_deg);
+  return buf;
+}
+
+double CourseLength(const TerrainSettings& t) {
+  double length = 0;
+  for (const TerrainSegment& s : t.segments) length += s.length;
+  return length;
+}
+
+std::string EndCell(const RunRecord& r) {
+  if (r.completed) return "done";
+  if (r.end_reason == "ramp_drift") return "drift";
+  if (r.end_reason == "ramp_backwards") return "back";
+  if (r.end_reason == "blow_up") return "blown";
+  if (r.fell) return "fall";
+  return "time";
+}
+
+// "up@3.1 flat@6.0": each switch's gait and the torso's x there.
+std::string SwitchesCell(const RunRecord& r) {
+  std::string out;
+  for (const GaitSwitch& s : r.switches) {
+    out += (out.empty() ? "" : " ") + s.gait + "@" + Fixed(s.x, 1);
+  }
+  return out.empty() ? "-" : out;
+}
+
+}  // namespace
+
+std::string DescribeCourse(const TerrainSettings& t) {
+  std::string out = t.course.empty() ? std::string("course") : t.course;
+  out += ":";
+  for (size_t i = 0; i < t.segments.size(); ++i) {
+    out += std::string(i ? ", " : " ") + SegmentKind(t.segments[i]) + " " +
+           Fixed(t.segments[i].length, 1) + " m";
+  }
+  return out + " (" + Fixed(CourseLength(t), 1) + " m)";
+}
+
+std::string WhereEnded(const RunRecord& r, const TerrainSettings& t) {
+  if (r.completed) return "finished";
+  size_t segment = 0;
+  double start = 0;
+  while (segment + 1 < t.segments.size() && r.along >= start + t.segments[segment].length) {
+    start += t.segments[segment].length;
+    ++segment;
+  }
+  std::string where = r.along < 0 ? "behind the start"
+                                  : "segment " + std::to_string(segment + 1) + " of " +
+                                        std::to_string(t.segments.size()) + " (" +
+                                        SegmentKind(t.segments[segment]) + ")";
+  return where + " at " + Fixed(r.along, 2) + " m, " +
+         (r.fell ? r.end_reason : std::string("time limit"));
+}
+
+CourseSummary SummarizeCourse(const std::vector<RunRecord>& runs) {
+  CourseSummary s;
+  s.runs = static_cast<int>(runs.size());
+  double speed = 0, time = 0, along = 0;
+  for (const RunRecord& r : runs) {
+    along += r.along;
+    s.stopped += r.fell ? 1 : 0;
+    if (!r.completed) continue;
+    ++s.completed;
+    time += r.duration_s;
+    speed += r.duration_s > 0 ? r.along / r.duration_s : 0;
+  }
+  if (s.completed > 0) {
+    s.speed_mean = speed / s.completed;
+    s.time_mean = time / s.completed;
+  }
+  if (s.runs > 0) s.along_mean = along / s.runs;
+  return s;
+}
+
+std::string FormatCourseTable(const std::vector<RunRecord>& runs, const TerrainSettings& t) {
+  const std::vector<size_t> w = {4, 7, 9, 7, 8, 5, 8};
+  auto row = [&](const std::vector<std::string>& cells) {
+    std::string line = cells[0] + std::string(w[0] - std::min(w[0], cells[0].size()), ' ');
+    for (size_t i = 1; i < w.size(); ++i) line += "  " + Pad(cells[i], w[i]);
+    return line + "  " + cells[w.size()] + "\n";
+  };
+  std::string out = "course " + DescribeCourse(t) + "\n\n";
+  out += row({"Run", "T (s)", "along (m)", "dy (m)", "V (m/s)", "end", "score", "where / gaits"});
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const RunRecord& r = runs[i];
+    const double v = r.duration_s > 0 ? r.along / r.duration_s : 0;
+    out += row({std::to_string(i + 1), Fixed(r.duration_s, 2), Fixed(r.along, 2), Fixed(r.dy, 2),
+                Fixed(v, 3), EndCell(r), Fixed(r.score, 1),
+                (r.completed ? std::string() : WhereEnded(r, t) + "; ") + SwitchesCell(r)});
+  }
+  const CourseSummary s = SummarizeCourse(runs);
+  out += "\ncompleted " + std::to_string(s.completed) + "/" + std::to_string(s.runs) +
+         ", stopped (fall, drift, back) " + std::to_string(s.stopped) + "/" +
+         std::to_string(s.runs) + "; completed runs: " + Fixed(s.speed_mean, 3) +
+         " m/s along the course, " + Fixed(s.time_mean, 2) + " s; mean distance along " +
+         Fixed(s.along_mean, 2) + " m\n";
+  return out;
+}
+
+nlohmann::json CourseRunsJson(const std::vector<RunRecord>& runs, const TerrainSettings& t) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const RunRecord& r : runs) {
+    nlohmann::json switches = nlohmann::json::array();
+    for (const GaitSwitch& s : r.switches) {
+      switches.push_back({{"time", s.time}, {"x", s.x}, {"gait", s.gait}, {"slope", s.slope}});
+    }
+    list.push_back({{"seed", std::to_string(r.seed)},
+                    {"duration_s", r.duration_s},
+                    {"along", r.along},
+                    {"dy", r.dy},
+                    {"completed", r.completed},
+                    {"end_reason", r.end_reason},
+                    {"where", WhereEnded(r, t)},
+                    {"score", r.score},
+                    {"switches", switches}});
+  }
+  const CourseSummary s = SummarizeCourse(runs);
+  return {{"course", DescribeCourse(t)}, {"runs", list},
+          {"completed", s.completed},    {"stopped", s.stopped},
+          {"speed_mean", s.speed_mean},  {"time_mean", s.time_mean},
+          {"along_mean", s.along_mean}};
+}
+
+bool IsCourse(const Individual& best, const PaperCheckOptions& options) {
+  ReplayOptions replay;
+  replay.settings = options.settings;
+  return ReplayProblem(best, replay)->env_config().terrain.type == "course";
+}
+
+CheckReport RunCourseCheck(const Individual& best, const std::string& results_dir,
+                           const PaperCheckOptions& options) {
+  CheckReport report;
+  report.course = true;
+  report.results_dir = results_dir;
+  report.individual = best.name;
+  report.settings = options.settings;
+  ReplayOptions main;
+  main.runs = 3;
+  main.threads = options.threads;
+  main.seed = DefaultReplaySeed(results_dir);
+  main.settings = options.settings;
+  report.main = Replay(best, main);
+  report.terrain = report.main.terrain;
+  if (options.fresh_runs > 0) {
+    ReplayOptions fresh = main;
+    fresh.runs = options.fresh_runs;
+    fresh.seed = FreshSeed(main.seed);
+    report.fresh = Replay(best, fresh);
+    report.fresh_seed = fresh.seed;
+    report.has_fresh = true;
+  }
+  return report;
+}
+
+std::string CourseCheckMarkdown(const CheckReport& r) {
+  std::string md = "# Course check: " + r.individual + "\n\n";
+  md += "Results folder: `" + r.results_dir + "`; robot: " + r.main.robot + "; time limit " +
+        Fixed(r.main.time_limit, 1) + " s. A run completes when the torso passes the finish.\n\n";
+  if (!r.settings.empty()) {
+    md += "Settings changed from the study's (`--set`):";
+    for (const auto& setting : r.settings) md += " `" + setting + "`";
+    md += ".\n\n";
+  }
+  md += "## 3 runs (the study's replay seed)\n\n```\n" +
+        FormatCourseTable(r.main.runs, r.main.terrain_settings) + "```\n";
+  if (r.has_fresh) {
+    md += "\n## Fresh seeds: " + std::to_string(r.fresh.runs.size()) +
+          " runs under noise the study never used (seed " + std::to_string(r.fresh_seed) +
+          ")\n\n```\n" + FormatCourseTable(r.fresh.runs, r.fresh.terrain_settings) + "```\n";
+  }
+  return md;
+}
+
+nlohmann::json CourseCheckJson(const CheckReport& r) {
+  nlohmann::json j;
+  j["results_dir"] = r.results_dir;
+  j["individual"] = r.individual;
+  j["robot"] = r.main.robot;
+  j["terrain"] = r.terrain;
+  j["settings"] = r.settings;
+  j["main"] = ReplayJson(r.main);
+  if (r.has_fresh) j["fresh"] = ReplayJson(r.fresh);
+  return j;
+}
+
+}  // namespace walkopt

@@ -1,0 +1,48 @@
+#ifndef WALKOPT_STUDY_WALKING_COURSE_REPORT_H_
+#define WALKOPT_STUDY_WALKING_COURSE_REPORT_H_
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "env/env_config.h"
+#include "problems/individual.h"
+#include "problems/problem.h"
+#include "study/walking/check.h"
+
+namespace walkopt {
+
+// Runs on a terrain course (env terrain type course): where each one ended on the course.
+
+// "hill: flat 2 m, up 5 deg 3 m, flat 2 m, down 5 deg 3 m, flat 2 m (12 m)".
+std::string DescribeCourse(const TerrainSettings& terrain);
+// "finished", or where the run stopped: "segment 3 of 5 (flat) at 6.21 m, fall".
+std::string WhereEnded(const RunRecord& run, const TerrainSettings& terrain);
+
+struct CourseSummary {
+  int runs = 0;
+  int completed = 0;
+  int stopped = 0;        // fall, drift or walking back
+  double speed_mean = 0;  // m/s along the course, over the completed runs (0 if none)
+  double along_mean = 0;  // m along the course, over every run
+  double time_mean = 0;   // s, over the completed runs
+};
+CourseSummary SummarizeCourse(const std::vector<RunRecord>& runs);
+
+// Run, T (s), along (m), dy (m), V (m/s) along, end, gaits (a library's switches), score;
+// then the summary line.
+std::string FormatCourseTable(const std::vector<RunRecord>& runs, const TerrainSettings& terrain);
+nlohmann::json CourseRunsJson(const std::vector<RunRecord>& runs, const TerrainSettings& terrain);
+
+// `study check` of a course study: whether its best individual walks on a course (with the
+// check's --set applied), then its runs: 3 under the study's replay seed and the fresh runs,
+// each with the study's own time limit.
+bool IsCourse(const Individual& best, const PaperCheckOptions& options);
+CheckReport RunCourseCheck(const Individual& best, const std::string& results_dir,
+                           const PaperCheckOptions& options);
+std::string CourseCheckMarkdown(const CheckReport& report);
+nlohmann::json CourseCheckJson(const CheckReport& report);
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_STUDY_WALKING_COURSE_REPORT_H_
