@@ -18,6 +18,39 @@ std::vector<TerrainSegment> Faces(const TerrainSettings& s) {
 
 }  // namespace
 
+namespace {
+
+struct NamedCourseEntry {
+  const char* name;
+  std::vector<TerrainSegment> segments;
+};
+
+// Each slope 3 m or more along its surface, flats of 2 m between them.
+const std::vector<NamedCourseEntry>& Courses() {
+  static const std::vector<NamedCourseEntry> courses = {
+      {"hill", {{2, 0}, {3, 5}, {2, 0}, {3, -5}, {2, 0}}},
+      {"valley", {{2, 0}, {3, -5}, {2, 0}, {3, 5}, {2, 0}}},
+      {"long_hill", {{2, 0}, {6, 5}, {3, 0}, {6, -5}, {2, 0}}},
+      {"rolling", {{2, 0}, {3, 3}, {3, -3}, {3, 5}, {3, -5}, {2, 0}}},
+  };
+  return courses;
+}
+
+}  // namespace
+
+const std::vector<TerrainSegment>* NamedCourse(const std::string& name) {
+  for (const NamedCourseEntry& c : Courses()) {
+    if (name == c.name) return &c.segments;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> CourseNames() {
+  std::vector<std::string> names;
+  for (const NamedCourseEntry& c : Courses()) names.push_back(c.name);
+  return names;
+}
+
 Terrain::Terrain(const TerrainSettings& settings)
     : ramp_(settings.type == "ramp"),
       course_(settings.type == "course"),

@@ -167,6 +167,17 @@ GaitSenses ReadSenses(const std::vector<double>& o, const SenseIndex& at, const 
   return s;
 }
 
+// `action` with every actuated joint the gait drives (source[a] >= 0) set to its target.
+std::vector<double> ActuatedTargets(const std::vector<double>& targets,
+                                    const std::vector<int>& source, std::vector<double> action) {
+  for (size_t a = 0; a < action.size(); ++a) {
+    if (source[a] >= 0) action[a] = targets[source[a]];
+  }
+  return action;
+}
+
+RunRecord EpisodeRecord(const WalkingEnv& env, uint64_t seed);
+
 }  // namespace
 
 RunRecord WalkingProblem::RunEpisode(const std::map<std::string, double>& genes, uint64_t seed,
@@ -197,11 +208,9 @@ RunRecord WalkingProblem::RunEpisode(const std::map<std::string, double>& genes,
     // from a copy so the gait itself starts at its first tick; joints it does not drive keep
     // the initial pose (NaN).
     SinusoidGait probe(first_genes, tick);
-    const std::vector<double> first = probe.NextTargets();
-    start_pose.assign(actuated.size(), std::numeric_limits<double>::quiet_NaN());
-    for (size_t a = 0; a < actuated.size(); ++a) {
-      if (source[a] >= 0) start_pose[a] = first[source[a]];
-    }
+    start_pose = ActuatedTargets(
+        probe.NextTargets(), source,
+        std::vector<double>(actuated.size(), std::numeric_limits<double>::quiet_NaN()));
   }
   std::vector<double> observation = env.Reset(seed, start_pose);
   std::vector<double> action = env.JointAngles();
@@ -218,12 +227,18 @@ RunRecord WalkingProblem::RunEpisode(const std::map<std::string, double>& genes,
       switches.push_back({w.time, env.TorsoPosition()[0], GaitLibrary::TerrainName(w.to), w.slope});
     }
     if (trace) trace(t, gait_joints, targets);
-    for (size_t a = 0; a < actuated.size(); ++a) {
-      if (source[a] >= 0) action[a] = targets[source[a]];
-    }
+    action = ActuatedTargets(targets, source, std::move(action));
     observation = env.Step(action).observation;
     if (after_step) after_step(env, action, observation);
   }
+  RunRecord r = EpisodeRecord(env, seed);
+  r.switches = std::move(switches);
+  return r;
+}
+
+namespace {
+
+RunRecord EpisodeRecord(const WalkingEnv& env, uint64_t seed) {
   RunRecord r;
   r.seed = seed;
   r.duration_s = env.time();
@@ -237,9 +252,10 @@ RunRecord WalkingProblem::RunEpisode(const std::map<std::string, double>& genes,
   r.score = env.Score();
   r.along = env.along();
   r.completed = env.completed();
-  r.switches = std::move(switches);
   return r;
 }
+
+}  // namespace
 
 EvaluationRecord WalkingProblem::DoEvaluate(const std::vector<double>& x, uint64_t seed) {
   EvaluationRecord record;

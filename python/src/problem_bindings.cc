@@ -48,6 +48,8 @@ void BindRecords(py::module_& m) {
       .def_readonly("blew_up", &RunRecord::blew_up)
       .def_readonly("end_reason", &RunRecord::end_reason)
       .def_readonly("score", &RunRecord::score)
+      .def_readonly("along", &RunRecord::along)  // on a course: metres along its surface
+      .def_readonly("completed", &RunRecord::completed)
       .def("__repr__", [](const RunRecord& r) {
         return "RunRecord(seed=" + std::to_string(r.seed) +
                ", duration_s=" + std::to_string(r.duration_s) + ", dx=" + std::to_string(r.dx) +

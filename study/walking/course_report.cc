@@ -52,10 +52,9 @@ std::string SwitchesCell(const RunRecord& r) {
 }  // namespace
 
 std::string DescribeCourse(const TerrainSettings& t) {
-  std::string out = t.course.empty() ? std::string("course") : t.course;
-  out += ":";
+  std::string out = t.course.empty() ? "" : t.course + ": ";
   for (size_t i = 0; i < t.segments.size(); ++i) {
-    out += std::string(i ? ", " : " ") + SegmentKind(t.segments[i]) + " " +
+    out += std::string(i ? ", " : "") + SegmentKind(t.segments[i]) + " " +
            Fixed(t.segments[i].length, 1) + " m";
   }
   return out + " (" + Fixed(CourseLength(t), 1) + " m)";

@@ -14,7 +14,7 @@ namespace walkopt {
 
 // Runs on a terrain course (env terrain type course): where each one ended on the course.
 
-// "hill: flat 2 m, up 5 deg 3 m, flat 2 m, down 5 deg 3 m, flat 2 m (12 m)".
+// "hill: flat 2.0 m, up 5 deg 3.0 m, ... (12.0 m)"; without a name just the segments.
 std::string DescribeCourse(const TerrainSettings& terrain);
 // "finished", or where the run stopped: "segment 3 of 5 (flat) at 6.21 m, fall".
 std::string WhereEnded(const RunRecord& run, const TerrainSettings& terrain);

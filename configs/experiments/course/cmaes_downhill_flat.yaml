@@ -1,0 +1,37 @@
+# A downhill gait for the courses from the flat record (docs/courses.md): as
+# cmaes_downhill.yaml, started from configs/individuals/cmaes_flat_coupled_many.yaml with
+# sigma 0.15 and 300 evaluations.
+# Run: bin/study run configs/experiments/course/cmaes_downhill_flat.yaml
+study: cmaes_downhill_flat
+seed: 100
+threads: 0                # all cores; results do not depend on it
+checkpoint_every: 1
+problem:
+  type: walking
+  runs: 4
+  terrain: {type: ramp, ramp_angle_deg: -5.0}   # flat 0.5 m, then down; drift and back rules
+  env: {servo_solve: coupled, integrator: {step: 0.001}}
+  episode:
+    control_tick: 0.025
+    time_limit: 15.0
+    fall_drop: 0.15
+  noise: {initial_joint_stddev: 0.01, target_stddev: 0.005, friction_rel_stddev: 0.05}
+  genome:
+    - {name: T, lower: 200, upper: 600}
+    - {name: A, lower: -1.0, upper: -0.2}
+    - {name: B, lower: -0.4, upper: 0.0}
+    - {name: Oc, lower: -1.0, upper: 0.0}
+    - {name: C, lower: 0.2, upper: 3.1}
+    - {name: Oj, lower: 0.0, upper: 2.0}
+    - {name: Ky, lower: -3.0, upper: 3.0}
+    - {name: Cb, lower: 0.0, upper: 1.0}
+    - {name: Kp, lower: -2.0, upper: 2.0}
+    - {name: Pr, lower: -0.3, upper: 0.3}
+    - {name: Oa, lower: -0.3, upper: 0.3}
+optimizer:
+  name: cmaes
+  start: configs/individuals/cmaes_flat_coupled_many.yaml
+  params: {sigma0: 0.15}
+budget:
+  max_evaluations: 300
+rescore: {top: 5, runs: 10}
