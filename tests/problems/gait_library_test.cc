@@ -40,7 +40,7 @@ TEST(GaitLibraryTest, ALibraryFileHoldsEachGaitsGenesUnderItsPrefix) {
   EXPECT_EQ(lib.genes.at("T"), flat.genes.at("T"));
   EXPECT_EQ(lib.genes.at("up.T"), ramp.genes.at("T"));
   EXPECT_EQ(lib.genes.at("down.Kp"), ramp.genes.at("Kp"));
-  EXPECT_EQ(lib.genes.at("Sb"), 0.25);
+  EXPECT_EQ(lib.genes.at("Sb"), 1.2);
   EXPECT_EQ(lib.genes.size(), WalkingGeneNames(lib.genes).size());
   // Saved and read back as plain genes, it is the same library.
   Individual copy = lib;
