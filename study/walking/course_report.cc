@@ -180,6 +180,10 @@ std::string CourseCheckMarkdown(const CheckReport& r) {
   std::string md = "# Course check: " + r.individual + "\n\n";
   md += "Results folder: `" + r.results_dir + "`; robot: " + r.main.robot + "; time limit " +
         Fixed(r.main.time_limit, 1) + " s. A run completes when the torso passes the finish.\n\n";
+  if (!r.view_page.empty()) {
+    md += "Watch it walk: [" + r.view_page + "](" + r.view_page +
+          ") (a 3-D replay of one run, `study view`).\n\n";
+  }
   if (!r.settings.empty()) {
     md += "Settings changed from the study's (`--set`):";
     for (const auto& setting : r.settings) md += " `" + setting + "`";
@@ -204,6 +208,7 @@ nlohmann::json CourseCheckJson(const CheckReport& r) {
   j["settings"] = r.settings;
   j["main"] = ReplayJson(r.main);
   if (r.has_fresh) j["fresh"] = ReplayJson(r.fresh);
+  if (!r.view_page.empty()) j["view"] = r.view_page;
   return j;
 }
 
