@@ -35,6 +35,13 @@ nlohmann::json RunToJson(const RunRecord& r) {
     j["along"] = Num(r.along);
     j["completed"] = r.completed;
   }
+  if (!r.switches.empty()) {  // gait library runs only; also what a rank sends back
+    nlohmann::json switches = nlohmann::json::array();
+    for (const GaitSwitch& s : r.switches) {
+      switches.push_back({{"time", s.time}, {"x", s.x}, {"gait", s.gait}, {"slope", s.slope}});
+    }
+    j["switches"] = switches;
+  }
   return j;
 }
 
@@ -52,15 +59,26 @@ RunRecord RunFromJson(const nlohmann::json& j) {
   r.score = NumFrom(j.at("score"));
   if (j.contains("along")) r.along = NumFrom(j.at("along"));
   if (j.contains("completed")) r.completed = j.at("completed").get<bool>();
+  if (j.contains("switches")) {
+    for (const auto& s : j.at("switches")) {
+      r.switches.push_back({s.at("time").get<double>(), s.at("x").get<double>(),
+                            s.at("gait").get<std::string>(), s.at("slope").get<double>()});
+    }
+  }
   return r;
 }
 
 nlohmann::json StatsToJson(const GenerationStats& s) {
-  return {{"generation", s.generation}, {"evaluations", s.evaluations},
-          {"best", Num(s.best)},        {"mean", Num(s.mean)},
-          {"median", Num(s.median)},    {"q1", Num(s.q1)},
-          {"q3", Num(s.q3)},            {"min", Num(s.min)},
-          {"max", Num(s.max)},          {"best_so_far", Num(s.best_so_far)},
+  return {{"generation", s.generation},
+          {"evaluations", s.evaluations},
+          {"best", Num(s.best)},
+          {"mean", Num(s.mean)},
+          {"median", Num(s.median)},
+          {"q1", Num(s.q1)},
+          {"q3", Num(s.q3)},
+          {"min", Num(s.min)},
+          {"max", Num(s.max)},
+          {"best_so_far", Num(s.best_so_far)},
           {"elapsed_s", s.elapsed_s}};
 }
 

@@ -79,7 +79,9 @@ TEST(CourseTerrainTest, KinksAreContinuousInDepthAndTheCrestTurnsItsNormal) {
     for (double x = kink - 0.05; x < kink + 0.05; x += 0.0005) {
       std::array<double, 3> n;
       const double pen = hill.Penetration({x, 0, hill.HeightAt(x) + 0.009}, 0.01, n);
-      if (!std::isnan(last_pen)) EXPECT_NEAR(pen, last_pen, 1e-4) << "x " << x;
+      if (!std::isnan(last_pen)) {
+        EXPECT_NEAR(pen, last_pen, 1e-4) << "x " << x;
+      }
       last_pen = pen;
       if (kink == 2.0) {
         // The valley: the face the sphere is deeper into pushes, flat then the slope.

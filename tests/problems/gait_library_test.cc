@@ -63,7 +63,7 @@ TEST(GaitLibraryTest, BadLibrariesGetOneLineErrors) {
   EXPECT_NE(LoadError("library: {flat: " + flat + ", up: " + flat + ", switch: {Sx: 1}}")
                 .find("library.switch.Sx: unknown key"),
             std::string::npos);
-  for (const std::string text : {"library: {up: " + flat + "}", "library: {flat: " + flat + "}"}) {
+  for (const std::string& text : {"library: {up: " + flat + "}", "library: {flat: " + flat + "}"}) {
     EXPECT_EQ(LoadError(text).find('\n'), std::string::npos);
   }
 }
