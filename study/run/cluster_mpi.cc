@@ -105,7 +105,9 @@ std::optional<Message> Receive(int source, int tag, double wait_s) {
     }
     TheSender().Reap();
     if (Clock::now() >= until) return std::nullopt;
-    std::this_thread::sleep_for(std::chrono::microseconds(200));
+    // Each probe drives OpenMPI's progress engine, a few microseconds; at 1 ms the wait costs
+    // well under 1% of a core and adds at most 1 ms to an evaluation of 0.1 s and more.
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
 }
 
