@@ -69,6 +69,6 @@ int main(int argc, char** argv) {
     // Other ranks may still be busy with a failed run's tasks: end them all.
     walkopt::cluster::Abort(exit_code);
   }
-  walkopt::cluster::Stop(exit_code);
+  walkopt::cluster::Stop();
   return exit_code;
 }

@@ -20,11 +20,10 @@ namespace cluster {
 std::optional<std::string> Start(int* argc, char*** argv);
 int Rank();
 int Size();
-bool CompiledWithMpi();
 // Ranks other than 0: evaluate until rank 0 stops them. Returns the process exit code.
 int Serve();
 // Rank 0, at exit: stops the other ranks and ends MPI.
-void Stop(int exit_code);
+void Stop();
 // Rank 0 after a failure the other ranks cannot recover from (a rank that hangs): ends
 // every process of the launch with `exit_code`.
 [[noreturn]] void Abort(int exit_code);

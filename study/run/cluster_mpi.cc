@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "env/config_reader.h"
 #include "study/run/cluster.h"
 #include "study/run/task_server.h"
 #include "study/run/worker_pool.h"
@@ -38,8 +39,15 @@ bool LaunchedByMpi() {
 
 double RankTimeoutSeconds() {
   const char* text = std::getenv("WALKOPT_RANK_TIMEOUT_S");
-  const double value = text ? std::atof(text) : 0;
-  return value > 0 ? value : 600;
+  if (!text) return 600;
+  char* end = nullptr;
+  const double value = std::strtod(text, &end);
+  if (*text == '\0' || *end != '\0' || !(value > 0) || !std::isfinite(value)) {
+    throw ConfigError(std::string("WALKOPT_RANK_TIMEOUT_S: expected a positive number of "
+                                  "seconds, got '") +
+                      text + "'");
+  }
+  return value;
 }
 
 // Sends without blocking: each message's bytes live until MPI has taken them, so two ranks
@@ -256,12 +264,18 @@ std::optional<std::string> Start(int* argc, char*** argv) {
   MPI_Comm_rank(MPI_COMM_WORLD, &g_rank);
   MPI_Comm_size(MPI_COMM_WORLD, &g_size);
   if (g_rank == 0 && g_size > 1) std::signal(SIGTERM, OnTerminate);
+  try {
+    RankTimeoutSeconds();  // a bad value is refused before anything runs, on every rank alike
+  } catch (const ConfigError& e) {
+    MPI_Finalize();
+    g_started = false;
+    return g_rank == 0 ? std::string(e.what()) : std::string();
+  }
   return std::nullopt;
 }
 
 int Rank() { return g_rank; }
 int Size() { return g_size; }
-bool CompiledWithMpi() { return true; }
 
 int Serve() {
   WorkerPool pool;
@@ -285,7 +299,7 @@ int Serve() {
   return 0;
 }
 
-void Stop(int) {
+void Stop() {
   if (!g_started) return;
   if (g_rank == 0) {
     for (int r = 1; r < g_size; ++r) TheSender().Send(r, kStop, nlohmann::json::object());

@@ -37,9 +37,8 @@ std::optional<std::string> Start(int*, char***) {
 
 int Rank() { return 0; }
 int Size() { return 1; }
-bool CompiledWithMpi() { return false; }
 int Serve() { return 0; }
-void Stop(int) {}
+void Stop() {}
 void Abort(int exit_code) { std::_Exit(exit_code); }
 
 }  // namespace cluster

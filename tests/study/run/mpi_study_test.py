@@ -145,6 +145,16 @@ def killed_rank(study, mpirun, tmp):
     check(facts(out2) == facts(reference), "resumed on ranks: identical to the uninterrupted run")
 
 
+def bad_timeout(study, mpirun, tmp):
+    env = dict(ENV, WALKOPT_RANK_TIMEOUT_S="soon")
+    out = tmp / "bad_timeout"
+    r = launch(study, mpirun, 2, ["run", str(SPHERE), "--out", str(out)], env=env, timeout=60)
+    ours = [l for l in r.stderr.splitlines() if l.startswith("study:")]
+    check(r.returncode == 2, "a bad WALKOPT_RANK_TIMEOUT_S exits 2 (exit %s)" % r.returncode)
+    check(len(ours) == 1 and "WALKOPT_RANK_TIMEOUT_S" in ours[0], "one line names it: %s" % ours)
+    check(not out.exists(), "nothing is written")
+
+
 def hung_rank(study, mpirun, tmp):
     env = dict(ENV, WALKOPT_RANK_TIMEOUT_S="1")
     r = launch(study, mpirun, 2, ["run", str(SPHERE), "--out", str(tmp / "hang"), "--threads", "1",
@@ -163,6 +173,7 @@ def main():
         replay(study, mpirun)
         bench(study, mpirun, tmp)
         killed_rank(study, mpirun, tmp)
+        bad_timeout(study, mpirun, tmp)
         hung_rank(study, mpirun, tmp)
     print("%d failure(s)" % len(failures))
     return 1 if failures else 0
