@@ -55,6 +55,14 @@ install(DIRECTORY configs/individuals configs/bench DESTINATION ${WALKOPT_INSTAL
 file(GLOB WALKOPT_ENTRY_CONFIGS CONFIGURE_DEPENDS ${WALKOPT_SOURCE_DIR}/configs/*.yaml)
 install(FILES ${WALKOPT_ENTRY_CONFIGS} DESTINATION ${WALKOPT_INSTALL_DATA_DIR}/configs)
 
+# The same Simbody the libraries were built against: an NDEBUG build's class layouts differ.
+if(WALKOPT_SIMBODY_PREFIX)
+  set(WALKOPT_PACKAGE_FIND_SIMBODY
+      "find_dependency(Simbody CONFIG PATHS \"${WALKOPT_SIMBODY_PREFIX}\" NO_DEFAULT_PATH)")
+else()
+  set(WALKOPT_PACKAGE_FIND_SIMBODY "find_dependency(Simbody)")
+endif()
+
 # Optional dependencies a build may link (the MPI evaluator): re-found by the config when used.
 set(WALKOPT_PACKAGE_FIND_OPTIONAL "")
 if(TARGET MPI::MPI_CXX)

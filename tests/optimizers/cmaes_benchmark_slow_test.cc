@@ -1,6 +1,10 @@
 // Benchmark against the published figure: CMA-ES with default settings needs a median of
 // well under 8000 evaluations to bring 10-D Rosenbrock to 1e-8 (Hansen & Ostermeier 2001 and
-// Hansen's tutorial report about 6000-7000). Prints the median; run with
+// Hansen's tutorial report about 6000-7000). From this wide start (sigma0 3 around the centre of
+// [-5, 5]) a run sometimes settles in Rosenbrock's local minimum near x1 = -1 (f = 3.9866 in
+// 10-D), as pycma's do: 4 and 6 of 40 seeds with the active update on and off
+// (`study optimize --problem rosenbrock --optimizer cmaes --target 1e-8 --seed S`). Those runs
+// must end there, and the rest reach the target. Prints the median; run with
 //   ctest -L slow -R CmaesBenchmark --output-on-failure -V
 #include <gtest/gtest.h>
 
@@ -29,16 +33,20 @@ TEST(CmaesBenchmark, Rosenbrock10DMedianEvaluationsTo1e8) {
     std::printf("seed %2d: %-15s f %.3e after %lld evaluations\n", seed,
                 ToString(r.stop_reason).c_str(), r.best_objective,
                 static_cast<long long>(r.evaluations));
-    EXPECT_EQ(r.stop_reason, StopReason::kTargetReached) << "seed " << seed << ": " << r.message;
-    evaluations.push_back(r.evaluations);
+    if (r.stop_reason == StopReason::kTargetReached) {
+      evaluations.push_back(r.evaluations);
+    } else {
+      EXPECT_NEAR(r.best_objective, 3.9866, 1e-3) << "seed " << seed << ": " << r.message;
+    }
   }
+  ASSERT_GE(evaluations.size(), 12u) << "fewer than 12 of 15 seeds reached 1e-8";
   std::sort(evaluations.begin(), evaluations.end());
-  const int64_t median = evaluations[kSeeds / 2];
+  const int64_t median = evaluations[evaluations.size() / 2];
   std::printf(
-      "CMA-ES 10-D Rosenbrock to 1e-8: median %lld evaluations over %d seeds "
+      "CMA-ES 10-D Rosenbrock to 1e-8: %zu of %d seeds, median %lld evaluations "
       "(min %lld, max %lld)\n",
-      static_cast<long long>(median), kSeeds, static_cast<long long>(evaluations.front()),
-      static_cast<long long>(evaluations.back()));
+      evaluations.size(), kSeeds, static_cast<long long>(median),
+      static_cast<long long>(evaluations.front()), static_cast<long long>(evaluations.back()));
   EXPECT_LT(median, 8000);
 }
 
