@@ -14,6 +14,8 @@ if(WALKOPT_SIMBODY_PREFIX)
   find_package(Simbody CONFIG REQUIRED PATHS "${WALKOPT_SIMBODY_PREFIX}" NO_DEFAULT_PATH)
   set(WALKOPT_SIMBODY_NDEBUG ON)
   set(WALKOPT_SIMBODY_DEFINITIONS NDEBUG WALKOPT_SIMBODY_NDEBUG=1)
+  # Installed programs keep the cache's lib/ in their RPATH, or the loader finds Debian's copy.
+  set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 else()
   walkopt_require(Simbody libsimbody-dev)
   set(WALKOPT_SIMBODY_NDEBUG OFF)
