@@ -149,6 +149,7 @@ void ParseEnvKeys(const ConfigReader& r, EnvConfig& c) {
     }
     k.CheckNoUnknownKeys();
   }
+  if (r.Has("mujoco")) c.mujoco = ParseMujocoSettings(r.Child("mujoco"), c.integrator.step);
   // The coupled solve lives in walkopt's stepper: Simbody's integrators get the diagonal one
   // unless the config asks for coupled, which is then an error.
   if (!r.Has("servo_solve") && c.integrator.method != "semi_implicit_euler") {

@@ -144,6 +144,22 @@ struct IntegratorSettings {
   double step = 0.001;
 };
 
+// MuJoCo's contact solver (engine mujoco only; the Simbody engine ignores it). The defaults are
+// MuJoCo's own. docs/engines.md, "MuJoCo's contact".
+struct MujocoSettings {
+  // Soft-constraint reference: [time constant s, damping ratio] (both > 0), or, both <= 0,
+  // [-stiffness, -damping] in MuJoCo's acceleration units (1/s^2, 1/s).
+  std::vector<double> solref = {0.02, 1.0};
+  // Impedance: dmin, dmax, width (m), midpoint, power.
+  std::vector<double> solimp = {0.9, 0.95, 0.001, 0.5, 2.0};
+  std::string cone = "pyramidal";  // pyramidal | elliptic friction cones
+  double impratio = 1.0;           // friction-to-normal impedance ratio (elliptic cones)
+  int noslip_iterations = 0;       // MuJoCo's post-solve that removes contact slip
+};
+
+// Reads `mujoco` (a child of env); throws ConfigError naming the key.
+MujocoSettings ParseMujocoSettings(const ConfigReader& mujoco, double step);
+
 struct EnvConfig {
   // The robot: body, servos and contact (env/robot_profile.h). Settings the profile fixes are
   // filled in by ParseEnvConfig*; the config may not set them itself.
@@ -169,6 +185,7 @@ struct EnvConfig {
   EpisodeSettings episode;
   NoiseSettings noise;
   IntegratorSettings integrator;
+  MujocoSettings mujoco;
 
   std::string ResolvedUrdf() const;
   // Servo settings of a joint: configured, else the default for its motor type.

@@ -16,10 +16,10 @@ std::string Num(double v) {
   return buf;
 }
 
-template <size_t N>
-std::string Nums(const std::array<double, N>& v) {
+template <typename List>
+std::string Nums(const List& v) {
   std::string s;
-  for (size_t i = 0; i < N; ++i) s += (i ? " " : "") + Num(v[i]);
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? " " : "") + Num(v[i]);
   return s;
 }
 
@@ -53,15 +53,19 @@ void WriteBody(const NaoSystem& nao, int b, int depth, std::ostringstream& xml) 
 std::string MujocoModelXml(const NaoSystem& nao, const EnvConfig& config) {
   std::ostringstream xml;
   const double mu = config.contact.mu_static;
+  const MujocoSettings& m = config.mujoco;
   xml << "<mujoco model=\"nao\">\n"
       << "  <compiler angle=\"radian\" inertiafromgeom=\"false\" boundmass=\"0\" "
          "boundinertia=\"0\"/>\n"
       << "  <option timestep=\"" << Num(config.integrator.step) << "\" gravity=\"0 0 "
-      << Num(-config.gravity)
-      << "\" integrator=\"Euler\" cone=\"pyramidal\"/>\n"
-      // Robot geoms touch the terrain only (contype 0: never each other).
+      << Num(-config.gravity) << "\" integrator=\"Euler\" cone=\"" << m.cone << "\" impratio=\""
+      << Num(m.impratio) << "\" noslip_iterations=\"" << m.noslip_iterations
+      << "\"/>\n"
+      // Robot geoms touch the terrain only (contype 0: never each other); every geom, the
+      // terrain's too, has the same solref and solimp, so a contact gets exactly those.
       << "  <default><geom contype=\"0\" conaffinity=\"1\" condim=\"3\" friction=\"" << Num(mu)
-      << " 0 0\"/></default>\n"
+      << " 0 0\" solref=\"" << Nums(m.solref) << "\" solimp=\"" << Nums(m.solimp)
+      << "\"/></default>\n"
       << "  <worldbody>\n"
       << "    <geom name=\"floor\" type=\"plane\" size=\"0 0 1\" contype=\"1\" "
          "conaffinity=\"0\"/>\n";

@@ -16,8 +16,8 @@ namespace walkopt {
 // the stops belong to walkopt's servo model), the bodies' mass properties as given, one sphere
 // geom per contact sphere (ModelGeometry::spheres order, named "sphere<i>") that collides with
 // the terrain only, and the terrain as MuJoCo planes: z = 0 and, on a ramp, the uphill plane
-// from ramp_start_x (their union is the Terrain's solid). Contacts use MuJoCo's default soft
-// constraint (solref, solimp) and pyramidal friction cones with the config's mu_static.
+// from ramp_start_x (their union is the Terrain's solid). Contacts use env.mujoco's soft
+// constraint (solref, solimp) and friction cones with the config's mu_static.
 std::string MujocoModelXml(const NaoSystem& nao, const EnvConfig& config);
 
 }  // namespace walkopt

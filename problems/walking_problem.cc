@@ -22,10 +22,50 @@ std::string ShortestDouble(double v) {
   return std::string(buf, result.ptr);
 }
 
+// problem.engines and engines_combine. Each engine must take the problem's env settings as
+// they are (MuJoCo refuses some), so each is parsed here with env.engine set to it.
+void ReadEngines(const ConfigReader& problem, std::vector<std::string>& engines,
+                 EnginesCombine& combine) {
+  engines = problem.GetStringList("engines", {});
+  const std::string how = problem.GetString("engines_combine", "worst");
+  if (how != "worst" && how != "mean") {
+    problem.Fail("engines_combine", "must be worst or mean, got '" + how + "'");
+  }
+  combine = how == "mean" ? EnginesCombine::kMean : EnginesCombine::kWorst;
+  if (problem.Has("engines") && engines.empty()) problem.Fail("engines", "must list an engine");
+  if (problem.Has("engines_combine") && engines.empty()) {
+    problem.Fail("engines_combine", "needs `engines`, a list of engines");
+  }
+  for (size_t i = 0; i < engines.size(); ++i) {
+    const std::string key = "engines[" + std::to_string(i) + "]";
+    if (engines[i] != "simbody" && engines[i] != "mujoco") {
+      problem.Fail(key, "must be simbody or mujoco, got '" + engines[i] + "'");
+    }
+    if (std::find(engines.begin(), engines.begin() + i, engines[i]) != engines.begin() + i) {
+      problem.Fail(key, "'" + engines[i] + "' is listed twice");
+    }
+    YAML::Node node = YAML::Clone(problem.node());
+    node["env"]["engine"] = engines[i];
+    try {
+      ParseEnvConfigSections(ConfigReader(node, problem.file(), problem.path()));
+    } catch (const ConfigError& e) {
+      std::string what = e.what();
+      if (what.rfind(problem.file() + ": ", 0) == 0) what.erase(0, problem.file().size() + 2);
+      problem.Fail(key, "engine " + engines[i] + ": " + what);
+    }
+  }
+}
+
 }  // namespace
 
-WalkingProblem::WalkingProblem(EnvConfig env, GenomeSpec genome, int runs, YAML::Node settings)
-    : env_(std::move(env)), genome_(std::move(genome)), runs_(runs), settings_(settings) {}
+WalkingProblem::WalkingProblem(EnvConfig env, GenomeSpec genome, int runs, YAML::Node settings,
+                               std::vector<std::string> engines, EnginesCombine combine)
+    : env_(std::move(env)),
+      genome_(std::move(genome)),
+      runs_(runs),
+      settings_(settings),
+      engines_(std::move(engines)),
+      combine_(combine) {}
 
 WalkingProblem::~WalkingProblem() = default;
 
@@ -47,6 +87,9 @@ std::unique_ptr<WalkingProblem> WalkingProblem::FromConfig(const ConfigReader& p
                                    GenomeSpec::Library(ReadGaitLibrary(problem.Child("library"))))
       : problem.Has("genome") ? GenomeSpec::FromConfig(problem, "genome")
                               : GenomeSpec::PaperDefault();
+  std::vector<std::string> engines;
+  EnginesCombine combine = EnginesCombine::kWorst;
+  ReadEngines(problem, engines, combine);
   problem.CheckNoUnknownKeys();
   // Check the robot now, naming the config key, rather than in a worker thread later.
   const UrdfModel urdf = LoadUrdf(env.ResolvedUrdf());
@@ -77,8 +120,11 @@ std::unique_ptr<WalkingProblem> WalkingProblem::FromConfig(const ConfigReader& p
   if (!settings["env"]["profile"]) settings["env"]["profile"] = env.profile.name;
   settings["env"]["servo_solve"] = ServoSolveName(env.servo_solve);
   settings["env"]["integrator"]["step"] = ShortestDouble(env.integrator.step);
+  if (!engines.empty()) {
+    settings["engines_combine"] = combine == EnginesCombine::kMean ? "mean" : "worst";
+  }
   return std::make_unique<WalkingProblem>(std::move(env), std::move(genome), static_cast<int>(runs),
-                                          settings);
+                                          settings, std::move(engines), combine);
 }
 
 int WalkingProblem::Dimension() const { return genome_.FreeCount(); }
@@ -90,7 +136,8 @@ std::unique_ptr<Problem> WalkingProblem::Clone() const { return CloneWalking(); 
 
 std::unique_ptr<WalkingProblem> WalkingProblem::CloneWalking() const {
   // The environment is not copied: each clone builds its own Simbody system on first use.
-  return std::make_unique<WalkingProblem>(env_, genome_, runs_, YAML::Clone(settings_));
+  return std::make_unique<WalkingProblem>(env_, genome_, runs_, YAML::Clone(settings_), engines_,
+                                          combine_);
 }
 
 uint64_t WalkingProblem::RunSeed(uint64_t seed, int run) {
@@ -122,6 +169,17 @@ WalkingEnv* WalkingProblem::env() { return walking_env_.get(); }
 WalkingEnv& WalkingProblem::Env() {
   if (!walking_env_) walking_env_ = std::make_unique<WalkingEnv>(env_);
   return *walking_env_;
+}
+
+WalkingEnv& WalkingProblem::EngineEnv(const std::string& engine) {
+  if (engine == env_.engine) return Env();
+  std::unique_ptr<WalkingEnv>& env = engine_envs_[engine];
+  if (!env) {
+    EnvConfig config = env_;  // as the problem stands now (a replay's overrides included)
+    config.engine = engine;
+    env = std::make_unique<WalkingEnv>(config);
+  }
+  return *env;
 }
 
 namespace {
@@ -182,7 +240,12 @@ RunRecord EpisodeRecord(const WalkingEnv& env, uint64_t seed);
 
 RunRecord WalkingProblem::RunEpisode(const std::map<std::string, double>& genes, uint64_t seed,
                                      const TraceFn& trace, const StepFn& after_step) {
-  WalkingEnv& env = Env();
+  return RunEpisodeIn(Env(), genes, seed, trace, after_step);
+}
+
+RunRecord WalkingProblem::RunEpisodeIn(WalkingEnv& env, const std::map<std::string, double>& genes,
+                                       uint64_t seed, const TraceFn& trace,
+                                       const StepFn& after_step) {
   const double tick = env_.episode.control_tick;
   const bool library = GaitLibrary::IsLibrary(genes);
   // The flat gait of a library starts the episode; its genes are the unprefixed ones.
@@ -257,10 +320,44 @@ RunRecord EpisodeRecord(const WalkingEnv& env, uint64_t seed) {
 
 }  // namespace
 
+// Every engine walks the same seeds; the runs are recorded engine by engine, in `engines` order.
+EvaluationRecord WalkingProblem::EvaluateOnEngines(const std::map<std::string, double>& genes,
+                                                   uint64_t seed) {
+  EvaluationRecord record;
+  std::vector<double> means;
+  for (const std::string& engine : engines_) {
+    WalkingEnv& env = EngineEnv(engine);
+    double sum = 0;
+    for (int r = 0; r < runs_; ++r) {
+      record.runs.push_back(RunEpisodeIn(env, genes, RunSeed(seed, r), nullptr, nullptr));
+      sum += record.runs.back().score;
+    }
+    means.push_back(sum / runs_);
+  }
+  const size_t worst = std::min_element(means.begin(), means.end()) - means.begin();
+  if (combine_ == EnginesCombine::kWorst) {
+    record.fitness = means[worst];
+    // Residuals as for one engine, from the worst engine's runs.
+    for (int r = 0; r < runs_; ++r) {
+      record.residuals.push_back(400.0 - record.runs[worst * runs_ + r].score);
+    }
+  } else {
+    double total = 0;
+    for (double m : means) total += m;
+    record.fitness = total / static_cast<double>(means.size());
+    // Scaled so their squares sum to the mean over engines of one engine's sum.
+    const double scale = 1.0 / std::sqrt(static_cast<double>(means.size()));
+    for (const RunRecord& run : record.runs)
+      record.residuals.push_back(scale * (400.0 - run.score));
+  }
+  return record;
+}
+
 EvaluationRecord WalkingProblem::DoEvaluate(const std::vector<double>& x, uint64_t seed) {
   EvaluationRecord record;
   try {
     const std::map<std::string, double> genes = genome_.Expand(x);
+    if (!engines_.empty()) return EvaluateOnEngines(genes, seed);
     double sum = 0;
     for (int r = 0; r < runs_; ++r) {
       record.runs.push_back(RunEpisode(genes, RunSeed(seed, r)));

@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <memory>
@@ -27,15 +28,25 @@ using TraceFn =
 using StepFn = std::function<void(const WalkingEnv&, const std::vector<double>& action,
                                   const std::vector<double>& observation)>;
 
+// How an evaluation on several engines (problem.engines) scores: the worst engine's mean score,
+// or the mean over the engines.
+enum class EnginesCombine { kWorst, kMean };
+
 // The walking-gait problem: genome -> sinusoid gait -> `runs` episodes -> mean eq-5 score.
 // Maximised. Owns one WalkingEnv (built lazily), so Clone() per worker thread.
+// With `engines` (problem.engines) each evaluation walks the `runs` seeds on every engine in
+// turn and combines the engines' mean scores; single episodes (RunEpisode, replays) walk on
+// env.engine.
 class WalkingProblem : public Problem {
  public:
-  WalkingProblem(EnvConfig env, GenomeSpec genome, int runs, YAML::Node settings);
+  WalkingProblem(EnvConfig env, GenomeSpec genome, int runs, YAML::Node settings,
+                 std::vector<std::string> engines = {},
+                 EnginesCombine combine = EnginesCombine::kWorst);
   ~WalkingProblem() override;
 
   // problem: {type: walking, runs: 3, env: {...}, terrain: {...}, episode: {...},
-  //           noise: {...}, genome: [...]}
+  //           noise: {...}, genome: [...], engines: [simbody, mujoco],
+  //           engines_combine: worst | mean}
   static std::unique_ptr<WalkingProblem> FromConfig(const ConfigReader& problem);
 
   std::string Name() const override { return "walking"; }
@@ -54,13 +65,18 @@ class WalkingProblem : public Problem {
   std::vector<double> CompressGenes(const std::map<std::string, double>& genes) const override {
     return genome_.Compress(genes);
   }
-  int EpisodesPerEvaluation() const override { return runs_; }
+  int EpisodesPerEvaluation() const override {
+    return runs_ * static_cast<int>(std::max<size_t>(1, engines_.size()));
+  }
   YAML::Node Settings() const override { return settings_; }
 
   const GenomeSpec& genome() const { return genome_; }
   const EnvConfig& env_config() const { return env_; }
   EnvConfig& mutable_env_config() { return env_; }  // before the first evaluation
   int runs() const { return runs_; }
+  // problem.engines (empty: the evaluation walks on env.engine only) and how they combine.
+  const std::vector<std::string>& engines() const { return engines_; }
+  EnginesCombine engines_combine() const { return combine_; }
   void set_runs(int runs) { runs_ = runs; }
   // The problem settings as YAML, as an individual file records them.
   const YAML::Node& settings() const { return settings_; }
@@ -81,11 +97,20 @@ class WalkingProblem : public Problem {
   EvaluationRecord DoEvaluate(const std::vector<double>& x, uint64_t seed) override;
 
  private:
+  RunRecord RunEpisodeIn(WalkingEnv& env, const std::map<std::string, double>& genes, uint64_t seed,
+                         const TraceFn& trace, const StepFn& after_step);
+  // The environment of engine `engine`: Env() for env.engine, else one of its own.
+  WalkingEnv& EngineEnv(const std::string& engine);
+  EvaluationRecord EvaluateOnEngines(const std::map<std::string, double>& genes, uint64_t seed);
+
   EnvConfig env_;
   GenomeSpec genome_;
   int runs_;
   YAML::Node settings_;
+  std::vector<std::string> engines_;
+  EnginesCombine combine_;
   std::unique_ptr<WalkingEnv> walking_env_;
+  std::map<std::string, std::unique_ptr<WalkingEnv>> engine_envs_;
 };
 
 }  // namespace walkopt

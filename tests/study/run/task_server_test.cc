@@ -50,6 +50,24 @@ TEST(TaskServerTest, ARebuiltWalkingProblemAnswersBitForBit) {
   }
 }
 
+// problem.engines travels in the settings: a rank rebuilds the cross-engine evaluation.
+TEST(TaskServerTest, ARebuiltCrossEngineProblemAnswersBitForBit) {
+  YAML::Node settings = WalkingSettings();
+  settings["engines"] = YAML::Load("[simbody, mujoco]");
+  const std::unique_ptr<Problem> original = Build(settings);
+  const std::unique_ptr<Problem> rebuilt =
+      BuildSpecProblem(FromWire(ToWire(ProblemSpec(original->Settings()))));
+  const Vector x = Middle(*original);
+  const EvaluationRecord direct = original->Evaluate(x, 78);
+  const EvaluationRecord remote =
+      RecordFromAnswer(FromWire(ToWire(RunRequest(rebuilt.get(), EvaluateRequest(x, 78)))));
+  EXPECT_TRUE(SameBits(direct.fitness, remote.fitness));
+  ASSERT_EQ(remote.runs.size(), 4u);
+  for (size_t r = 0; r < direct.runs.size(); ++r) {
+    EXPECT_TRUE(SameBits(direct.runs[r].dx, remote.runs[r].dx));
+  }
+}
+
 TEST(TaskServerTest, AnEpisodeSpecCarriesTheReplayAdjustments) {
   std::unique_ptr<WalkingProblem> walking =
       WalkingProblem::FromConfig(ConfigReader(WalkingSettings(), "test", "problem"));
