@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Distributed evaluation under a real mpirun (docs/cluster.md): the same study on threads, on
-ranks and on ranks x threads gives the same files byte for byte; a rank killed mid-run ends
-the launch with the last checkpoint intact, and resuming it on threads (or the reverse) gives
-the uninterrupted result; a rank that hangs ends the run with a one-line error.
+ranks and on ranks x threads gives the same files byte for byte (a cross-engine one too); a
+rank killed mid-run ends the launch with the last checkpoint intact, and resuming it on
+threads (or the reverse) gives the uninterrupted result; a rank that hangs ends the run with
+a one-line error.
 
 Usage: mpi_study_test.py STUDY_BIN MPIRUN
 """
@@ -66,6 +67,16 @@ def layouts(study, mpirun, tmp):
         else:
             for key in reference:
                 check(got.get(key) == reference[key], "%s: %s identical to 1 thread" % (name, key))
+
+
+def engines(study, mpirun, tmp):
+    """A cross-engine study (problem.engines) on 2 ranks writes what it writes on 1 thread."""
+    config = str(HERE / "data" / "mpi_engines.yaml")
+    threaded = launch(study, mpirun, 0, ["run", config, "--out", str(tmp / "eng_t"), "--threads", "1"])
+    ranked = launch(study, mpirun, 2, ["run", config, "--out", str(tmp / "eng_r"), "--threads", "1"])
+    check(threaded.returncode == 0 and ranked.returncode == 0, "cross-engine study runs on threads and ranks")
+    if threaded.returncode == 0 and ranked.returncode == 0:
+        check(facts(tmp / "eng_t") == facts(tmp / "eng_r"), "cross-engine study on 2 ranks = 1 thread")
 
 
 def replay(study, mpirun):
@@ -170,6 +181,7 @@ def main():
     with tempfile.TemporaryDirectory() as d:
         tmp = pathlib.Path(d)
         layouts(study, mpirun, tmp)
+        engines(study, mpirun, tmp)
         replay(study, mpirun)
         bench(study, mpirun, tmp)
         killed_rank(study, mpirun, tmp)
