@@ -81,11 +81,11 @@ double StandHeight(const std::string& mujoco) {
 TEST(MujocoSettingsTest, TheSettingsReachMujocosSolver) {
   const double defaults = StandHeight("{}");
   EXPECT_EQ(StandHeight("{solref: [0.02, 1], solimp: [0.9, 0.95, 0.001, 0.5, 2]}"), defaults);
-  // A spring of 7500 / s^2 on every contact, the impedance near 0 (a plain spring-damper):
-  // the robot sinks ~g / 7500 = 1.3 mm, several times MuJoCo's default's sink.
-  const double soft = StandHeight("{solref: [-7500, -15], solimp: [0.001, 0.001, 0.001]}");
-  EXPECT_LT(soft, defaults - 0.0005);
-  EXPECT_GT(soft, defaults - 0.005);
+  // The Simbody-matched spring-damper (docs/engines.md), impedance near 0: the robot sinks
+  // about as far as on Simbody's compliant spheres, 1.1 mm below MuJoCo's default.
+  const double soft = StandHeight("{solref: [-2400, -4.8], solimp: [0.01, 0.01, 0.001]}");
+  EXPECT_LT(soft, defaults - 0.0008);
+  EXPECT_GT(soft, defaults - 0.003);
   // Elliptic cones change the standing solve's friction, by a fraction of a millimetre.
   const double elliptic = StandHeight("{cone: elliptic, impratio: 10, noslip_iterations: 3}");
   EXPECT_NE(elliptic, defaults);
