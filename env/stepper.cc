@@ -171,11 +171,10 @@ void Stepper::AddCoupledServoTorques(double dt, SimTK::Vector& udot) {
     return;
   }
   // Accelerations are linear in the applied forces: add M^-1 tau (O(n), no realization).
-  applied_.resize(state_.getNU());
-  applied_ = 0.0;
-  for (int i = 0; i < n_; ++i) applied_[joint_u_[i]] = r.torque[i] + r.stop[i];
-  nao_.matter().multiplyByMInv(state_, applied_, applied_udot_);
-  udot += applied_udot_;
+  SimTK::Vector f(state_.getNU(), 0.0), du;
+  for (int i = 0; i < n_; ++i) f[joint_u_[i]] = r.torque[i] + r.stop[i];
+  nao_.matter().multiplyByMInv(state_, f, du);
+  udot += du;
 }
 
 }  // namespace walkopt

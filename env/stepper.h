@@ -53,8 +53,6 @@ class Stepper {
   std::vector<double> zero_torques_;
   std::vector<ServoStepJoint> servo_step_;  // the solve's inputs, reused step to step
   Eigen::VectorXd u_free_;
-  SimTK::Vector applied_;       // the servo and stop torques in U's layout, reused step to step
-  SimTK::Vector applied_udot_;  // ... and the accelerations they add
 };
 
 }  // namespace walkopt
