@@ -10,17 +10,10 @@
 #include <unistd.h>
 
 #include "problems/individual.h"
+#include "study/run/statistics.h"
 
 namespace walkopt {
 namespace {
-
-double Quantile(const std::vector<double>& sorted, double q) {
-  // Linear interpolation between order statistics (R type 7, numpy's default).
-  const double pos = q * static_cast<double>(sorted.size() - 1);
-  const size_t lo = static_cast<size_t>(std::floor(pos));
-  const size_t hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (pos - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
-}
 
 std::vector<std::string> SplitCsv(const std::string& line) {
   std::vector<std::string> out;
