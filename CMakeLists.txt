@@ -83,7 +83,7 @@ add_subdirectory(study)
 include(cmake/WalkoptPackage.cmake)  # install rules, the exported CMake package
 option(WALKOPT_PYTHON_MODULE "Build the Python package (off in sanitizer builds)" ON)
 if(WALKOPT_PYTHON_MODULE)
-  add_subdirectory(python)  # -> optimizers, problems; not study
+  add_subdirectory(python)  # -> optimizers, problems, study's task scheduler
 endif()
 
 enable_testing()

@@ -15,13 +15,13 @@ endif()
 walkopt_require(pybind11 pybind11-dev CONFIG)
 
 # The static libraries end up inside a shared object.
-set_target_properties(walkopt_env walkopt_problems walkopt_optimizers
+set_target_properties(walkopt_env walkopt_problems walkopt_optimizers walkopt_tasks
                       PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 file(GLOB WALKOPT_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
 # NO_EXTRAS: no LTO or stripping (a plain -O2 build like the rest of the tree).
 pybind11_add_module(_walkopt MODULE NO_EXTRAS ${WALKOPT_PYTHON_SOURCES})
-target_link_libraries(_walkopt PRIVATE walkopt_problems walkopt_optimizers)
+target_link_libraries(_walkopt PRIVATE walkopt_problems walkopt_optimizers walkopt_tasks)
 set(WALKOPT_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/walkopt)
 set_target_properties(_walkopt PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${WALKOPT_PYTHON_PACKAGE_DIR})
 

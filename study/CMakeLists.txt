@@ -1,17 +1,22 @@
 # study/ is four libraries, each depending only on those before it:
-#   run (engine: config, runner, recorders, evaluator, checkpoint, results files)
+#   run (engine: config, runner, recorders, evaluator, checkpoint, results files; its task
+#        scheduler alone is walkopt_tasks, which the Python module shares)
 #   <- walking (replay, check, rescore, plot, view, trajectories), benchmark (study bench)
 #   <- cli (the `study` commands).
 function(walkopt_study_library name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cc)
   list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cc
-       ${CMAKE_CURRENT_SOURCE_DIR}/run/cluster_mpi.cc ${CMAKE_CURRENT_SOURCE_DIR}/run/cluster_serial.cc)
+       ${CMAKE_CURRENT_SOURCE_DIR}/run/cluster_mpi.cc ${CMAKE_CURRENT_SOURCE_DIR}/run/cluster_serial.cc
+       ${CMAKE_CURRENT_SOURCE_DIR}/run/task_scheduler.cc)
   add_library(${name} STATIC ${sources})
   target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${WALKOPT_SOURCE_DIR}>)
   target_link_libraries(${name} PUBLIC ${ARGN})
 endfunction()
 
-walkopt_study_library(walkopt_study_run run walkopt_optimizers walkopt_problems
+add_library(walkopt_tasks STATIC run/task_scheduler.cc)
+target_include_directories(walkopt_tasks PUBLIC $<BUILD_INTERFACE:${WALKOPT_SOURCE_DIR}>)
+target_link_libraries(walkopt_tasks PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
+walkopt_study_library(walkopt_study_run run walkopt_tasks walkopt_optimizers walkopt_problems
                       nlohmann_json::nlohmann_json yaml-cpp Threads::Threads)
 # The cluster: MPI when the build has it (WALKOPT_MPI), otherwise one process that refuses a
 # launch of several ranks.

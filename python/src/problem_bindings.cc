@@ -3,7 +3,6 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
-#include <atomic>
 #include <memory>
 #include <thread>
 
@@ -12,6 +11,7 @@
 #include "problems/sinusoid_gait.h"
 #include "problems/walking_problem.h"
 #include "python/src/bindings.h"
+#include "study/run/task_scheduler.h"
 
 namespace walkopt::python {
 namespace {
@@ -145,17 +145,15 @@ class BatchEvaluator {
     for (const auto& x : xs) points.push_back(Point(x, clones_[0]->Dimension()));
     std::vector<EvaluationRecord> records(points.size());
     py::gil_scoped_release release;
-    std::atomic<size_t> next{0};
-    auto work = [&](Problem& problem) {
-      for (size_t i = next++; i < points.size(); i = next++) {
-        records[i] = problem.Evaluate(points[i], seeds[i]);
-      }
+    // The study's scheduler: points handed out one at a time as clones come free.
+    TaskBatch batch;
+    batch.total = static_cast<int64_t>(points.size());
+    batch.local_workers = static_cast<int>(clones_.size());
+    batch.run_local = [&](int64_t i, int worker) {
+      const size_t k = static_cast<size_t>(i);
+      records[k] = clones_[static_cast<size_t>(worker)]->Evaluate(points[k], seeds[k]);
     };
-    const size_t workers = std::min(clones_.size(), points.size());
-    std::vector<std::thread> threads;
-    for (size_t t = 1; t < workers; ++t) threads.emplace_back(work, std::ref(*clones_[t]));
-    work(*clones_[0]);
-    for (std::thread& t : threads) t.join();
+    RunTasks(batch);
     return records;
   }
 
