@@ -46,6 +46,12 @@ std::string ToString(StopReason reason) {
   return "unknown";
 }
 
+std::string OptimizeResult::BriefReport() const {
+  std::string out = ToString(stop_reason);
+  if (!message.empty()) out += " (" + message + ")";
+  return out + " after " + std::to_string(evaluations) + " evaluations";
+}
+
 std::optional<StopReason> StopReasonFromString(const std::string& name) {
   for (StopReason r :
        {StopReason::kNone, StopReason::kConverged, StopReason::kMaxEvaluations,

@@ -61,6 +61,9 @@ struct OptimizeResult {
   double wall_seconds = 0;
   StopReason stop_reason = StopReason::kNone;
   std::string message;  // failure text or convergence detail
+
+  // One line, as Ceres's Summary::BriefReport: "<stop reason> (<message>) after N evaluations".
+  std::string BriefReport() const;
 };
 
 }  // namespace walkopt

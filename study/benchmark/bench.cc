@@ -1,6 +1,6 @@
 // Running optimizers: one traced run (`study optimize`, and each run of `study bench`), the
 // bench over optimizers x problems x seeds, and its per-cell summary. The bench's config
-// reader is study/bench_config.cc, its files and figures study/bench_output.cc.
+// reader is bench_config.cc, its files and figures bench_output.cc and bench_traces.cc.
 #include "study/benchmark/bench.h"
 
 #include <algorithm>
@@ -13,42 +13,47 @@
 #include "optimizers/registry.h"
 #include "study/benchmark/bench_jobs.h"
 #include "study/run/config.h"
-#include "study/run/parallel_evaluator.h"
-#include "study/run/problem_objective.h"
 #include "study/run/results_writer.h"
+#include "study/run/runner.h"
 #include "study/run/task_scheduler.h"
 
 namespace walkopt {
 
-TracedRun RunTraced(const Problem& problem, Optimizer& optimizer, uint64_t seed,
-                    const Budget& budget, int threads) {
-  optimizer.Initialize(Bounds{problem.Lower(), problem.Upper()}, seed);
-  std::unique_ptr<ParallelEvaluator> evaluator;
-  {
-    // Bench runs share one prototype; cloning it (YAML settings included) is kept serial as
-    // it is not known to be thread-safe.
-    static std::mutex clone_mutex;
-    std::lock_guard<std::mutex> lock(clone_mutex);
-    evaluator = std::make_unique<ParallelEvaluator>(problem, threads);
-  }
-  ProblemObjective objective(*evaluator, seed);
-  TracedRun run;
-  // Every evaluation is seen here, in order, so evaluations-to-target is exact whether the
-  // optimizer asks batches or owns its loop (an Observer only sees whole generations).
-  int64_t count = 0, batches = 0;
-  objective.set_on_batch([&](const std::vector<EvaluatedPoint>& points) {
-    ++batches;
-    for (const EvaluatedPoint& p : points) {
-      ++count;
-      const double f = MinimizedObjective(problem.sense(), p.record.fitness);
-      if (std::isnan(f) || (!run.trace.empty() && f >= run.trace.back().best)) continue;
-      run.trace.push_back({count, f});
-      run.best = BestRecord{batches, p};
+namespace {
+
+// The best-so-far trace of a run, from every evaluation in order: the runner hands over each
+// generation's points whole, a loop-owning optimizer's too, so evaluations-to-target is exact.
+class TraceRecorder : public RunRecorder {
+ public:
+  explicit TraceRecorder(TracedRun& run) : run_(run) {}
+  void OnStart(const RunStart& start) override { sense_ = start.config.problem->sense(); }
+  void OnGeneration(const GenerationRecord& generation) override {
+    for (const EvaluatedPoint& p : generation.points) {
+      ++evaluations_;
+      const double f = MinimizedObjective(sense_, p.record.fitness);
+      if (std::isnan(f) || (!run_.trace.empty() && f >= run_.trace.back().best)) continue;
+      run_.trace.push_back({evaluations_, f});
     }
-  });
-  run.result = optimizer.Minimize(objective, budget, nullptr);
-  run.result.seed = seed;
-  run.best_fitness = FitnessFromObjective(problem.sense(), run.result.best_objective);
+  }
+  void OnFinish(const RunEnd& end) override { run_.best = end.state.best; }
+
+ private:
+  TracedRun& run_;
+  Sense sense_ = Sense::kMinimize;
+  int64_t evaluations_ = 0;
+};
+
+}  // namespace
+
+TracedRun RunTraced(const StudyConfig& config) {
+  TracedRun run;
+  TraceRecorder trace(run);
+  RunOptions options;
+  options.results_folder = false;
+  options.recorders = {&trace};
+  run.result = RunStudy(config, options).result;
+  run.result.seed = config.seed;
+  run.best_fitness = FitnessFromObjective(config.problem->sense(), run.result.best_objective);
   return run;
 }
 
@@ -116,8 +121,8 @@ std::vector<BenchRun> RunBench(const BenchConfig& config, int threads, std::ostr
     if (log) {
       const BenchRun& r = rows[i];
       *log << "[" << done << "/" << jobs.size() << "] " << r.optimizer << " on " << r.problem
-           << " seed " << r.seed << ": best " << r.best_fitness << " after " << r.evaluations
-           << " evaluations (" << ToString(r.stop_reason) << ", " << r.wall_seconds << " s)\n"
+           << " seed " << r.seed << ": " << r.Result().BriefReport() << ", best "
+           << r.best_fitness << " (" << r.wall_seconds << " s)\n"
            << std::flush;
     }
   };

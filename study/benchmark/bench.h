@@ -13,6 +13,7 @@
 #include "optimizers/optimizer.h"
 #include "optimizers/types.h"
 #include "problems/problem.h"
+#include "study/run/config.h"
 #include "study/run/results_writer.h"
 #include "study/run/statistics.h"
 
@@ -24,13 +25,12 @@ struct TracedRun {
   OptimizeResult result;
   double best_fitness = 0;         // result.best_objective in the problem's own sense
   std::vector<TracePoint> trace;   // best-so-far OBJECTIVE (minimised) per improvement
-  std::optional<BestRecord> best;  // the best evaluation; generation = batch number from 1
+  std::optional<BestRecord> best;  // the best evaluation, as summary.json has it
 };
 
-// Initialises `optimizer` with `seed` over the problem's bounds and minimises it; evaluation i
-// gets seed DeriveSeed(seed, i), as in a study. `budget.target` is an objective (minimised).
-TracedRun RunTraced(const Problem& problem, Optimizer& optimizer, uint64_t seed,
-                    const Budget& budget, int threads);
+// Runs `config` as a study without a results folder (RunStudy with a trace recorder only):
+// evaluation i gets seed DeriveSeed(config.seed, i), as in a study.
+TracedRun RunTraced(const StudyConfig& config);
 
 // The run as a study's summary.json would describe it (SummaryJson's keys without `study`),
 // plus `dimension` and best.x, the best point as a vector.
@@ -81,6 +81,18 @@ struct BenchRun {
   double wall_seconds = 0;
   std::string message;
   std::vector<TracePoint> trace;
+
+  // The run's outcome as an OptimizeResult (for its BriefReport).
+  OptimizeResult Result() const {
+    OptimizeResult r;
+    r.optimizer = optimizer;
+    r.seed = seed;
+    r.evaluations = evaluations;
+    r.wall_seconds = wall_seconds;
+    r.stop_reason = stop_reason;
+    r.message = message;
+    return r;
+  }
 };
 
 // Runs optimizers x problems x seeds on `threads` threads (0 = all cores): whole runs in

@@ -55,17 +55,23 @@ BenchRun RunBenchJob(const BenchProblem& problem, const BenchOptimizer& spec, ui
   row.problem = problem.label;
   row.dimension = problem.problem->Dimension();
   row.seed = seed;
-  Budget budget;
-  budget.max_evaluations = max_evaluations;
+  StudyConfig config;
+  config.name = spec.label + " on " + problem.label;
+  config.seed = seed;
+  config.threads = eval_threads;
+  config.problem = problem.problem;
+  config.problem_node = problem.settings;
+  config.optimizer_name = spec.name;
+  config.optimizer_params = spec.params;
+  config.start_point = problem.start;
+  config.max_evaluations = max_evaluations;
+  if (stop_at_target) config.target_fitness = problem.target;
   std::optional<double> objective_target;
   if (problem.target) {
     objective_target = MinimizedObjective(problem.problem->sense(), *problem.target);
   }
-  if (stop_at_target) budget.target = objective_target;
   try {
-    std::unique_ptr<Optimizer> optimizer = MakeOptimizer(spec.name, spec.params);
-    optimizer->SetStartPoint(problem.start);
-    TracedRun run = RunTraced(*problem.problem, *optimizer, seed, budget, eval_threads);
+    TracedRun run = RunTraced(config);
     row.best_fitness = run.best_fitness;
     row.evaluations = run.result.evaluations;
     row.stop_reason = run.result.stop_reason;

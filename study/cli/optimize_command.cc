@@ -136,11 +136,8 @@ void ListOptimizers() {
   }
 }
 
-int RunOptimize(const OptimizeArgs& args) {
-  if (args.list) {
-    ListOptimizers();
-    return 0;
-  }
+// The flags as a study of one test function, validated (no results folder is written).
+StudyConfig OptimizeConfig(const OptimizeArgs& args) {
   if (args.problem.empty()) throw ConfigError("--problem: required (a test function name)");
   if (args.optimizer.empty()) throw ConfigError("--optimizer: required (see --list)");
   const std::vector<std::string> problems = TestProblemNames();
@@ -156,57 +153,65 @@ int RunOptimize(const OptimizeArgs& args) {
     throw ConfigError("--optimizer: unknown optimizer '" + args.optimizer + "'" +
                       Suggest(args.optimizer, optimizers) + "; see study optimize --list");
   }
+  StudyConfig config;
+  config.name = args.optimizer + " on " + args.problem;
   const int dim = static_cast<int>(ParseInt("--dim", args.dim, 1, 100000));
-  const auto seed =
+  config.seed =
       static_cast<uint64_t>(ParseInt("--seed", args.seed, 0, std::numeric_limits<int64_t>::max()));
-  Budget budget;
-  budget.max_evaluations =
+  config.max_evaluations =
       ParseInt("--max-evals", args.max_evals, 1, std::numeric_limits<int64_t>::max());
   const double noise = ParseDouble("--noise", args.noise);
   if (noise < 0) throw ConfigError("--noise: must be >= 0, got " + args.noise);
-  const int threads = static_cast<int>(ParseInt("--threads", args.threads, 0, 1024));
-  nlohmann::json params;
+  config.threads = static_cast<int>(ParseInt("--threads", args.threads, 0, 1024));
   try {
-    params = nlohmann::json::parse(args.params);
+    config.optimizer_params = nlohmann::json::parse(args.params);
   } catch (const nlohmann::json::exception& e) {
     throw ConfigError("--params: invalid JSON: " + std::string(e.what()));
   }
-  if (!params.is_object()) throw ConfigError("--params: expected a JSON object like {\"a\": 1}");
-
-  const std::unique_ptr<Problem> problem = MakeTestProblem(args.problem, dim, noise);
-  if (!args.target.empty()) {
-    budget.target = MinimizedObjective(problem->sense(), ParseDouble("--target", args.target));
+  if (!config.optimizer_params.is_object()) {
+    throw ConfigError("--params: expected a JSON object like {\"a\": 1}");
   }
-  if (!args.sigma0.empty()) SetSigma0(args.sigma0, args.optimizer, *problem, params);
-  std::optional<Vector> start;
-  if (!args.x0.empty()) start = ParseStart(args.x0, *problem);
-  std::unique_ptr<Optimizer> optimizer;
+  std::unique_ptr<Problem> problem = MakeTestProblem(args.problem, dim, noise);
+  if (!args.target.empty()) config.target_fitness = ParseDouble("--target", args.target);
+  if (!args.sigma0.empty()) SetSigma0(args.sigma0, args.optimizer, *problem, config.optimizer_params);
+  if (!args.x0.empty()) config.start_point = ParseStart(args.x0, *problem);
+  config.problem = std::move(problem);
+  config.optimizer_name = args.optimizer;
   try {
-    optimizer = MakeOptimizer(args.optimizer, params);
+    config.MakeConfiguredOptimizer();
   } catch (const OptimizerConfigError& e) {
     throw ConfigError(e.key().empty() ? "--optimizer: " + std::string(e.what())
                                       : "--params: " + e.key() + ": " + e.what());
   }
+  return config;
+}
 
-  optimizer->SetStartPoint(start);
-  const TracedRun run = RunTraced(*problem, *optimizer, seed, budget, threads);
+void PrintRun(const TracedRun& run, const Problem& problem, uint64_t seed) {
+  const OptimizeResult& r = run.result;
+  std::cout << "optimizer    " << r.optimizer << "\n"
+            << "problem      " << problem.Name() << " (dimension " << problem.Dimension() << ")\n"
+            << "seed         " << seed << "\n"
+            << "result       " << r.BriefReport() << " in " << r.generations << " generations, "
+            << FormatDouble(r.wall_seconds) << " s\n"
+            << "best fitness " << FormatDouble(run.best_fitness) << "\n"
+            << "best x       [";
+  for (size_t i = 0; i < r.best_x.size(); ++i) {
+    std::cout << (i ? ", " : "") << FormatDouble(r.best_x[i]);
+  }
+  std::cout << "]\n";
+}
+
+int RunOptimize(const OptimizeArgs& args) {
+  if (args.list) {
+    ListOptimizers();
+    return 0;
+  }
+  const StudyConfig config = OptimizeConfig(args);
+  const TracedRun run = RunTraced(config);
   if (args.json) {
-    std::cout << RunSummaryJson(run, *problem, threads).dump(2) << "\n";
+    std::cout << RunSummaryJson(run, *config.problem, config.threads).dump(2) << "\n";
   } else {
-    const OptimizeResult& r = run.result;
-    std::cout << "optimizer    " << r.optimizer << "\n"
-              << "problem      " << problem->Name() << " (dimension " << dim << ")\n"
-              << "seed         " << seed << "\n"
-              << "stop_reason  " << ToString(r.stop_reason)
-              << (r.message.empty() ? "" : " (" + r.message + ")") << "\n"
-              << "evaluations  " << r.evaluations << " in " << r.generations << " generations, "
-              << FormatDouble(r.wall_seconds) << " s\n"
-              << "best fitness " << FormatDouble(run.best_fitness) << "\n"
-              << "best x       [";
-    for (size_t i = 0; i < r.best_x.size(); ++i) {
-      std::cout << (i ? ", " : "") << FormatDouble(r.best_x[i]);
-    }
-    std::cout << "]\n";
+    PrintRun(run, *config.problem, config.seed);
   }
   return run.result.stop_reason == StopReason::kFailure ? 1 : 0;
 }

@@ -51,7 +51,7 @@ struct StudyConfig {
   };
   std::optional<Rescore> rescore;
 
-  std::unique_ptr<Problem> problem;  // built from problem_node
+  std::shared_ptr<const Problem> problem;  // built from problem_node
 
   // The optimizer framework's budget: target converted with MinimizedObjective.
   Budget OptimizerBudget() const;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <mutex>
 #include <thread>
 
 #include "optimizers/rng.h"
@@ -13,7 +14,12 @@ namespace walkopt {
 
 class ParallelEvaluator::Impl {
  public:
-  Impl(const Problem& prototype, int threads) : prototype_(prototype.Clone()) {
+  Impl(const Problem& prototype, int threads) {
+    // Runs side by side (`study bench`) may share one prototype; cloning it (its YAML settings
+    // included) is kept serial as it is not known to be thread-safe.
+    static std::mutex clone_mutex;
+    std::lock_guard<std::mutex> lock(clone_mutex);
+    prototype_ = prototype.Clone();
     const int n = ResolveThreads(threads);
     // One clone per worker, kept across batches: a walking problem builds its Simbody system
     // on first use and should do so once per thread, not once per batch.

@@ -137,9 +137,7 @@ void ProgressRecorder::OnFinish(const RunEnd& end) {
   reporter_.Finish();
   const OptimizeResult& result = end.result;
   std::ostringstream line;
-  line << "study " << study_ << ": " << ToString(result.stop_reason);
-  if (!result.message.empty()) line << " (" << result.message << ")";
-  line << " after " << result.evaluations << " evaluations, " << end.state.generations
+  line << "study " << study_ << ": " << result.BriefReport() << ", " << end.state.generations
        << " generations, " << FormatDuration(result.wall_seconds);
   if (end.state.best) {
     line << "; best fitness " << FormatDouble(end.state.best->point.record.fitness)

@@ -33,7 +33,8 @@ class StudyRunner : public Observer {
                   {config.max_evaluations, config.max_generations, config.max_wall_seconds}) {}
 
   RunOutcome Run() {
-    std::optional<Checkpoint> checkpoint = PrepareOutput();
+    std::optional<Checkpoint> checkpoint;
+    if (options_.results_folder) checkpoint = PrepareOutput();
     if (checkpoint && checkpoint->finished) {
       progress_.OnMessage("study " + config_.name + ": already finished (" +
                           checkpoint->stop_reason + ") in " + dir_.string());
@@ -107,13 +108,17 @@ class StudyRunner : public Observer {
   }
 
   void Setup(const std::optional<Checkpoint>& checkpoint) {
-    fs::create_directories(dir_);
-    RemoveStaleTemporaries(dir_);
+    if (options_.results_folder) {
+      fs::create_directories(dir_);
+      RemoveStaleTemporaries(dir_);
+    }
     optimizer_ = config_.MakeConfiguredOptimizer();
     optimizer_->Initialize({config_.problem->Lower(), config_.problem->Upper()}, config_.seed);
     evaluator_ = std::make_unique<ParallelEvaluator>(*config_.problem, config_.threads);
     evaluator_->set_eval_delay_ms(options_.eval_delay_ms);
-    evaluator_->Distribute(ProblemSpec(config_.problem_node), config_.threads);
+    if (options_.results_folder) {
+      evaluator_->Distribute(ProblemSpec(config_.problem_node), config_.threads);
+    }
     evaluator_->set_progress(
         [this](int64_t done, int64_t) {
           const int64_t evaluations =
@@ -124,10 +129,19 @@ class StudyRunner : public Observer {
         },
         tty_ ? 1.0 : 5.0);
 
-    state_.fingerprint = config_.Fingerprint();
     state_.optimizer = optimizer_->Name();
-    if (checkpoint) state_ = *checkpoint;
+    if (options_.results_folder) {
+      state_.fingerprint = config_.Fingerprint();
+      if (checkpoint) state_ = *checkpoint;
+      AddFolderRecorders();
+    } else {
+      recorders_ = options_.recorders;
+    }
+    const RunStart start{config_, dir_, evaluator_->threads(), checkpoint, evaluator_->ranks()};
+    for (RunRecorder* r : recorders_) r->OnStart(start);
+  }
 
+  void AddFolderRecorders() {
     evaluations_ = std::make_unique<EvaluationsRecorder>(*config_.problem, optimizer_->OwnsLoop());
     checkpoint_ =
         std::make_unique<CheckpointRecorder>(*optimizer_, *evaluations_, config_.checkpoint_every);
@@ -135,8 +149,6 @@ class StudyRunner : public Observer {
     recorders_ = {evaluations_.get(), &generations_};
     recorders_.insert(recorders_.end(), options_.recorders.begin(), options_.recorders.end());
     recorders_.insert(recorders_.end(), {&results_, checkpoint_.get(), &progress_});
-    const RunStart start{config_, dir_, evaluator_->threads(), checkpoint, evaluator_->ranks()};
-    for (RunRecorder* r : recorders_) r->OnStart(start);
   }
 
   OptimizeResult Optimize(const std::optional<Checkpoint>& checkpoint) {

@@ -19,6 +19,10 @@ struct RunOptions {
   // More recorders (the walking trajectories), called after the results files and before
   // checkpoint.json. Not owned.
   std::vector<RunRecorder*> recorders;
+  // False: the run keeps no folder (no files, checkpoint or progress lines) and takes no MPI
+  // ranks: only `recorders` see it. `study bench` runs many such runs on threads side by side
+  // (and hands whole runs to the ranks); `study optimize` prints one.
+  bool results_folder = true;
 };
 
 struct RunOutcome {
@@ -28,7 +32,8 @@ struct RunOutcome {
 
 // `study run`: evaluates the study on a thread pool, writes the results folder through its
 // recorders (config.yaml, evaluations.csv, generations.csv, best.yaml, summary.json,
-// checkpoint.json, the progress lines, and options.recorders) and checkpoints so that --resume after any kill gives the uninterrupted run's result.
+// checkpoint.json, the progress lines, and options.recorders) and checkpoints so that
+// --resume after any kill gives the uninterrupted run's result.
 // Throws ConfigError for an output folder that conflicts with the request (exists without
 // --resume, or holds another config's checkpoint), before writing anything.
 RunOutcome RunStudy(const StudyConfig& config, const RunOptions& options = {});
