@@ -6,15 +6,10 @@
 #include <sstream>
 
 #include "study/run/config.h"
+#include "study/run/text_format.h"
 
 namespace walkopt {
 namespace {
-
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
 
 std::string Number(double v) {
   char buf[64];
@@ -92,8 +87,8 @@ void ProgressReporter::Generation(const GenerationStats& s, int64_t evaluations_
   std::ostringstream line;
   line << "gen " << s.generation << ": " << s.evaluations << " evals, best " << Number(s.best)
        << ", median " << Number(s.median) << ", best so far " << Number(s.best_so_far) << ", "
-       << Fixed(rate_, rate_ < 10 ? 2 : 0) << " evals/s, elapsed " << FormatDuration(s.elapsed_s)
-       << ", ETA " << eta;
+       << FormatFixed(rate_, rate_ < 10 ? 2 : 0) << " evals/s, elapsed "
+       << FormatDuration(s.elapsed_s) << ", ETA " << eta;
   Emit(line.str(), tty_);
 }
 

@@ -224,6 +224,20 @@ CheckReport RunCheck(const std::string& results_dir, const PaperCheckOptions& op
   return report;
 }
 
+std::string ViewAndSettingsMarkdown(const CheckReport& r) {
+  std::string md;
+  if (!r.view_page.empty()) {
+    md += "Watch it walk: [" + r.view_page + "](" + r.view_page +
+          ") (a 3-D replay of one run, `study view`).\n\n";
+  }
+  if (!r.settings.empty()) {
+    md += "Settings changed from the study's (`--set`):";
+    for (const auto& setting : r.settings) md += " `" + setting + "`";
+    md += ".\n\n";
+  }
+  return md;
+}
+
 std::string CheckMarkdown(const CheckReport& r) {
   if (r.course) return CourseCheckMarkdown(r);
   std::string md = "# Reproducibility check: " + r.individual + "\n\n";
@@ -237,15 +251,7 @@ std::string CheckMarkdown(const CheckReport& r) {
       md += "**This gait walks backwards**: mean dx " + Num(dx) + " m over its " + label + ".\n\n";
     }
   }
-  if (!r.view_page.empty()) {
-    md += "Watch it walk: [" + r.view_page + "](" + r.view_page +
-          ") (a 3-D replay of one run, `study view`).\n\n";
-  }
-  if (!r.settings.empty()) {
-    md += "Settings changed from the study's (`--set`):";
-    for (const auto& setting : r.settings) md += " `" + setting + "`";
-    md += ".\n\n";
-  }
+  md += ViewAndSettingsMarkdown(r);
   md += "| test | quantity | measured | paper | unit | verdict | source |\n";
   md += "|---|---|---|---|---|---|---|\n";
   for (const auto& row : r.rows) {

@@ -96,6 +96,9 @@ std::vector<CheckRow> TransferRows(const ReplayResult& transfer);
 // without best.yaml.
 CheckReport RunCheck(const std::string& results_dir, const PaperCheckOptions& options);
 std::string CheckMarkdown(const CheckReport& report);
+// The report's link to its 3-D replay and its `--set` edits, as Markdown paragraphs (check.md
+// and the course report share them).
+std::string ViewAndSettingsMarkdown(const CheckReport& report);
 nlohmann::json CheckJson(const CheckReport& report);
 
 // long_runs.csv, what `study plot` draws Figure 13 from: a header, then one row per long-test

@@ -2,20 +2,11 @@
 
 #include <cstdio>
 
+#include "study/run/text_format.h"
 #include "study/walking/replay.h"
 
 namespace walkopt {
 namespace {
-
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
-
-std::string Pad(const std::string& s, size_t width) {
-  return s.size() >= width ? s : std::string(width - s.size(), ' ') + s;
-}
 
 std::string SegmentKind(const TerrainSegment& s) {
   if (s.angle_deg == 0) return "flat";
@@ -44,7 +35,7 @@ std::string EndCell(const RunRecord& r) {
 std::string SwitchesCell(const RunRecord& r) {
   std::string out;
   for (const GaitSwitch& s : r.switches) {
-    out += (out.empty() ? "" : " ") + s.gait + "@" + Fixed(s.x, 1);
+    out += (out.empty() ? "" : " ") + s.gait + "@" + FormatFixed(s.x, 1);
   }
   return out.empty() ? "-" : out;
 }
@@ -55,9 +46,9 @@ std::string DescribeCourse(const TerrainSettings& t) {
   std::string out = t.course.empty() ? "" : t.course + ": ";
   for (size_t i = 0; i < t.segments.size(); ++i) {
     out += std::string(i ? ", " : "") + SegmentKind(t.segments[i]) + " " +
-           Fixed(t.segments[i].length, 1) + " m";
+           FormatFixed(t.segments[i].length, 1) + " m";
   }
-  return out + " (" + Fixed(CourseLength(t), 1) + " m)";
+  return out + " (" + FormatFixed(CourseLength(t), 1) + " m)";
 }
 
 std::string WhereEnded(const RunRecord& r, const TerrainSettings& t) {
@@ -72,7 +63,7 @@ std::string WhereEnded(const RunRecord& r, const TerrainSettings& t) {
                                   : "segment " + std::to_string(segment + 1) + " of " +
                                         std::to_string(t.segments.size()) + " (" +
                                         SegmentKind(t.segments[segment]) + ")";
-  return where + " at " + Fixed(r.along, 2) + " m, " +
+  return where + " at " + FormatFixed(r.along, 2) + " m, " +
          (r.fell ? r.end_reason : std::string("time limit"));
 }
 
@@ -100,7 +91,7 @@ std::string FormatCourseTable(const std::vector<RunRecord>& runs, const TerrainS
   const std::vector<size_t> w = {4, 7, 9, 7, 8, 5, 8};
   auto row = [&](const std::vector<std::string>& cells) {
     std::string line = cells[0] + std::string(w[0] - std::min(w[0], cells[0].size()), ' ');
-    for (size_t i = 1; i < w.size(); ++i) line += "  " + Pad(cells[i], w[i]);
+    for (size_t i = 1; i < w.size(); ++i) line += "  " + PadLeft(cells[i], w[i]);
     return line + "  " + cells[w.size()] + "\n";
   };
   std::string out = "course " + DescribeCourse(t) + "\n\n";
@@ -108,16 +99,16 @@ std::string FormatCourseTable(const std::vector<RunRecord>& runs, const TerrainS
   for (size_t i = 0; i < runs.size(); ++i) {
     const RunRecord& r = runs[i];
     const double v = r.duration_s > 0 ? r.along / r.duration_s : 0;
-    out += row({std::to_string(i + 1), Fixed(r.duration_s, 2), Fixed(r.along, 2), Fixed(r.dy, 2),
-                Fixed(v, 3), EndCell(r), Fixed(r.score, 1),
+    out += row({std::to_string(i + 1), FormatFixed(r.duration_s, 2), FormatFixed(r.along, 2),
+                FormatFixed(r.dy, 2), FormatFixed(v, 3), EndCell(r), FormatFixed(r.score, 1),
                 (r.completed ? std::string() : WhereEnded(r, t) + "; ") + SwitchesCell(r)});
   }
   const CourseSummary s = SummarizeCourse(runs);
   out += "\ncompleted " + std::to_string(s.completed) + "/" + std::to_string(s.runs) +
          ", stopped (fall, drift, back) " + std::to_string(s.stopped) + "/" +
-         std::to_string(s.runs) + "; completed runs: " + Fixed(s.speed_mean, 3) +
-         " m/s along the course, " + Fixed(s.time_mean, 2) + " s; mean distance along " +
-         Fixed(s.along_mean, 2) + " m\n";
+         std::to_string(s.runs) + "; completed runs: " + FormatFixed(s.speed_mean, 3) +
+         " m/s along the course, " + FormatFixed(s.time_mean, 2) + " s; mean distance along " +
+         FormatFixed(s.along_mean, 2) + " m\n";
   return out;
 }
 
@@ -179,16 +170,9 @@ CheckReport RunCourseCheck(const Individual& best, const std::string& results_di
 std::string CourseCheckMarkdown(const CheckReport& r) {
   std::string md = "# Course check: " + r.individual + "\n\n";
   md += "Results folder: `" + r.results_dir + "`; robot: " + r.main.robot + "; time limit " +
-        Fixed(r.main.time_limit, 1) + " s. A run completes when the torso passes the finish.\n\n";
-  if (!r.view_page.empty()) {
-    md += "Watch it walk: [" + r.view_page + "](" + r.view_page +
-          ") (a 3-D replay of one run, `study view`).\n\n";
-  }
-  if (!r.settings.empty()) {
-    md += "Settings changed from the study's (`--set`):";
-    for (const auto& setting : r.settings) md += " `" + setting + "`";
-    md += ".\n\n";
-  }
+        FormatFixed(r.main.time_limit, 1) +
+        " s. A run completes when the torso passes the finish.\n\n";
+  md += ViewAndSettingsMarkdown(r);
   md += "## 3 runs (the study's replay seed)\n\n```\n" +
         FormatCourseTable(r.main.runs, r.main.terrain_settings) + "```\n";
   if (r.has_fresh) {

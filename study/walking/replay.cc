@@ -12,22 +12,13 @@
 #include "study/run/results_writer.h"
 #include "study/run/task_scheduler.h"
 #include "study/run/task_server.h"
+#include "study/run/text_format.h"
 #include "study/walking/course_report.h"
 
 namespace walkopt {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
-
-std::string Pad(const std::string& s, size_t width) {
-  return s.size() >= width ? s : std::string(width - s.size(), ' ') + s;
-}
 
 // The first run's per-tick CSVs: gait targets (--trace) and body poses (--record).
 void WriteTrace(const std::string& file, const std::vector<std::string>& names,
@@ -227,7 +218,7 @@ std::string FormatRunTable(const std::vector<RunRecord>& runs) {
   auto row = [&](const std::vector<std::string>& cells) {
     // Run label left-aligned, numbers right-aligned.
     std::string line = cells[0] + std::string(w[0] - std::min(w[0], cells[0].size()), ' ');
-    for (size_t i = 1; i < cells.size(); ++i) line += "  " + Pad(cells[i], w[i]);
+    for (size_t i = 1; i < cells.size(); ++i) line += "  " + PadLeft(cells[i], w[i]);
     return line + "\n";
   };
   std::string out = row({"Run", "T (s)", "dx (m)", "dy (m)", "Vx (m/s)", "fell", "score"});
@@ -235,15 +226,16 @@ std::string FormatRunTable(const std::vector<RunRecord>& runs) {
   int fell = 0;
   for (size_t i = 0; i < runs.size(); ++i) {
     const RunRecord& r = runs[i];
-    out += row({std::to_string(i + 1), Fixed(r.duration_s, 2), Fixed(r.dx, 3), Fixed(r.dy, 3),
-                Fixed(r.vx, 3), StopCell(r), Fixed(r.score, 1)});
+    out += row({std::to_string(i + 1), FormatFixed(r.duration_s, 2), FormatFixed(r.dx, 3),
+                FormatFixed(r.dy, 3), FormatFixed(r.vx, 3), StopCell(r), FormatFixed(r.score, 1)});
     t += r.duration_s, dx += r.dx, dy += r.dy, vx += r.vx, score += r.score;
     fell += r.fell ? 1 : 0;
   }
   if (!runs.empty()) {
     const double n = static_cast<double>(runs.size());
-    out += row({"AVG", Fixed(t / n, 2), Fixed(dx / n, 3), Fixed(dy / n, 3), Fixed(vx / n, 3),
-                std::to_string(fell) + "/" + std::to_string(runs.size()), Fixed(score / n, 1)});
+    out += row({"AVG", FormatFixed(t / n, 2), FormatFixed(dx / n, 3), FormatFixed(dy / n, 3),
+                FormatFixed(vx / n, 3), std::to_string(fell) + "/" + std::to_string(runs.size()),
+                FormatFixed(score / n, 1)});
   }
   return out;
 }
