@@ -69,91 +69,125 @@ nlohmann::json RunSummaryJson(const TracedRun& run, const Problem& problem, int 
   return out;
 }
 
+namespace {
+
+struct BenchJob {
+  size_t problem, optimizer;
+  uint64_t seed;
+};
+
+// The bench's runs in its order (problem, optimizer, seed) and their rows as they finish;
+// Store is called from the run threads.
+class BenchRows {
+ public:
+  BenchRows(const BenchConfig& config, std::ostream* log, const BenchCheckpointFn& on_run)
+      : config_(config), log_(log), on_run_(on_run) {
+    for (size_t p = 0; p < config.problems.size(); ++p) {
+      for (size_t o = 0; o < config.optimizers.size(); ++o) {
+        for (uint64_t seed : config.seeds) jobs_.push_back({p, o, seed});
+      }
+    }
+    rows_.resize(jobs_.size());
+    finished_.assign(jobs_.size(), false);
+  }
+
+  // Keeps the runs of a previous runs.csv (--resume); returns the indices still to run.
+  std::vector<size_t> Restore(const std::vector<BenchRun>& done_before) {
+    auto key = [](const std::string& optimizer, const std::string& problem, uint64_t seed) {
+      return optimizer + "\n" + problem + "\n" + std::to_string(seed);
+    };
+    std::map<std::string, const BenchRun*> previous;
+    for (const BenchRun& r : done_before) previous[key(r.optimizer, r.problem, r.seed)] = &r;
+    std::vector<size_t> todo;
+    for (size_t i = 0; i < jobs_.size(); ++i) {
+      const auto it = previous.find(key(config_.optimizers[jobs_[i].optimizer].label,
+                                        config_.problems[jobs_[i].problem].label, jobs_[i].seed));
+      if (it == previous.end()) {
+        todo.push_back(i);
+        continue;
+      }
+      rows_[i] = *it->second;
+      finished_[i] = true;
+      ++done_;
+    }
+    if (log_ && done_ > 0)
+      *log_ << "resuming: " << done_ << " of " << jobs_.size() << " runs done\n";
+    return todo;
+  }
+
+  void Store(size_t i, BenchRun row) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    rows_[i] = std::move(row);
+    finished_[i] = true;
+    ++done_;
+    if (on_run_) on_run_(Finished());
+    if (log_) {
+      const BenchRun& r = rows_[i];
+      *log_ << "[" << done_ << "/" << jobs_.size() << "] " << r.optimizer << " on " << r.problem
+            << " seed " << r.seed << ": " << r.Result().BriefReport() << ", best " << r.best_fitness
+            << " (" << r.wall_seconds << " s)\n"
+            << std::flush;
+    }
+  }
+
+  const std::vector<BenchJob>& jobs() const { return jobs_; }
+  const std::vector<BenchRun>& rows() const { return rows_; }
+
+ private:
+  std::vector<BenchRun> Finished() const {
+    std::vector<BenchRun> out;
+    for (size_t i = 0; i < rows_.size(); ++i) {
+      if (finished_[i]) out.push_back(rows_[i]);
+    }
+    return out;
+  }
+
+  const BenchConfig& config_;
+  std::ostream* log_;
+  const BenchCheckpointFn& on_run_;
+  std::vector<BenchJob> jobs_;
+  std::vector<BenchRun> rows_;
+  std::vector<bool> finished_;
+  size_t done_ = 0;
+  std::mutex mutex_;  // guards rows_, finished_, done_ and the log
+};
+
+}  // namespace
+
 std::vector<BenchRun> RunBench(const BenchConfig& config, int threads, std::ostream* log,
                                const std::vector<BenchRun>& done_before,
                                const BenchCheckpointFn& on_run) {
-  auto key = [](const std::string& optimizer, const std::string& problem, uint64_t seed) {
-    return optimizer + "\n" + problem + "\n" + std::to_string(seed);
-  };
-  std::map<std::string, const BenchRun*> previous;
-  for (const BenchRun& r : done_before) previous[key(r.optimizer, r.problem, r.seed)] = &r;
-  struct Job {
-    size_t problem, optimizer;
-    uint64_t seed;
-  };
-  std::vector<Job> jobs;
-  for (size_t p = 0; p < config.problems.size(); ++p) {
-    for (size_t o = 0; o < config.optimizers.size(); ++o) {
-      for (uint64_t seed : config.seeds) jobs.push_back({p, o, seed});
-    }
-  }
+  BenchRows rows(config, log, on_run);
+  // The runs still to do, in the bench's order; under mpirun the other ranks take whole runs.
+  const std::vector<size_t> todo = rows.Restore(done_before);
   const int total_threads = ResolveThreads(threads);
-  const int run_threads = static_cast<int>(std::min<size_t>(total_threads, jobs.size()));
+  const int run_threads = static_cast<int>(std::min<size_t>(total_threads, rows.jobs().size()));
   // Left-over cores evaluate inside the runs (a long walking bench with few runs).
   const int eval_threads = std::max(1, total_threads / std::max(1, run_threads));
-
-  std::vector<BenchRun> rows(jobs.size());
-  std::vector<bool> finished(jobs.size(), false);
-  size_t done = 0;
-  for (size_t i = 0; i < jobs.size(); ++i) {
-    const auto it = previous.find(key(config.optimizers[jobs[i].optimizer].label,
-                                      config.problems[jobs[i].problem].label, jobs[i].seed));
-    if (it == previous.end()) continue;
-    rows[i] = *it->second;
-    finished[i] = true;
-    ++done;
-  }
-  if (log && done > 0) *log << "resuming: " << done << " of " << jobs.size() << " runs done\n";
-  auto finished_rows = [&] {
-    std::vector<BenchRun> out;
-    for (size_t i = 0; i < rows.size(); ++i) {
-      if (finished[i]) out.push_back(rows[i]);
-    }
-    return out;
-  };
-  std::mutex mutex;  // guards rows, finished, done and the log
-  auto store = [&](size_t i, BenchRun row) {
-    std::lock_guard<std::mutex> lock(mutex);
-    rows[i] = std::move(row);
-    finished[i] = true;
-    ++done;
-    if (on_run) on_run(finished_rows());
-    if (log) {
-      const BenchRun& r = rows[i];
-      *log << "[" << done << "/" << jobs.size() << "] " << r.optimizer << " on " << r.problem
-           << " seed " << r.seed << ": " << r.Result().BriefReport() << ", best "
-           << r.best_fitness << " (" << r.wall_seconds << " s)\n"
-           << std::flush;
-    }
-  };
-  // The runs still to do, in the bench's order; under mpirun the other ranks take whole runs.
-  std::vector<size_t> todo;
-  for (size_t i = 0; i < jobs.size(); ++i) {
-    if (!finished[i]) todo.push_back(i);
-  }
   const std::unique_ptr<RemoteWorkers> remote =
       RemoteWorkers::Connect(nlohmann::json::object(), threads);
   TaskBatch batch;
   batch.total = static_cast<int64_t>(todo.size());
   batch.local_workers = run_threads;
-  auto job_of = [&](int64_t task) -> const Job& { return jobs[todo[static_cast<size_t>(task)]]; };
+  auto index = [&](int64_t task) { return todo[static_cast<size_t>(task)]; };
+  auto job_of = [&](int64_t task) -> const BenchJob& { return rows.jobs()[index(task)]; };
   batch.run_local = [&](int64_t task, int) {
-    const Job& job = job_of(task);
-    store(todo[static_cast<size_t>(task)],
-          RunBenchJob(config.problems[job.problem], config.optimizers[job.optimizer], job.seed,
-                      config.max_evaluations, config.stop_at_target, eval_threads));
+    const BenchJob& job = job_of(task);
+    rows.Store(index(task),
+               RunBenchJob(config.problems[job.problem], config.optimizers[job.optimizer], job.seed,
+                           config.max_evaluations, config.stop_at_target, eval_threads));
   };
   batch.remote = remote.get();
   batch.request = [&](int64_t task) {
-    const Job& job = job_of(task);
+    const BenchJob& job = job_of(task);
     return BenchJobRequest(config.problems[job.problem], config.optimizers[job.optimizer], job.seed,
                            config.max_evaluations, config.stop_at_target);
   };
   batch.accept = [&](int64_t task, const nlohmann::json& answer) {
-    store(todo[static_cast<size_t>(task)], BenchRunFromAnswer(answer));
+    rows.Store(index(task), BenchRunFromAnswer(answer));
   };
   RunTasks(batch);
-  return rows;
+  return rows.rows();
 }
 
 std::vector<BenchCell> SummarizeBench(const BenchConfig& config,

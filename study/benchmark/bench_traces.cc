@@ -90,15 +90,23 @@ int ReadTracesCsv(const std::string& file, const BenchConfig& config, std::vecto
   return found;
 }
 
-std::string PlotConvergence(const BenchConfig& config, const BenchProblem& problem,
-                            const std::vector<BenchRun>& runs, const std::string& dir) {
-  const std::string stem = "convergence_" + problem.label;
-  const Sense sense = problem.problem->sense();
-  const int64_t budget = std::max<int64_t>(config.max_evaluations, 2);
-  const std::vector<int64_t> grid = LogEvaluationGrid(budget, kGridPoints);
-  std::ostringstream data;
+namespace {
+
+// The convergence figure's .dat blocks (per optimizer: median line, then its min..max band)
+// and what the script needs to know of them.
+struct ConvergenceData {
+  std::string text;
   std::vector<std::pair<size_t, std::string>> series;  // optimizer index (its colour), label
-  bool all_positive = !problem.target || *problem.target > 0;
+  bool all_positive = true;                            // every plotted value (and target) > 0
+};
+
+ConvergenceData ConvergenceBlocks(const BenchConfig& config, const BenchProblem& problem,
+                                  const std::vector<BenchRun>& runs,
+                                  const std::vector<int64_t>& grid) {
+  const Sense sense = problem.problem->sense();
+  ConvergenceData out;
+  std::ostringstream data;
+  out.all_positive = !problem.target || *problem.target > 0;
   for (size_t o = 0; o < config.optimizers.size(); ++o) {
     const BenchOptimizer& opt = config.optimizers[o];
     std::vector<std::vector<TracePoint>> traces;
@@ -113,7 +121,7 @@ std::string PlotConvergence(const BenchConfig& config, const BenchProblem& probl
     for (const ConvergencePoint& p : Convergence(traces, grid)) {
       // gnuplot cannot draw an infinite fitness; the line starts where values are finite.
       if (!std::isfinite(p.median) || !std::isfinite(p.min) || !std::isfinite(p.max)) continue;
-      all_positive = all_positive && p.min > 0;
+      out.all_positive = out.all_positive && p.min > 0;
       points.push_back(p);
     }
     // Optimizers without a point (every run failed) get no blocks: gnuplot's index counts
@@ -132,11 +140,47 @@ std::string PlotConvergence(const BenchConfig& config, const BenchProblem& probl
       if (i + 1 < points.size()) data << points[i + 1].evaluation << " " << band << "\n";
     }
     data << "\n\n";
-    series.emplace_back(o, opt.label);
+    out.series.emplace_back(o, opt.label);
   }
-  WriteFileAtomic(dir + "/" + stem + ".dat", data.str());
+  out.text = data.str();
+  return out;
+}
 
-  const bool minimise = sense == Sense::kMinimize;
+// The plot command's items: per series its band and median line, then the target.
+std::string ConvergencePlots(const BenchProblem& problem, const ConvergenceData& data,
+                             const std::string& stem) {
+  std::string plots;
+  auto add = [&plots](const std::string& item) {
+    plots += (plots.empty() ? " " : ", \\\n     ") + item;
+  };
+  for (size_t i = 0; i < data.series.size(); ++i) {
+    const std::string style = SeriesStyle(data.series[i].first);
+    const std::string colour = style.substr(0, style.find(" dt"));
+    const std::string index = GnuplotString(stem + ".dat") + " index ";
+    // The band has no key entry: the median line names the optimizer.
+    add(index + std::to_string(2 * i + 1) + " using 1:2:3 with filledcurves " + colour +
+        " notitle");
+    add(index + std::to_string(2 * i) + " using 1:2 with steps lw 2 " + style + " title " +
+        GnuplotString(data.series[i].second));
+  }
+  if (problem.target) {
+    add(FormatDouble(*problem.target) + " with lines dt 2 lw 1 lc rgb 'black' title " +
+        GnuplotString("target " + FormatDouble(*problem.target)));
+  }
+  return plots.empty() ? " 0 notitle" : plots;
+}
+
+}  // namespace
+
+std::string PlotConvergence(const BenchConfig& config, const BenchProblem& problem,
+                            const std::vector<BenchRun>& runs, const std::string& dir) {
+  const std::string stem = "convergence_" + problem.label;
+  const int64_t budget = std::max<int64_t>(config.max_evaluations, 2);
+  const ConvergenceData data =
+      ConvergenceBlocks(config, problem, runs, LogEvaluationGrid(budget, kGridPoints));
+  WriteFileAtomic(dir + "/" + stem + ".dat", data.text);
+
+  const bool minimise = problem.problem->sense() == Sense::kMinimize;
   std::ostringstream gp;
   gp << GnuplotTerminal(900, 560) << "\nset output " << GnuplotString(stem + ".png") << "\n"
      << "set title "
@@ -144,32 +188,16 @@ std::string PlotConvergence(const BenchConfig& config, const BenchProblem& probl
                       std::to_string(config.seeds.size()) +
                       (config.seeds.size() == 1 ? " seed" : " seeds") + " (band: min..max)")
      << "\nset logscale x\nset xrange [1:" << budget << "]\n"
-     << (minimise && all_positive && !series.empty() ? "set logscale y\nset format y '%.0e'\n" : "")
+     << (minimise && data.all_positive && !data.series.empty()
+             ? "set logscale y\nset format y '%.0e'\n"
+             : "")
      // Margins keep a target at the edge of the data off the frame.
      << "set offsets 0, 0, graph 0.05, graph 0.05\n"
      << "set grid\nset key outside right top\nset xlabel 'evaluations'\n"
      << "set ylabel "
      << GnuplotString(minimise ? "best fitness (minimised)" : "best fitness (maximised)")
      << "\nset style fill transparent solid 0.15 noborder\n";
-  std::string plots;
-  auto add = [&plots](const std::string& item) {
-    plots += (plots.empty() ? " " : ", \\\n     ") + item;
-  };
-  for (size_t i = 0; i < series.size(); ++i) {
-    const std::string style = SeriesStyle(series[i].first);
-    const std::string colour = style.substr(0, style.find(" dt"));
-    const std::string index = GnuplotString(stem + ".dat") + " index ";
-    // The band has no key entry: the median line names the optimizer.
-    add(index + std::to_string(2 * i + 1) + " using 1:2:3 with filledcurves " + colour +
-        " notitle");
-    add(index + std::to_string(2 * i) + " using 1:2 with steps lw 2 " + style + " title " +
-        GnuplotString(series[i].second));
-  }
-  if (problem.target) {
-    add(FormatDouble(*problem.target) + " with lines dt 2 lw 1 lc rgb 'black' title " +
-        GnuplotString("target " + FormatDouble(*problem.target)));
-  }
-  gp << "plot" << (plots.empty() ? " 0 notitle" : plots) << "\n";
+  gp << "plot" << ConvergencePlots(problem, data, stem) << "\n";
   const std::string script = dir + "/" + stem + ".gp";
   WriteFileAtomic(script, gp.str());
   RunGnuplot(script);

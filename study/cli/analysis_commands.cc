@@ -60,6 +60,29 @@ int ParseThreads(const std::string& text) {
   return static_cast<int>(v);
 }
 
+// Runs are deterministic by seed, so a resumed bench keeps the finished rows of runs.csv;
+// bench.yaml (the config as loaded) makes sure they came from the same config.
+std::vector<BenchRun> ResumedRuns(const BenchConfig& config, const std::string& out) {
+  std::vector<BenchRun> done;
+  const std::filesystem::path dir(out);
+  if (!std::filesystem::exists(dir / "bench.yaml")) return done;
+  std::ifstream in(dir / "bench.yaml");
+  const std::string before(std::istreambuf_iterator<char>(in), {});
+  if (before != config.fingerprint) {
+    throw ConfigError("--resume: " + out + " holds the results of a different config (" + out +
+                      "/bench.yaml differs from " + config.file + ")");
+  }
+  if (std::filesystem::exists(dir / "runs.csv")) done = ReadRunsCsv((dir / "runs.csv").string());
+  // The kept runs are not re-run, so their traces can only come from the old traces.csv.
+  if (!done.empty() && std::filesystem::exists(dir / "traces.csv")) {
+    ReadTracesCsv((dir / "traces.csv").string(), config, done);
+  } else if (!done.empty()) {
+    std::cerr << "study bench: --resume: no " << out << "/traces.csv, so the " << done.size()
+              << " kept runs have no trace rows (nor convergence lines)\n";
+  }
+  return done;
+}
+
 int RunBenchCommand(const BenchArgs& args) {
   const int threads = ParseThreads(args.threads);
   const BenchConfig config = LoadBenchConfig(args.config);
@@ -72,26 +95,9 @@ int RunBenchCommand(const BenchArgs& args) {
     return 0;
   }
   if (!args.no_plot) GnuplotTerminal(100, 100);  // fail before hours of runs, not after
-  // Runs are deterministic by seed, so a resumed bench keeps the finished rows of runs.csv;
-  // bench.yaml (the config as loaded) makes sure they came from the same config.
-  std::vector<BenchRun> done;
   const std::filesystem::path dir(out);
-  if (args.resume && std::filesystem::exists(dir / "bench.yaml")) {
-    std::ifstream in(dir / "bench.yaml");
-    const std::string before(std::istreambuf_iterator<char>(in), {});
-    if (before != config.fingerprint) {
-      throw ConfigError("--resume: " + out + " holds the results of a different config (" + out +
-                        "/bench.yaml differs from " + config.file + ")");
-    }
-    if (std::filesystem::exists(dir / "runs.csv")) done = ReadRunsCsv((dir / "runs.csv").string());
-    // The kept runs are not re-run, so their traces can only come from the old traces.csv.
-    if (!done.empty() && std::filesystem::exists(dir / "traces.csv")) {
-      ReadTracesCsv((dir / "traces.csv").string(), config, done);
-    } else if (!done.empty()) {
-      std::cerr << "study bench: --resume: no " << out << "/traces.csv, so the " << done.size()
-                << " kept runs have no trace rows (nor convergence lines)\n";
-    }
-  }
+  const std::vector<BenchRun> done =
+      args.resume ? ResumedRuns(config, out) : std::vector<BenchRun>{};
   std::filesystem::create_directories(dir);
   WriteFileAtomic(dir / "bench.yaml", config.fingerprint);
   const auto start = std::chrono::steady_clock::now();

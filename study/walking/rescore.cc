@@ -59,6 +59,47 @@ std::string StudyProblemType(const fs::path& dir) {
   }
 }
 
+struct EvaluatedGenome {
+  double fitness;
+  int64_t index;
+  std::vector<double> genes;  // RankedEvaluations::gene_names' values
+};
+
+struct RankedEvaluations {
+  std::vector<std::string> gene_names;  // the free genes (the rest come from best.yaml)
+  std::vector<EvaluatedGenome> rows;    // finite evaluations, best first
+};
+
+// The study's evaluations.csv: the gene columns it recorded and its evaluations ranked.
+RankedEvaluations RankEvaluations(const CsvTable& table, const Individual& best) {
+  const int index_col = table.Column("index");
+  const int fitness_col = table.Column("fitness");
+  if (index_col < 0 || fitness_col < 0) {
+    throw ConfigError(table.file + ": needs the columns index and fitness");
+  }
+  RankedEvaluations out;
+  std::vector<int> gene_cols;
+  for (const auto& [name, value] : best.genes) {
+    if (const int c = table.Column(name); c >= 0) {
+      out.gene_names.push_back(name);
+      gene_cols.push_back(c);
+    }
+  }
+  if (gene_cols.empty()) throw ConfigError(table.file + ": no gene columns of " + best.name);
+  for (size_t r = 0; r < table.rows.size(); ++r) {
+    EvaluatedGenome row{
+        table.Number(r, fitness_col), static_cast<int64_t>(table.Number(r, index_col)), {}};
+    if (!std::isfinite(row.fitness)) continue;
+    for (const int c : gene_cols) row.genes.push_back(table.Number(r, c));
+    out.rows.push_back(std::move(row));
+  }
+  // Walking fitness is maximised; ties keep the earlier evaluation first.
+  std::stable_sort(
+      out.rows.begin(), out.rows.end(),
+      [](const EvaluatedGenome& a, const EvaluatedGenome& b) { return a.fitness > b.fitness; });
+  return out;
+}
+
 }  // namespace
 
 uint64_t RescoreSelectionSeed(uint64_t study_seed) {
@@ -80,33 +121,8 @@ RescoreReport RunRescore(const std::string& results_dir, const RescoreOptions& o
   const Individual best = LoadReplayIndividual(results_dir);
   const uint64_t study_seed = StudySeed(dir);
   const CsvTable table = ReadCsv((dir / "evaluations.csv").string());
-  const int index_col = table.Column("index");
-  const int fitness_col = table.Column("fitness");
-  if (index_col < 0 || fitness_col < 0) {
-    throw ConfigError(table.file + ": needs the columns index and fitness");
-  }
-  // The free genes are the gene columns the study recorded; the rest come from best.yaml.
-  std::vector<std::pair<std::string, int>> gene_cols;
-  for (const auto& [name, value] : best.genes) {
-    if (const int c = table.Column(name); c >= 0) gene_cols.emplace_back(name, c);
-  }
-  if (gene_cols.empty()) throw ConfigError(table.file + ": no gene columns of " + best.name);
-
-  struct Row {
-    double fitness;
-    int64_t index;
-    std::vector<double> genes;
-  };
-  std::vector<Row> rows;
-  for (size_t r = 0; r < table.rows.size(); ++r) {
-    Row row{table.Number(r, fitness_col), static_cast<int64_t>(table.Number(r, index_col)), {}};
-    if (!std::isfinite(row.fitness)) continue;
-    for (const auto& [name, c] : gene_cols) row.genes.push_back(table.Number(r, c));
-    rows.push_back(std::move(row));
-  }
-  // Walking fitness is maximised; ties keep the earlier evaluation first.
-  std::stable_sort(rows.begin(), rows.end(),
-                   [](const Row& a, const Row& b) { return a.fitness > b.fitness; });
+  const RankedEvaluations ranked = RankEvaluations(table, best);
+  const std::vector<std::string>& gene_names = ranked.gene_names;
 
   RescoreReport report;
   report.results_dir = results_dir;
@@ -116,15 +132,14 @@ RescoreReport RunRescore(const std::string& results_dir, const RescoreOptions& o
   replay.runs = options.runs;
   replay.threads = options.threads;
   std::set<std::vector<double>> seen;  // unmutated GA copies repeat a genome
-  for (const Row& row : rows) {
+  for (const EvaluatedGenome& row : ranked.rows) {
     if (static_cast<int>(report.candidates.size()) >= options.top) break;
     if (!seen.insert(row.genes).second) continue;
     RescoreCandidate c;
     c.index = row.index;
     c.study_fitness = row.fitness;
     c.individual = best;
-    for (size_t g = 0; g < gene_cols.size(); ++g)
-      c.individual.genes[gene_cols[g].first] = row.genes[g];
+    for (size_t g = 0; g < gene_names.size(); ++g) c.individual.genes[gene_names[g]] = row.genes[g];
     c.individual.name = best.name + "_eval" + std::to_string(row.index);
     c.individual.fitness.reset();
     // Common random numbers: every candidate walks under the same seeds, a fairer comparison.
