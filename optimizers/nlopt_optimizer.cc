@@ -123,6 +123,37 @@ void Check(nlopt_result r, const char* what) {
   if (r < 0) throw std::runtime_error(std::string("nlopt: ") + what + " failed");
 }
 
+// What ended nlopt_optimize, when the evaluator did not stop it itself.
+StopReason StopReasonOf(nlopt_result r) {
+  switch (r) {
+    case NLOPT_STOPVAL_REACHED:
+      return StopReason::kTargetReached;
+    case NLOPT_MAXEVAL_REACHED:
+      return StopReason::kMaxEvaluations;
+    case NLOPT_MAXTIME_REACHED:
+      return StopReason::kMaxWallTime;
+    case NLOPT_FAILURE:
+    case NLOPT_INVALID_ARGS:
+    case NLOPT_OUT_OF_MEMORY:
+    case NLOPT_FORCED_STOP:  // forced only by the callback, which recorded why
+      return StopReason::kFailure;
+    default:
+      return StopReason::kConverged;  // success, ftol, xtol, roundoff-limited: its own end
+  }
+}
+
+// The evaluation and wall-time budget (the target is set apart: see GN_ORIG_DIRECT).
+void SetBudget(nlopt_opt opt, const Budget& budget) {
+  if (budget.max_evaluations > 0) {
+    Check(nlopt_set_maxeval(opt,
+                            static_cast<int>(std::min<int64_t>(budget.max_evaluations, INT32_MAX))),
+          "set_maxeval");
+  }
+  if (budget.max_wall_seconds > 0) {
+    Check(nlopt_set_maxtime(opt, budget.max_wall_seconds), "set_maxtime");
+  }
+}
+
 }  // namespace
 
 const std::vector<std::string>& NloptOptimizer::Algorithms() {
@@ -194,14 +225,7 @@ OptimizeResult NloptOptimizer::Minimize(BatchObjective& objective, const Budget&
   if (IsLocal(options_.algorithm)) {
     Check(nlopt_set_initial_step(opt.get(), step.data()), "set_initial_step");
   }
-  if (budget.max_evaluations > 0) {
-    Check(nlopt_set_maxeval(opt.get(),
-                            static_cast<int>(std::min<int64_t>(budget.max_evaluations, INT32_MAX))),
-          "set_maxeval");
-  }
-  if (budget.max_wall_seconds > 0) {
-    Check(nlopt_set_maxtime(opt.get(), budget.max_wall_seconds), "set_maxtime");
-  }
+  SetBudget(opt.get(), budget);
   // GN_ORIG_DIRECT* (see CallbackContext) stops on the target through the evaluator alone,
   // so its first-evaluation stop can be deferred.
   const bool orig_direct = options_.algorithm.rfind("GN_ORIG_DIRECT", 0) == 0;
@@ -226,27 +250,8 @@ OptimizeResult NloptOptimizer::Minimize(BatchObjective& objective, const Budget&
   nlopt_srand(static_cast<unsigned long>(seed_));
   const nlopt_result r = nlopt_optimize(opt.get(), x.data(), &minf);
 
-  StopReason fallback = StopReason::kConverged;
-  std::string message = std::string("nlopt: ") + nlopt_result_to_string(r);
-  switch (r) {
-    case NLOPT_STOPVAL_REACHED:
-      fallback = StopReason::kTargetReached;
-      break;
-    case NLOPT_MAXEVAL_REACHED:
-      fallback = StopReason::kMaxEvaluations;
-      break;
-    case NLOPT_MAXTIME_REACHED:
-      fallback = StopReason::kMaxWallTime;
-      break;
-    case NLOPT_FAILURE:
-    case NLOPT_INVALID_ARGS:
-    case NLOPT_OUT_OF_MEMORY:
-    case NLOPT_FORCED_STOP:  // forced only by the callback, which recorded why
-      fallback = StopReason::kFailure;
-      break;
-    default:
-      break;  // success, ftol, xtol, roundoff-limited: the algorithm's own end
-  }
+  const std::string message = std::string("nlopt: ") + nlopt_result_to_string(r);
+  const StopReason fallback = StopReasonOf(r);
   OptimizeResult result = evaluator.Finish(Name(), seed_, fallback, message);
   Record(result);
   return result;

@@ -34,14 +34,22 @@ BatchObjective::ResidualBatch BatchObjective::EvaluateResidualsBatch(
 
 std::string ToString(StopReason reason) {
   switch (reason) {
-    case StopReason::kNone: return "running";
-    case StopReason::kConverged: return "converged";
-    case StopReason::kMaxEvaluations: return "max_evaluations";
-    case StopReason::kMaxGenerations: return "max_generations";
-    case StopReason::kMaxWallTime: return "max_wall_time";
-    case StopReason::kTargetReached: return "target_reached";
-    case StopReason::kStoppedByCaller: return "stopped_by_caller";
-    case StopReason::kFailure: return "failure";
+    case StopReason::kNone:
+      return "running";
+    case StopReason::kConverged:
+      return "converged";
+    case StopReason::kMaxEvaluations:
+      return "max_evaluations";
+    case StopReason::kMaxGenerations:
+      return "max_generations";
+    case StopReason::kMaxWallTime:
+      return "max_wall_time";
+    case StopReason::kTargetReached:
+      return "target_reached";
+    case StopReason::kStoppedByCaller:
+      return "stopped_by_caller";
+    case StopReason::kFailure:
+      return "failure";
   }
   return "unknown";
 }
@@ -67,9 +75,56 @@ OptimizeResult AskTellOptimizer::Minimize(BatchObjective& objective, const Budge
   return RunAskTell(*this, objective, budget, observer);
 }
 
-OptimizeResult RunAskTell(AskTellOptimizer& optimizer, BatchObjective& objective, const Budget& budget,
-                          Observer* observer, int64_t evaluations_done, int64_t generations_done,
-                          double elapsed_before) {
+namespace {
+
+// The budget's verdict before the next ask: kNone to go on.
+StopReason BudgetStop(const AskTellOptimizer& optimizer, const Budget& budget,
+                      const OptimizeResult& result, double elapsed) {
+  // Checked before asking, so a resumed run that had already finished stops at once.
+  if (budget.target && result.evaluations > 0 && optimizer.BestObjective() <= *budget.target) {
+    return StopReason::kTargetReached;
+  }
+  if (budget.max_evaluations > 0 && result.evaluations >= budget.max_evaluations) {
+    return StopReason::kMaxEvaluations;
+  }
+  if (budget.max_generations > 0 && result.generations >= budget.max_generations) {
+    return StopReason::kMaxGenerations;
+  }
+  if (budget.max_wall_seconds > 0 && elapsed >= budget.max_wall_seconds) {
+    return StopReason::kMaxWallTime;
+  }
+  return StopReason::kNone;
+}
+
+// One generation asked, evaluated and told. Returns an error message, empty on success.
+std::string AskEvaluateTell(AskTellOptimizer& optimizer, BatchObjective& objective,
+                            const Budget& budget, const OptimizeResult& result,
+                            std::vector<Vector>& xs, std::vector<double>& fs) {
+  const int64_t left = budget.max_evaluations > 0 ? budget.max_evaluations - result.evaluations
+                                                  : std::numeric_limits<int64_t>::max();
+  try {
+    xs = optimizer.Ask(left);
+    if (xs.empty()) return "";
+    fs = objective.EvaluateBatch(xs);
+    if (fs.size() != xs.size()) return "objective returned a batch of the wrong size";
+    // NaN would poison every comparison; it counts as the worst possible value.
+    for (double& f : fs) {
+      if (std::isnan(f)) f = std::numeric_limits<double>::infinity();
+    }
+    optimizer.Tell(xs, fs);
+  } catch (const std::exception& e) {
+    return e.what();
+  } catch (...) {
+    return "unknown exception";
+  }
+  return "";
+}
+
+}  // namespace
+
+OptimizeResult RunAskTell(AskTellOptimizer& optimizer, BatchObjective& objective,
+                          const Budget& budget, Observer* observer, int64_t evaluations_done,
+                          int64_t generations_done, double elapsed_before) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   auto elapsed = [&] {
@@ -90,46 +145,18 @@ OptimizeResult RunAskTell(AskTellOptimizer& optimizer, BatchObjective& objective
   };
 
   while (true) {
-    // Checks before asking, so a resumed run that had already finished stops at once.
-    if (budget.target && result.evaluations > 0 &&
-        optimizer.BestObjective() <= *budget.target) {
-      return finish(StopReason::kTargetReached);
-    }
-    if (budget.max_evaluations > 0 && result.evaluations >= budget.max_evaluations) {
-      return finish(StopReason::kMaxEvaluations);
-    }
-    if (budget.max_generations > 0 && result.generations >= budget.max_generations) {
-      return finish(StopReason::kMaxGenerations);
-    }
-    if (budget.max_wall_seconds > 0 && elapsed() >= budget.max_wall_seconds) {
-      return finish(StopReason::kMaxWallTime);
+    if (StopReason reason = BudgetStop(optimizer, budget, result, elapsed());
+        reason != StopReason::kNone) {
+      return finish(reason);
     }
     if (StopReason own = optimizer.ShouldStop(); own != StopReason::kNone) {
       return finish(own, optimizer.StopMessage());
     }
-
-    const int64_t left = budget.max_evaluations > 0
-                             ? budget.max_evaluations - result.evaluations
-                             : std::numeric_limits<int64_t>::max();
     std::vector<Vector> xs;
     std::vector<double> fs;
-    try {
-      xs = optimizer.Ask(left);
-      if (xs.empty()) return finish(StopReason::kConverged, "optimizer asked no candidates");
-      fs = objective.EvaluateBatch(xs);
-      if (fs.size() != xs.size()) {
-        return finish(StopReason::kFailure, "objective returned a batch of the wrong size");
-      }
-      // NaN would poison every comparison; it counts as the worst possible value.
-      for (double& f : fs) {
-        if (std::isnan(f)) f = std::numeric_limits<double>::infinity();
-      }
-      optimizer.Tell(xs, fs);
-    } catch (const std::exception& e) {
-      return finish(StopReason::kFailure, e.what());
-    } catch (...) {
-      return finish(StopReason::kFailure, "unknown exception");
-    }
+    const std::string error = AskEvaluateTell(optimizer, objective, budget, result, xs, fs);
+    if (!error.empty()) return finish(StopReason::kFailure, error);
+    if (xs.empty()) return finish(StopReason::kConverged, "optimizer asked no candidates");
     result.evaluations += static_cast<int64_t>(xs.size());
     result.generations += 1;
 

@@ -67,6 +67,37 @@ Eigen::VectorXd RankTransform(const Eigen::VectorXd& y) {
   return out;
 }
 
+// The GP's targets: values_[first..], a failed (non-finite) evaluation counted as the worst
+// value seen.
+Eigen::VectorXd ModelTargets(const std::vector<double>& values, size_t first) {
+  double worst = -std::numeric_limits<double>::infinity();
+  for (double v : values) {
+    if (std::isfinite(v)) worst = std::max(worst, v);
+  }
+  if (!std::isfinite(worst)) worst = 0;
+  Eigen::VectorXd y(static_cast<Eigen::Index>(values.size() - first));
+  for (Eigen::Index k = 0; k < y.size(); ++k) {
+    const double v = values[first + static_cast<size_t>(k)];
+    y[k] = std::isfinite(v) ? v : worst;
+  }
+  return y;
+}
+
+// Joint samples need a factor of the posterior covariance; it is singular in exact
+// arithmetic for close candidates, so a growing jitter makes it positive definite.
+Eigen::LLT<Eigen::MatrixXd> FactorWithJitter(const Eigen::MatrixXd& cov) {
+  const double scale = std::max(cov.diagonal().maxCoeff(), 1e-12);
+  Eigen::LLT<Eigen::MatrixXd> chol;
+  for (double jitter = 1e-8; jitter < 1.0; jitter *= 10) {
+    Eigen::MatrixXd c = cov;
+    c.diagonal().array() += jitter * scale;
+    chol.compute(c);
+    if (chol.info() == Eigen::Success) break;
+  }
+  if (chol.info() != Eigen::Success) throw std::runtime_error("turbo: posterior not factorised");
+  return chol;
+}
+
 }  // namespace
 
 TrustRegionBoOptions TrustRegionBoOptions::FromJson(const nlohmann::json& params) {
@@ -161,18 +192,11 @@ std::vector<Vector> TrustRegionBo::ProposeInRegion(int count) {
                            ? unit_x_.size() - options_.max_model_points
                            : 0;
   const Eigen::Index n = static_cast<Eigen::Index>(unit_x_.size() - first);
-  double worst = -std::numeric_limits<double>::infinity();
-  for (double v : values_) {
-    if (std::isfinite(v)) worst = std::max(worst, v);
-  }
-  if (!std::isfinite(worst)) worst = 0;
   Eigen::MatrixXd x(n, d);
-  Eigen::VectorXd y(n);
   for (Eigen::Index k = 0; k < n; ++k) {
     for (int i = 0; i < d; ++i) x(k, i) = unit_x_[first + k][i];
-    const double v = values_[first + k];
-    y[k] = std::isfinite(v) ? v : worst;  // a failed evaluation counts as the worst seen
   }
+  Eigen::VectorXd y = ModelTargets(values_, first);
   if (options_.output_transform == "rank") y = RankTransform(y);
   GaussianProcess gp(options_.kernel == "ard");
   gp.Fit(x, y);
@@ -202,17 +226,7 @@ std::vector<Vector> TrustRegionBo::ProposeInRegion(int count) {
   Eigen::VectorXd mean;
   Eigen::MatrixXd cov;
   gp.Posterior(candidates, &mean, &cov);
-  // Joint samples need a factor of the posterior covariance; it is singular in exact
-  // arithmetic for close candidates, so a growing jitter makes it positive definite.
-  const double scale = std::max(cov.diagonal().maxCoeff(), 1e-12);
-  Eigen::LLT<Eigen::MatrixXd> chol;
-  for (double jitter = 1e-8; jitter < 1.0; jitter *= 10) {
-    Eigen::MatrixXd c = cov;
-    c.diagonal().array() += jitter * scale;
-    chol.compute(c);
-    if (chol.info() == Eigen::Success) break;
-  }
-  if (chol.info() != Eigen::Success) throw std::runtime_error("turbo: posterior not factorised");
+  const Eigen::LLT<Eigen::MatrixXd> chol = FactorWithJitter(cov);
   std::vector<bool> taken(m, false);
   std::vector<Vector> out;
   for (int s = 0; s < count && s < m; ++s) {
