@@ -141,6 +141,30 @@ std::map<std::string, double> ReadGaitLibrary(const ConfigReader& library) {
   return genes;
 }
 
+namespace {
+
+// Written beside the target and renamed over it, so a reader never sees half a file.
+void WriteAtomically(const std::string& file, const std::string& yaml) {
+  const std::string tmp = file + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::trunc);
+    f << yaml << "\n";
+    f.close();
+    if (!f) {
+      std::remove(tmp.c_str());
+      throw std::runtime_error(file + ": cannot write " + tmp);
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, file, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(file + ": cannot rename " + tmp + ": " + ec.message());
+  }
+}
+
+}  // namespace
+
 void SaveIndividual(const Individual& individual, const std::string& file) {
   if (individual.genes.empty()) throw std::invalid_argument(file + ": no genes");
   for (const auto& [name, value] : individual.genes) {
@@ -190,23 +214,7 @@ void SaveIndividual(const Individual& individual, const std::string& file) {
   out << YAML::EndMap;
   if (!out.good()) throw std::runtime_error(file + ": cannot emit YAML: " + out.GetLastError());
 
-  // Written beside the target and renamed over it, so a reader never sees half a file.
-  const std::string tmp = file + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::trunc);
-    f << out.c_str() << "\n";
-    f.close();
-    if (!f) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error(file + ": cannot write " + tmp);
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(file + ": cannot rename " + tmp + ": " + ec.message());
-  }
+  WriteAtomically(file, out.c_str());
 }
 
 }  // namespace walkopt
