@@ -2,6 +2,7 @@
 // bench_resume_cli_test.cc).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <string>
