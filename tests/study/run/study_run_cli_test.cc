@@ -1,15 +1,14 @@
 // `study run` end to end through the real binary: output files, thread invariance, kill -9 and
 // --resume.
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 
 #include <chrono>
-#include <thread>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "problems/individual.h"
 #include "tests/study/study_test_util.h"
@@ -24,9 +23,14 @@ std::string Study(const std::string& optimizer, const std::string& budget,
   return "study: run_test\n"
          "seed: 11\n"
          "threads: 1\n"
-         "problem: {type: " + problem + ", dimension: 5, noise_stddev: " + noise + "}\n"
-         "optimizer: " + optimizer + "\n"
-         "budget: " + budget + "\n";
+         "problem: {type: " +
+         problem + ", dimension: 5, noise_stddev: " + noise +
+         "}\n"
+         "optimizer: " +
+         optimizer +
+         "\n"
+         "budget: " +
+         budget + "\n";
 }
 
 std::string SphereStudy(const std::string& optimizer, int generations) {
@@ -34,7 +38,8 @@ std::string SphereStudy(const std::string& optimizer, int generations) {
 }
 const char kGa[] = "{name: ga, params: {population: 20, evaluate_copies: true}}";
 
-CliResult StudyRun(const std::string& config, const std::string& out, const std::string& extra = "") {
+CliResult StudyRun(const std::string& config, const std::string& out,
+                   const std::string& extra = "") {
   return RunStudyCli("run " + Quote(config) + " --out " + Quote(out) + " " + extra);
 }
 
@@ -65,6 +70,38 @@ void ExpectSameResults(const fs::path& a, const fs::path& b) {
   }
 }
 
+// summary.json and best.yaml of the 4-generation GA study: its keys, and the best as the
+// minimum of evaluations.csv's fitness column (sphere: minimised).
+void ExpectSummaryAndBest(const fs::path& out, const std::vector<std::string>& evals) {
+  const auto summary = Json(out / "summary.json");
+  for (const char* key :
+       {"study", "optimizer", "seed", "evaluations", "generations", "wall_seconds", "stop_reason",
+        "message", "threads", "evals_per_second", "best"}) {
+    EXPECT_TRUE(summary.contains(key)) << key;
+  }
+  EXPECT_EQ(summary["study"], "run_test");
+  EXPECT_EQ(summary["optimizer"], "ga");
+  EXPECT_EQ(summary["seed"], 11);
+  EXPECT_EQ(summary["evaluations"], 68);
+  EXPECT_EQ(summary["generations"], 4);
+  EXPECT_EQ(summary["stop_reason"], "max_generations");
+  EXPECT_EQ(summary["threads"], 1);
+  EXPECT_EQ(summary["best"]["genome"].size(), 5u);
+  EXPECT_TRUE(summary["best"]["runs"].empty());
+  // The best is the minimum of the fitness column (sphere: minimised).
+  double min_fitness = 1e300;
+  for (size_t i = 1; i < evals.size(); ++i) {
+    min_fitness = std::min(min_fitness, std::stod(SplitCsvLine(evals[i]).back()));
+  }
+  EXPECT_EQ(summary["best"]["fitness"].get<double>(), min_fitness);
+
+  const Individual best = LoadIndividual((out / "best.yaml").string());
+  ASSERT_TRUE(best.fitness.has_value());
+  EXPECT_EQ(*best.fitness, min_fitness);
+  EXPECT_EQ(best.genes.size(), 5u);
+  EXPECT_EQ(best.genes.at("x0"), summary["best"]["genome"]["x0"].get<double>());
+}
+
 TEST(StudyRunCliTest, EveryOutputFileParses) {
   TempDir tmp;
   const std::string config = tmp / "study.yaml";
@@ -74,10 +111,11 @@ TEST(StudyRunCliTest, EveryOutputFileParses) {
   // Progress: the start line first, a line per generation, the finish line.
   const auto log = Lines(r.err);
   ASSERT_GE(log.size(), 6u) << r.err;
-  EXPECT_EQ(log[0].rfind("study run_test: ga on sphere_noisy (5 variables), budget 4 generations, 1 "
-                         "threads",
-                         0),
-            0u)
+  EXPECT_EQ(
+      log[0].rfind("study run_test: ga on sphere_noisy (5 variables), budget 4 generations, 1 "
+                   "threads",
+                   0),
+      0u)
       << log[0];
   EXPECT_EQ(log[1].rfind("gen 1: 20 evals, best ", 0), 0u) << log[1];
   const fs::path out = tmp.path() / "out";
@@ -102,33 +140,7 @@ TEST(StudyRunCliTest, EveryOutputFileParses) {
   for (size_t i = 1; i < gens.size(); ++i) EXPECT_EQ(SplitCsvLine(gens[i]).size(), 11u);
   EXPECT_EQ(SplitCsvLine(gens[4])[1], "68");
 
-  const auto summary = Json(out / "summary.json");
-  for (const char* key : {"study", "optimizer", "seed", "evaluations", "generations",
-                          "wall_seconds", "stop_reason", "message", "threads",
-                          "evals_per_second", "best"}) {
-    EXPECT_TRUE(summary.contains(key)) << key;
-  }
-  EXPECT_EQ(summary["study"], "run_test");
-  EXPECT_EQ(summary["optimizer"], "ga");
-  EXPECT_EQ(summary["seed"], 11);
-  EXPECT_EQ(summary["evaluations"], 68);
-  EXPECT_EQ(summary["generations"], 4);
-  EXPECT_EQ(summary["stop_reason"], "max_generations");
-  EXPECT_EQ(summary["threads"], 1);
-  EXPECT_EQ(summary["best"]["genome"].size(), 5u);
-  EXPECT_TRUE(summary["best"]["runs"].empty());
-  // The best is the minimum of the fitness column (sphere: minimised).
-  double min_fitness = 1e300;
-  for (size_t i = 1; i < evals.size(); ++i) {
-    min_fitness = std::min(min_fitness, std::stod(SplitCsvLine(evals[i]).back()));
-  }
-  EXPECT_EQ(summary["best"]["fitness"].get<double>(), min_fitness);
-
-  const Individual best = LoadIndividual((out / "best.yaml").string());
-  ASSERT_TRUE(best.fitness.has_value());
-  EXPECT_EQ(*best.fitness, min_fitness);
-  EXPECT_EQ(best.genes.size(), 5u);
-  EXPECT_EQ(best.genes.at("x0"), summary["best"]["genome"]["x0"].get<double>());
+  ExpectSummaryAndBest(out, evals);
 
   const auto checkpoint = Json(out / "checkpoint.json");
   EXPECT_EQ(checkpoint["finished"], true);
@@ -167,9 +179,7 @@ pid_t Spawn(const std::vector<std::string>& args) {
   return pid;
 }
 
-size_t Rows(const fs::path& csv) {
-  return fs::exists(csv) ? Lines(ReadFile(csv)).size() : 0;
-}
+size_t Rows(const fs::path& csv) { return fs::exists(csv) ? Lines(ReadFile(csv)).size() : 0; }
 
 // Runs slowly until generations.csv has `rows` generation rows, waits `extra_ms` more (so the
 // kill lands anywhere: in an evaluation, an append, a checkpoint write), then kill -9.

@@ -162,22 +162,8 @@ TEST(StudyReplayCliTest, SetOverridesTheProblem) {
   }
 }
 
-// A two-individual walking study of 1 s episodes: its files, a replay that repeats the
-// recorded best exactly, and the paper check.
-TEST(StudyWalkingRunCliTest, TinyStudyReplayAndCheck) {
-  TempDir tmp;
-  const std::string config = tmp / "walk.yaml";
-  WriteFile(config,
-            "study: tiny_walk\nseed: 5\nthreads: 2\n"
-            "problem:\n  type: walking\n  runs: 2\n  episode: {time_limit: 1.0}\n"
-            "  noise: {target_stddev: 0.01}\n"
-            "optimizer: {name: random, params: {batch_size: 3}}\n"
-            "budget: {max_evaluations: 6}\n");
-  const std::string out = tmp / "out";
-  const CliResult r = RunStudyCli("run " + Quote(config) + " --out " + Quote(out));
-  ASSERT_EQ(r.code, 0) << r.err;
-  const fs::path dir(out);
-
+// The tiny study's files: evaluations.csv's columns, summary.json, the trajectories, best.yaml.
+void ExpectTinyStudyFiles(const fs::path& dir) {
   const auto evals = Lines(ReadFile(dir / "evaluations.csv"));
   ASSERT_EQ(evals.size(), 7u);
   const auto header = SplitCsvLine(evals[0]);
@@ -204,18 +190,15 @@ TEST(StudyWalkingRunCliTest, TinyStudyReplayAndCheck) {
   EXPECT_EQ(best.genes.size(), all_genes);
   ASSERT_TRUE(best.problem.IsMap());
   EXPECT_EQ(best.problem["runs"].as<int>(), 2);
+}
 
-  // Replaying the folder uses the best's own seed and settings: the same runs, noise included.
-  const CliResult replay = RunStudyCli("replay " + Quote(out) + " --json");
-  ASSERT_EQ(replay.code, 0) << replay.err;
-  const nlohmann::json j = Json(replay.out);
-  EXPECT_EQ(j["fitness"].get<double>(), summary["best"]["fitness"].get<double>());
-  EXPECT_EQ(j["runs"], summary["best"]["runs"]);
-
+// The paper check of the tiny study (short long test, two fresh runs) and its files.
+void ExpectPaperCheck(const std::string& out, nlohmann::json& c) {
+  const fs::path dir(out);
   const CliResult check =
       RunStudyCli("check " + Quote(out) + " --long-runs 1 --fresh-runs 2 --long-time-cap 4 --json");
   ASSERT_EQ(check.code, 0) << check.err;
-  const nlohmann::json c = Json(check.out);
+  c = Json(check.out);
   EXPECT_EQ(c["terrain"], "flat");
   EXPECT_EQ(c["main"]["runs"].size(), 3u);
   EXPECT_EQ(c["main"]["time_limit"], 15.0);
@@ -234,8 +217,10 @@ TEST(StudyWalkingRunCliTest, TinyStudyReplayAndCheck) {
   const std::string page = ReadFile(dir / "view_best.html");
   EXPECT_NE(page.find("<html"), std::string::npos);
   EXPECT_LT(page.size(), 5u << 20);
+}
 
-  // The long runs' data for `study plot`'s Figure 13, the same runs as in check.json.
+// long_runs.csv, what `study plot` draws Figure 13 from: the same runs as in check.json.
+void ExpectLongRunsCsv(const fs::path& dir, const nlohmann::json& c) {
   const auto long_rows = Lines(ReadFile(dir / "long_runs.csv"));
   ASSERT_EQ(long_rows.size(), 2u);
   EXPECT_EQ(long_rows[0], "run,distance_m,duration_s,dx,dy,vx,fell,end_reason,score,seed");
@@ -249,8 +234,11 @@ TEST(StudyWalkingRunCliTest, TinyStudyReplayAndCheck) {
   EXPECT_NEAR(std::stod(cells[1]), std::hypot(std::stod(cells[3]), std::stod(cells[4])), 1e-9);
   EXPECT_EQ(cells[6], run["fell"].get<bool>() ? "1" : "0");
   EXPECT_FALSE(cells[7].empty());  // why the run ended
+}
 
-  // `check --set` judges the best under other settings and says so in its report.
+// `check --set` judges the best under other settings and says so in its report.
+void ExpectCheckUnderSettings(const std::string& out, const nlohmann::json& c) {
+  const fs::path dir(out);
   EXPECT_TRUE(c["settings"].empty());
   const CliResult gait = RunStudyCli("check " + Quote(out) +
                                      " --long-runs 0 --fresh-runs 0 --json"
@@ -263,8 +251,11 @@ TEST(StudyWalkingRunCliTest, TinyStudyReplayAndCheck) {
   const CliResult bad = RunStudyCli("check " + Quote(out) + " --set episode.start_pose=x");
   EXPECT_EQ(bad.code, 2);
   EXPECT_EQ(Lines(bad.err).size(), 1u) << bad.err;
+}
 
-  // `--rescored` checks the rescore pick; without one it is a one-line error.
+// `--rescored` checks the rescore pick; without one it is a one-line error.
+void ExpectRescoredCheck(const std::string& out) {
+  const fs::path dir(out);
   const std::string quick = " --long-runs 0 --fresh-runs 0 --json --rescored";
   const CliResult none = RunStudyCli("check " + Quote(out) + quick);
   EXPECT_EQ(none.code, 2);
@@ -277,6 +268,36 @@ TEST(StudyWalkingRunCliTest, TinyStudyReplayAndCheck) {
   const CliResult rescored = RunStudyCli("check " + Quote(out) + quick);
   ASSERT_EQ(rescored.code, 0) << rescored.err;
   EXPECT_EQ(Json(rescored.out)["individual"].get<std::string>().rfind("the_pick_of_", 0), 0u);
+}
+
+// A two-individual walking study of 1 s episodes: its files, a replay that repeats the
+// recorded best exactly, and the paper check.
+TEST(StudyWalkingRunCliTest, TinyStudyReplayAndCheck) {
+  TempDir tmp;
+  const std::string config = tmp / "walk.yaml";
+  WriteFile(config,
+            "study: tiny_walk\nseed: 5\nthreads: 2\n"
+            "problem:\n  type: walking\n  runs: 2\n  episode: {time_limit: 1.0}\n"
+            "  noise: {target_stddev: 0.01}\n"
+            "optimizer: {name: random, params: {batch_size: 3}}\n"
+            "budget: {max_evaluations: 6}\n");
+  const std::string out = tmp / "out";
+  const CliResult r = RunStudyCli("run " + Quote(config) + " --out " + Quote(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_NO_FATAL_FAILURE(ExpectTinyStudyFiles(out));
+  const nlohmann::json summary = Json(ReadFile(fs::path(out) / "summary.json"));
+  // Replaying the folder uses the best's own seed and settings: the same runs, noise included.
+  const CliResult replay = RunStudyCli("replay " + Quote(out) + " --json");
+  ASSERT_EQ(replay.code, 0) << replay.err;
+  const nlohmann::json j = Json(replay.out);
+  EXPECT_EQ(j["fitness"].get<double>(), summary["best"]["fitness"].get<double>());
+  EXPECT_EQ(j["runs"], summary["best"]["runs"]);
+
+  nlohmann::json c;
+  ASSERT_NO_FATAL_FAILURE(ExpectPaperCheck(out, c));
+  ASSERT_NO_FATAL_FAILURE(ExpectLongRunsCsv(out, c));
+  ASSERT_NO_FATAL_FAILURE(ExpectCheckUnderSettings(out, c));
+  ExpectRescoredCheck(out);
 }
 
 }  // namespace
