@@ -78,13 +78,7 @@ StopReason CeresOptimizer::SolveLbfgs(LoopEvaluator& evaluator, std::string& mes
   CeresStopCallback stop(evaluator);
   ceres::GradientProblemSolver::Options options;
   options.line_search_direction_type = ceres::LBFGS;
-  options.max_num_iterations = options_.max_iterations;
-  options.function_tolerance = options_.function_tolerance;
-  options.gradient_tolerance = options_.gradient_tolerance;
-  options.parameter_tolerance = options_.parameter_tolerance;
-  options.logging_type = ceres::SILENT;
-  options.minimizer_progress_to_stdout = false;
-  options.callbacks.push_back(&stop);
+  SetSolverOptions(options_, stop, options);
   ceres::GradientProblemSolver::Summary summary;
   ceres::Solve(options, problem, z.data(), &summary);
   return CeresVerdict(summary.termination_type, summary.message, evaluator, message);

@@ -100,14 +100,8 @@ StopReason CeresOptimizer::SolveLeastSquares(BatchObjective& objective, LoopEval
   CeresStopCallback stop(evaluator);
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
-  options.max_num_iterations = options_.max_iterations;
-  options.function_tolerance = options_.function_tolerance;
-  options.gradient_tolerance = options_.gradient_tolerance;
-  options.parameter_tolerance = options_.parameter_tolerance;
-  options.logging_type = ceres::SILENT;
-  options.minimizer_progress_to_stdout = false;
+  SetSolverOptions(options_, stop, options);
   options.num_threads = 1;
-  options.callbacks.push_back(&stop);
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   return CeresVerdict(summary.termination_type, summary.message, evaluator, message);

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "optimizers/ceres_optimizer.h"
 #include "optimizers/loop_evaluator.h"
 
 namespace walkopt {
@@ -21,6 +22,19 @@ class CeresStopCallback : public ceres::IterationCallback {
  private:
   const LoopEvaluator& evaluator_;
 };
+
+// What both solvers' options (ceres::Solver's, ceres::GradientProblemSolver's) take from
+// CeresOptions: its limits and tolerances, no output, and the evaluator's stop.
+template <class SolverOptions>
+void SetSolverOptions(const CeresOptions& ours, CeresStopCallback& stop, SolverOptions& options) {
+  options.max_num_iterations = ours.max_iterations;
+  options.function_tolerance = ours.function_tolerance;
+  options.gradient_tolerance = ours.gradient_tolerance;
+  options.parameter_tolerance = ours.parameter_tolerance;
+  options.logging_type = ceres::SILENT;
+  options.minimizer_progress_to_stdout = false;
+  options.callbacks.push_back(&stop);
+}
 
 // What to report when the evaluator did not stop the run: Ceres' own verdict. A FAILURE
 // after successful evaluations is usually a line search or trust region that can make no
