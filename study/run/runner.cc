@@ -118,16 +118,8 @@ class StudyRunner : public Observer {
     evaluator_->set_eval_delay_ms(options_.eval_delay_ms);
     if (options_.results_folder) {
       evaluator_->Distribute(ProblemSpec(config_.problem_node), config_.threads);
+      SetHeartbeat();
     }
-    evaluator_->set_progress(
-        [this](int64_t done, int64_t) {
-          const int64_t evaluations =
-              state_.evaluations + static_cast<int64_t>(pending_.size()) + done;
-          for (RunRecorder* r : recorders_) {
-            r->OnHeartbeat(state_.generations + 1, evaluations, Elapsed());
-          }
-        },
-        tty_ ? 1.0 : 5.0);
 
     state_.optimizer = optimizer_->Name();
     if (options_.results_folder) {
@@ -139,6 +131,20 @@ class StudyRunner : public Observer {
     }
     const RunStart start{config_, dir_, evaluator_->threads(), checkpoint, evaluator_->ranks()};
     for (RunRecorder* r : recorders_) r->OnStart(start);
+  }
+
+  // The progress line's heartbeat inside a long generation (a results folder's runs only:
+  // a run without one evaluates its one-thread batches inline, with no watcher thread).
+  void SetHeartbeat() {
+    evaluator_->set_progress(
+        [this](int64_t done, int64_t) {
+          const int64_t evaluations =
+              state_.evaluations + static_cast<int64_t>(pending_.size()) + done;
+          for (RunRecorder* r : recorders_) {
+            r->OnHeartbeat(state_.generations + 1, evaluations, Elapsed());
+          }
+        },
+        tty_ ? 1.0 : 5.0);
   }
 
   void AddFolderRecorders() {

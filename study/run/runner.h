@@ -20,7 +20,7 @@ struct RunOptions {
   // checkpoint.json. Not owned.
   std::vector<RunRecorder*> recorders;
   // False: the run keeps no folder (no files, checkpoint or progress lines) and takes no MPI
-  // ranks: only `recorders` see it. `study bench` runs many such runs on threads side by side
+  // ranks: only `recorders` see it, and without heartbeats. `study bench` runs many such runs on threads side by side
   // (and hands whole runs to the ranks); `study optimize` prints one.
   bool results_folder = true;
 };
