@@ -123,6 +123,17 @@ std::vector<CheckRow> MainRows(const std::string& terrain, const ReplayResult& m
   return rows;
 }
 
+void RunFreshTest(const Individual& best, const ReplayOptions& main, int runs,
+                  CheckReport& report) {
+  if (runs <= 0) return;
+  ReplayOptions fresh = main;
+  fresh.runs = runs;
+  fresh.seed = FreshSeed(main.seed);
+  report.fresh = Replay(best, fresh);
+  report.fresh_seed = fresh.seed;
+  report.has_fresh = true;
+}
+
 uint64_t FreshSeed(uint64_t study_seed) { return DeriveSeed(study_seed, 0x66726573680aULL); }
 
 std::vector<CheckRow> FreshRows(const std::string& terrain, const ReplayResult& fresh) {
@@ -195,13 +206,8 @@ CheckReport RunCheck(const std::string& results_dir, const PaperCheckOptions& op
   report.main = Replay(best, main);
   report.terrain = report.main.terrain;
   report.rows = MainRows(report.terrain, report.main);
-  if (options.fresh_runs > 0) {
-    ReplayOptions fresh = main;
-    fresh.runs = options.fresh_runs;
-    fresh.seed = FreshSeed(main.seed);
-    report.fresh = Replay(best, fresh);
-    report.fresh_seed = fresh.seed;
-    report.has_fresh = true;
+  RunFreshTest(best, main, options.fresh_runs, report);
+  if (report.has_fresh) {
     for (auto& row : FreshRows(report.terrain, report.fresh)) report.rows.push_back(row);
   }
 

@@ -90,6 +90,9 @@ std::vector<CheckRow> LongRows(const ReplayResult& long_test);
 // Seed of the fresh test: derived from the study's seed, so it is reproducible, but never one
 // of the study's evaluation seeds' run streams.
 uint64_t FreshSeed(uint64_t study_seed);
+// The fresh test of a check whose main test is `main`: `runs` runs (none for 0) of the same
+// length under FreshSeed(main.seed), into report.fresh.
+void RunFreshTest(const Individual& best, const ReplayOptions& main, int runs, CheckReport& report);
 std::vector<CheckRow> TransferRows(const ReplayResult& transfer);
 
 // Replays the study's best as the paper did and compares. Throws ConfigError for a folder

@@ -156,14 +156,7 @@ CheckReport RunCourseCheck(const Individual& best, const std::string& results_di
   main.settings = options.settings;
   report.main = Replay(best, main);
   report.terrain = report.main.terrain;
-  if (options.fresh_runs > 0) {
-    ReplayOptions fresh = main;
-    fresh.runs = options.fresh_runs;
-    fresh.seed = FreshSeed(main.seed);
-    report.fresh = Replay(best, fresh);
-    report.fresh_seed = fresh.seed;
-    report.has_fresh = true;
-  }
+  RunFreshTest(best, main, options.fresh_runs, report);
   return report;
 }
 

@@ -115,6 +115,20 @@ inline std::string SourcePath(const std::string& relative) {
   return std::string(WALKOPT_SOURCE_DIR) + "/" + relative;
 }
 
+// Runs the rest of a scope in `dir` (as bin/study runs in the repository root), then returns.
+class ScopedCurrentPath {
+ public:
+  explicit ScopedCurrentPath(const fs::path& dir) : before_(fs::current_path()) {
+    fs::current_path(dir);
+  }
+  ~ScopedCurrentPath() { fs::current_path(before_); }
+  ScopedCurrentPath(const ScopedCurrentPath&) = delete;
+  ScopedCurrentPath& operator=(const ScopedCurrentPath&) = delete;
+
+ private:
+  fs::path before_;
+};
+
 }  // namespace walkopt::study_test
 
 #endif  // WALKOPT_TESTS_STUDY_STUDY_TEST_UTIL_H_

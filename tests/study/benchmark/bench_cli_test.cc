@@ -124,12 +124,7 @@ TEST_F(BenchCliTest, SummaryMatchesTheRunsByHand) {
 
 // Warm starts name files relative to the repository root, where bin/study runs.
 TEST_F(BenchCliTest, ShippedConfigsValidate) {
-  const fs::path before = fs::current_path();
-  fs::current_path(SourcePath(""));
-  struct Restore {
-    fs::path dir;
-    ~Restore() { fs::current_path(dir); }
-  } restore{before};
+  const ScopedCurrentPath in_root(SourcePath(""));
   int checked = 0;
   for (const auto& item : fs::directory_iterator(SourcePath("configs/bench"))) {
     if (item.path().extension() != ".yaml") continue;

@@ -151,12 +151,7 @@ TEST(StudyConfigCliTest, ExistingResultsAreNotOverwrittenWithoutResume) {
 // Every study file shipped under configs/ validates. Warm starts name results/reference folders
 // (committed) relative to the repository root, where bin/study runs.
 TEST(StudyConfigCliTest, ShippedConfigsValidate) {
-  const fs::path before = fs::current_path();
-  fs::current_path(SourcePath(""));
-  struct Restore {
-    fs::path dir;
-    ~Restore() { fs::current_path(dir); }
-  } restore{before};
+  const ScopedCurrentPath in_root(SourcePath(""));
   int checked = 0;
   for (const auto& entry : fs::recursive_directory_iterator(SourcePath("configs"))) {
     if (entry.path().extension() != ".yaml") continue;

@@ -41,6 +41,15 @@ class StudyConfigTest : public ::testing::Test {
     WriteFile(file, text);
     return file;
   }
+  // The ConfigError message of loading `text`, or "no error".
+  std::string LoadError(const std::string& text) {
+    try {
+      LoadStudyConfig(Write(text));
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "no error";
+  }
   TempDir tmp_;
 };
 
@@ -89,14 +98,7 @@ TEST_F(StudyConfigTest, BadValuesThrowConfigErrorWithThePath) {
   const std::string base =
       "study: s3\nproblem: {type: sphere, dimension: 2}\n"
       "optimizer: {name: random}\n";
-  auto message = [&](const std::string& extra) {
-    try {
-      LoadStudyConfig(Write(base + extra));
-    } catch (const ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  auto message = [&](const std::string& extra) { return LoadError(base + extra); };
   const std::string file = tmp_ / "study.yaml";
   EXPECT_EQ(message("budget: {max_evaluations: 10}\ncheckpoint_every: 0\n"),
             file + ": checkpoint_every: must be >= 1");
@@ -131,14 +133,7 @@ TEST_F(StudyConfigTest, OptimizerStartIsAListOrAnIndividual) {
   EXPECT_DOUBLE_EQ(walking.start_point->front(), 295.0);  // T comes first
 
   const std::string file = tmp_ / "study.yaml";
-  auto message = [&](const std::string& text) {
-    try {
-      LoadStudyConfig(Write(text));
-    } catch (const ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  auto message = [&](const std::string& text) { return LoadError(text); };
   EXPECT_EQ(message("study: w3\nproblem: {type: sphere, dimension: 2}\n"
                     "optimizer: {name: cmaes, start: [1, 2, 3]}\n"
                     "budget: {max_evaluations: 10}\n"),
@@ -171,14 +166,7 @@ TEST_F(StudyConfigTest, RescoreIsAWalkingPostProcessOutsideTheFingerprint) {
   EXPECT_EQ(again.rescore->top, 4);
 
   const std::string file = tmp_ / "study.yaml";
-  auto message = [&](const std::string& text) {
-    try {
-      LoadStudyConfig(Write(text));
-    } catch (const ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  auto message = [&](const std::string& text) { return LoadError(text); };
   EXPECT_EQ(message(walking + "rescore: {runs: 0}\n"), file + ": rescore.runs: must be 1 .. 1000");
   EXPECT_EQ(message(walking + "rescore: {tops: 3}\n"),
             file + ": rescore.tops: unknown key (did you mean 'top'?)");
