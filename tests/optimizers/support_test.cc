@@ -82,5 +82,15 @@ TEST(LoopEvaluatorTest, ObserverStopAndTargetAreFlags) {
   EXPECT_EQ(t.reason(), StopReason::kTargetReached);
 }
 
+TEST(OptimizeResultTest, BriefReportIsOneLineWithTheReasonAndCount) {
+  OptimizeResult r;
+  r.stop_reason = StopReason::kMaxEvaluations;
+  r.evaluations = 120;
+  EXPECT_EQ(r.BriefReport(), "max_evaluations after 120 evaluations");
+  r.stop_reason = StopReason::kConverged;
+  r.message = "nlopt: XTOL_REACHED";
+  EXPECT_EQ(r.BriefReport(), "converged (nlopt: XTOL_REACHED) after 120 evaluations");
+}
+
 }  // namespace
 }  // namespace walkopt
