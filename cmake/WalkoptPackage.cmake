@@ -9,7 +9,7 @@ set(WALKOPT_INSTALL_INCLUDE_DIR ${CMAKE_INSTALL_INCLUDEDIR}/walkopt)
 set(WALKOPT_INSTALL_DATA_DIR ${CMAKE_INSTALL_DATADIR}/walkopt)
 
 # Each library exported as walkopt::<name without walkopt_>; walkopt::study is all of study/.
-set(WALKOPT_PACKAGE_LIBRARIES walkopt_env walkopt_problems walkopt_optimizers walkopt_study_run
+set(WALKOPT_PACKAGE_LIBRARIES walkopt_env walkopt_problems walkopt_optimizers walkopt_tasks walkopt_study_run
     walkopt_study_walking walkopt_study_benchmark walkopt_study_cli walkopt_study)
 foreach(target ${WALKOPT_PACKAGE_LIBRARIES})
   string(REPLACE "walkopt_" "" name ${target})
