@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -86,6 +87,39 @@ TEST(StudyRecorderTest, ARecorderSeesEveryGenerationInOrder) {
   EXPECT_NE(progress.str().find("study rec: max_evaluations after 20 evaluations"),
             std::string::npos)
       << progress.str();
+}
+
+// Without a results folder (as `study bench` and `study optimize` run) the same run reaches
+// the recorders, and nothing is written: no folder, no progress line.
+TEST(StudyRecorderTest, ARunWithoutAFolderWritesNothingAndRecordsTheSame) {
+  TempDir tmp;
+  const std::string file = tmp / "s.yaml";
+  WriteFile(file, "study: rec\nseed: 3\nthreads: 2\noutput: " + (tmp / "out") +
+                      "\nproblem: {type: sphere, dimension: 3}\n"
+                      "optimizer: {name: random, params: {batch_size: 5}}\n"
+                      "budget: {max_evaluations: 20}\n");
+  const StudyConfig config = LoadStudyConfig(file);
+  LogRecorder with_folder, without;
+  std::ostringstream progress, silent;
+  RunOptions options;
+  options.log = &progress;
+  options.tty = false;
+  options.recorders.push_back(&with_folder);
+  const OptimizeResult a = RunStudy(config, options).result;
+  options.log = &silent;
+  options.recorders = {&without};
+  options.results_folder = false;
+  std::filesystem::remove_all(tmp.path() / "out");
+  const OptimizeResult b = RunStudy(config, options).result;
+
+  EXPECT_FALSE(std::filesystem::exists(tmp.path() / "out"));
+  EXPECT_EQ(silent.str(), "");
+  EXPECT_EQ(without.calls, with_folder.calls);
+  EXPECT_EQ(without.indices, with_folder.indices);
+  EXPECT_EQ(without.best_index, with_folder.best_index);
+  EXPECT_EQ(b.evaluations, a.evaluations);
+  EXPECT_EQ(b.best_x, a.best_x);
+  EXPECT_EQ(b.best_objective, a.best_objective);
 }
 
 }  // namespace
