@@ -48,14 +48,19 @@ class LogRecorder : public RunRecorder {
   int64_t best_index = -2;
 };
 
-TEST(StudyRecorderTest, ARecorderSeesEveryGenerationInOrder) {
-  TempDir tmp;
+// Random search on a 3-D sphere, 4 generations of 5 on 2 threads, into <tmp>/out.
+StudyConfig FourGenerationStudy(const TempDir& tmp) {
   const std::string file = tmp / "s.yaml";
   WriteFile(file, "study: rec\nseed: 3\nthreads: 2\noutput: " + (tmp / "out") +
                       "\nproblem: {type: sphere, dimension: 3}\n"
                       "optimizer: {name: random, params: {batch_size: 5}}\n"
                       "budget: {max_evaluations: 20}\n");
-  const StudyConfig config = LoadStudyConfig(file);
+  return LoadStudyConfig(file);
+}
+
+TEST(StudyRecorderTest, ARecorderSeesEveryGenerationInOrder) {
+  TempDir tmp;
+  const StudyConfig config = FourGenerationStudy(tmp);
   LogRecorder log;
   std::ostringstream progress;
   RunOptions options;
@@ -93,12 +98,7 @@ TEST(StudyRecorderTest, ARecorderSeesEveryGenerationInOrder) {
 // the recorders, and nothing is written: no folder, no progress line.
 TEST(StudyRecorderTest, ARunWithoutAFolderWritesNothingAndRecordsTheSame) {
   TempDir tmp;
-  const std::string file = tmp / "s.yaml";
-  WriteFile(file, "study: rec\nseed: 3\nthreads: 2\noutput: " + (tmp / "out") +
-                      "\nproblem: {type: sphere, dimension: 3}\n"
-                      "optimizer: {name: random, params: {batch_size: 5}}\n"
-                      "budget: {max_evaluations: 20}\n");
-  const StudyConfig config = LoadStudyConfig(file);
+  const StudyConfig config = FourGenerationStudy(tmp);
   LogRecorder with_folder, without;
   std::ostringstream progress, silent;
   RunOptions options;
