@@ -173,7 +173,9 @@ StudyConfig OptimizeConfig(const OptimizeArgs& args) {
   }
   std::unique_ptr<Problem> problem = MakeTestProblem(args.problem, dim, noise);
   if (!args.target.empty()) config.target_fitness = ParseDouble("--target", args.target);
-  if (!args.sigma0.empty()) SetSigma0(args.sigma0, args.optimizer, *problem, config.optimizer_params);
+  if (!args.sigma0.empty()) {
+    SetSigma0(args.sigma0, args.optimizer, *problem, config.optimizer_params);
+  }
   if (!args.x0.empty()) config.start_point = ParseStart(args.x0, *problem);
   config.problem = std::move(problem);
   config.optimizer_name = args.optimizer;

@@ -13,15 +13,15 @@ namespace walkopt {
 
 struct RunOptions {
   bool resume = false;
-  int eval_delay_ms = 0;         // debug: slows every evaluation (kill/resume tests)
-  std::ostream* log = nullptr;   // progress output; null = std::cerr
-  std::optional<bool> tty;       // in-place progress line; default: whether stderr is a TTY
+  int eval_delay_ms = 0;        // debug: slows every evaluation (kill/resume tests)
+  std::ostream* log = nullptr;  // progress output; null = std::cerr
+  std::optional<bool> tty;      // in-place progress line; default: whether stderr is a TTY
   // More recorders (the walking trajectories), called after the results files and before
   // checkpoint.json. Not owned.
   std::vector<RunRecorder*> recorders;
   // False: the run keeps no folder (no files, checkpoint or progress lines) and takes no MPI
-  // ranks: only `recorders` see it, and without heartbeats. `study bench` runs many such runs on threads side by side
-  // (and hands whole runs to the ranks); `study optimize` prints one.
+  // ranks: only `recorders` see it, and without heartbeats. `study bench` runs many such runs on
+  // threads side by side (and hands whole runs to the ranks); `study optimize` prints one.
   bool results_folder = true;
 };
 
