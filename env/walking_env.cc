@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "env/env_spaces.h"
 #include "env/physics_engine.h"
 #include "env/urdf_model.h"
 
@@ -68,7 +69,9 @@ class WalkingEnv::Impl {
         engine_(MakePhysicsEngine(config_, urdf_)),
         nao_(*engine_),
         n_(static_cast<int>(nao_.actuated().size())),
-        clamp_targets_(!config_.profile.is_vrep() || config_.profile.vrep.clamp_targets) {}
+        clamp_targets_(!config_.profile.is_vrep() || config_.profile.vrep.clamp_targets),
+        observation_space_(MakeObservationSpace(nao_.actuated())),
+        action_space_(MakeActionSpace(nao_.actuated(), nao_.lower(), nao_.upper())) {}
 
   std::vector<double> Reset(uint64_t seed, const std::vector<double>& start_pose) {
     NoiseSource noise(seed);
@@ -294,6 +297,8 @@ class WalkingEnv::Impl {
   int n_ = 0;
   bool clamp_targets_ = true;  // false: V-REP hands targets past a limit to its controller
   StepResult::Info info_;
+  BoxSpace observation_space_;
+  BoxSpace action_space_;
   bool done_ = true;
   double t0_ = 0, x0_ = 0, y0_ = 0, z_max_ = 0, x_best_ = 0, dx_ = 0, dy_ = 0, along_ = 0;
   bool record_bodies_ = false;
@@ -310,9 +315,13 @@ const std::vector<std::string>& WalkingEnv::ActuatedJoints() const {
 }
 const std::vector<double>& WalkingEnv::LowerLimits() const { return impl_->nao_.lower(); }
 const std::vector<double>& WalkingEnv::UpperLimits() const { return impl_->nao_.upper(); }
-int WalkingEnv::ObservationSize() const { return 13 + 2 * impl_->n_ + 2; }
-std::vector<double> WalkingEnv::Reset(uint64_t seed, const std::vector<double>& pose) {
-  return impl_->Reset(seed, pose);
+int WalkingEnv::ObservationSize() const { return impl_->observation_space_.size(); }
+const BoxSpace& WalkingEnv::ObservationSpace() const { return impl_->observation_space_; }
+const BoxSpace& WalkingEnv::ActionSpace() const { return impl_->action_space_; }
+ResetResult WalkingEnv::Reset(uint64_t seed, const std::vector<double>& pose) {
+  ResetResult result{impl_->Reset(seed, pose), {}};
+  result.info = impl_->info_;
+  return result;
 }
 StepResult WalkingEnv::Step(const std::vector<double>& targets) { return impl_->Step(targets); }
 double WalkingEnv::Score() const { return impl_->CurrentScore(); }

@@ -21,17 +21,32 @@ namespace walkopt {
 //   [13+2n, 13+2n+1] left and right foot vertical contact force (N)
 struct StepResult {
   std::vector<double> observation;
-  double reward = 0;      // increase of the equation-5 score over this tick
+  double reward = 0;  // increase of the equation-5 score over this tick
   bool terminated = false;
   bool truncated = false;
   struct Info {
     double time = 0;
-    int ticks = 0;           // control ticks survived
+    int ticks = 0;  // control ticks survived
     bool fell = false;
     bool blew_up = false;
     std::string end_reason;  // "", time_limit, fall, blow_up, ramp_drift, ramp_backwards,
                              // max_distance, course_complete
   } info;
+};
+
+// A box-shaped space as Gymnasium and envpool declare one: a name and bounds per element.
+struct BoxSpace {
+  std::vector<std::string> names;
+  std::vector<double> low;
+  std::vector<double> high;
+  int size() const { return static_cast<int>(names.size()); }
+};
+
+// Reset's answer, as Gymnasium's reset: the first observation and an info (time and ticks 0;
+// end_reason empty, as the episode has not ended).
+struct ResetResult {
+  std::vector<double> observation;
+  StepResult::Info info;
 };
 
 struct TorsoSample {
@@ -99,10 +114,15 @@ class WalkingEnv {
   const std::vector<double>& LowerLimits() const;
   const std::vector<double>& UpperLimits() const;
   int ObservationSize() const;
+  // The spaces as data: the observation layout above (names such as "torso_qw",
+  // "q_LKneePitch", "contact_left_n"; bounded where the layout is: the quaternion in [-1, 1],
+  // contact forces >= 0) and the action (a target per actuated joint within its limits).
+  const BoxSpace& ObservationSpace() const;
+  const BoxSpace& ActionSpace() const;
 
   // Starts an episode: initial pose (with seeded noise), settled for settle_time. A non-empty
   // `pose` (one angle per actuated joint, clamped to the limits) replaces the initial pose.
-  std::vector<double> Reset(uint64_t seed, const std::vector<double>& pose = {});
+  ResetResult Reset(uint64_t seed, const std::vector<double>& pose = {});
   // Holds `targets` (rad, action order; clamped to the joint limits) for one control tick.
   // Never throws: a simulation blow-up ends the episode as a fall with info.blew_up.
   StepResult Step(const std::vector<double>& targets);
@@ -115,9 +135,9 @@ class WalkingEnv {
   bool completed() const;
 
   bool done() const;
-  double time() const;      // simulated seconds since Reset (settling excluded)
+  double time() const;  // simulated seconds since Reset (settling excluded)
   int ticks() const;
-  double dx() const;        // torso displacement since Reset
+  double dx() const;  // torso displacement since Reset
   double dy() const;
   const StepResult::Info& info() const;
 
@@ -127,9 +147,9 @@ class WalkingEnv {
 
   // Physics-level access used by tests and the benchmark.
   ModelFacts Facts();
-  ModelGeometry Geometry() const;  // does not reset the env, unlike Facts()
-  std::vector<double> JointAngles() const;          // actuated joints
-  std::vector<double> JointTorques() const;         // last applied servo torques
+  ModelGeometry Geometry() const;            // does not reset the env, unlike Facts()
+  std::vector<double> JointAngles() const;   // actuated joints
+  std::vector<double> JointTorques() const;  // last applied servo torques
   std::array<double, 3> TorsoPosition() const;
   void ApplyTorsoPush(const std::array<double, 3>& force_n, double duration_s);
   // Simulated seconds computed per wall second by the last Reset+Steps (diagnostic).

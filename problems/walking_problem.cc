@@ -275,7 +275,7 @@ RunRecord WalkingProblem::RunEpisodeIn(WalkingEnv& env, const std::map<std::stri
         probe.NextTargets(), source,
         std::vector<double>(actuated.size(), std::numeric_limits<double>::quiet_NaN()));
   }
-  std::vector<double> observation = env.Reset(seed, start_pose);
+  std::vector<double> observation = env.Reset(seed, start_pose).observation;
   std::vector<double> action = env.JointAngles();
   std::vector<GaitSwitch> switches;
   while (!env.done()) {

@@ -34,7 +34,7 @@ class PyEnv {
     std::vector<double> obs;
     {
       py::gil_scoped_release release;
-      obs = env_->Reset(seed, pose);
+      obs = env_->Reset(seed, pose).observation;
     }
     started_ = true;
     return ToArray(obs);
@@ -131,6 +131,12 @@ void BindEnv(py::module_& m) {
       .def_property_readonly("upper_limits",
                              [](PyEnv& e) { return ToArray(e.env().UpperLimits()); })
       .def_property_readonly("observation_size", [](PyEnv& e) { return e.env().ObservationSize(); })
+      .def_property_readonly("observation_names",
+                             [](PyEnv& e) { return e.env().ObservationSpace().names; })
+      .def_property_readonly("observation_low",
+                             [](PyEnv& e) { return ToArray(e.env().ObservationSpace().low); })
+      .def_property_readonly("observation_high",
+                             [](PyEnv& e) { return ToArray(e.env().ObservationSpace().high); })
       .def_property_readonly("control_tick",
                              [](PyEnv& e) { return e.env().config().episode.control_tick; })
       .def_property_readonly("time_limit",

@@ -80,9 +80,16 @@ class WalkingEnv(_EnvBase):
         self.action_space = Box(
             low=self._core.lower_limits, high=self._core.upper_limits, dtype=np.float64
         )
-        n = self._core.observation_size
-        self.observation_space = Box(low=-np.inf, high=np.inf, shape=(n,), dtype=np.float64)
+        # The environment's declared layout: names and bounds per element (observation_names).
+        self.observation_space = Box(
+            low=self._core.observation_low, high=self._core.observation_high, dtype=np.float64
+        )
         self.episode_seed = None
+
+    @property
+    def observation_names(self):
+        """One name per observation element, e.g. "torso_qw", "q_LKneePitch"."""
+        return list(self._core.observation_names)
 
     @property
     def actuated_joints(self):

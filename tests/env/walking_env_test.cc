@@ -42,7 +42,7 @@ TEST(WalkingEnvTest, StandsStillInTheInitialPoseFor15Seconds) {
 
 TEST(WalkingEnvTest, ObservationLayoutAndWeightOnTheFeet) {
   WalkingEnv env(EnvConfig{});
-  std::vector<double> obs = env.Reset(3);
+  std::vector<double> obs = env.Reset(3).observation;
   const int n = static_cast<int>(env.ActuatedJoints().size());
   ASSERT_EQ(static_cast<int>(obs.size()), env.ObservationSize());
   ASSERT_EQ(env.ObservationSize(), 13 + 2 * n + 2);
@@ -323,7 +323,7 @@ TEST(WalkingEnvTest, SimbodyIntegratorsStandTheRobot) {
     config.integrator.step = 0.0005;
     config.episode.time_limit = 0.5;
     WalkingEnv env(config);
-    const std::vector<double> start = env.Reset(1);
+    const std::vector<double> start = env.Reset(1).observation;
     EXPECT_GT(start[2], 0.3);  // the torso stands after settling
     const std::vector<double> hold = env.JointAngles();
     while (!env.done()) env.Step(hold);

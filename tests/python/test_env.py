@@ -17,6 +17,11 @@ def test_spaces_and_reset_shapes(short_episode):
     assert env.action_space.dtype == np.float64
     assert np.all(env.action_space.low < env.action_space.high)
     assert env.observation_space.shape == (13 + 2 * n + 2,)
+    names = env.observation_names
+    assert len(names) == 13 + 2 * n + 2 and names[3] == "torso_qw"
+    assert names[13] == "q_" + env.actuated_joints[0] and names[-1] == "contact_right_n"
+    assert env.observation_space.low[3] == -1.0 and env.observation_space.high[6] == 1.0
+    assert env.observation_space.low[-1] == 0.0 and np.isinf(env.observation_space.high[-1])
     obs, info = env.reset(seed=3)
     assert isinstance(obs, np.ndarray) and obs.dtype == np.float64
     assert obs.shape == env.observation_space.shape
