@@ -62,20 +62,7 @@ void ParseServo(const ConfigReader& r, ServoSettings& s) {
   r.CheckNoUnknownKeys();
 }
 
-void ParseEnvKeys(const ConfigReader& r, EnvConfig& c) {
-  c.profile = ParseRobotProfile(r);
-  RejectProfileOverrides(r, c.profile);
-  c.engine = r.GetString("engine", c.engine);
-  if (c.engine != "simbody" && c.engine != "mujoco") {
-    r.Fail("engine", "must be simbody or mujoco, got '" + c.engine + "'");
-  }
-  c.urdf = r.GetString("urdf", c.urdf);
-  c.actuated = r.GetStringList("actuated", c.actuated);
-  if (r.Has("initial_pose")) {
-    ConfigReader pose = r.Child("initial_pose");
-    c.initial_pose.clear();
-    for (const auto& key : pose.Keys()) c.initial_pose[key] = pose.GetDouble(key, 0);
-  }
+void ParseServoKeys(const ConfigReader& r, EnvConfig& c) {
   if (r.Has("servo")) {
     ConfigReader servo = r.Child("servo");
     for (const auto& joint : servo.Keys()) {
@@ -102,54 +89,53 @@ void ParseEnvKeys(const ConfigReader& r, EnvConfig& c) {
       r.Fail("servo_solve", "must be diagonal or coupled, got '" + solve + "'");
     }
   }
-  c.gravity = r.GetDouble("gravity", c.gravity);
-  if (r.Has("contact")) {
-    ConfigReader k = r.Child("contact");
-    ContactSettings& s = c.contact;
-    s.stiffness = k.GetDouble("stiffness", s.stiffness);
-    s.damping = k.GetDouble("damping", s.damping);
-    s.mu_static = k.GetDouble("mu_static", s.mu_static);
-    s.mu_dynamic = k.GetDouble("mu_dynamic", s.mu_dynamic);
-    s.transition_velocity = k.GetDouble("transition_velocity", s.transition_velocity);
-    s.friction_model = k.GetString("friction_model", s.friction_model);
-    s.tangential_stiffness = k.GetDouble("tangential_stiffness", s.tangential_stiffness);
-    s.tangential_damping = k.GetDouble("tangential_damping", s.tangential_damping);
-    if (s.friction_model != "anchor" && s.friction_model != "regularized") {
-      k.Fail("friction_model", "must be anchor or regularized");
-    }
-    if (s.tangential_stiffness <= 0) k.Fail("tangential_stiffness", "must be > 0");
-    if (s.tangential_damping < 0) k.Fail("tangential_damping", "must be >= 0");
-    if (s.stiffness <= 0) k.Fail("stiffness", "must be > 0");
-    if (s.damping < 0) k.Fail("damping", "must be >= 0");
-    if (s.mu_static < 0) k.Fail("mu_static", "must be >= 0");
-    if (s.mu_dynamic < 0 || s.mu_dynamic > s.mu_static) {
-      k.Fail("mu_dynamic", "must be in [0, mu_static]");
-    }
-    if (s.transition_velocity <= 0) k.Fail("transition_velocity", "must be > 0");
-    k.CheckNoUnknownKeys();
+}
+
+void ParseContact(const ConfigReader& k, ContactSettings& s) {
+  s.stiffness = k.GetDouble("stiffness", s.stiffness);
+  s.damping = k.GetDouble("damping", s.damping);
+  s.mu_static = k.GetDouble("mu_static", s.mu_static);
+  s.mu_dynamic = k.GetDouble("mu_dynamic", s.mu_dynamic);
+  s.transition_velocity = k.GetDouble("transition_velocity", s.transition_velocity);
+  s.friction_model = k.GetString("friction_model", s.friction_model);
+  s.tangential_stiffness = k.GetDouble("tangential_stiffness", s.tangential_stiffness);
+  s.tangential_damping = k.GetDouble("tangential_damping", s.tangential_damping);
+  if (s.friction_model != "anchor" && s.friction_model != "regularized") {
+    k.Fail("friction_model", "must be anchor or regularized");
   }
-  if (r.Has("integrator")) {
-    ConfigReader k = r.Child("integrator");
-    c.integrator.method = k.GetString("method", c.integrator.method);
-    c.integrator.step = k.GetDouble("step", c.integrator.step);
-    const std::vector<std::string> methods = {"semi_implicit_euler",
-                                              "semi_explicit_euler",
-                                              "semi_explicit_euler2",
-                                              "explicit_euler",
-                                              "rk2",
-                                              "rk3",
-                                              "rkm"};
-    if (std::find(methods.begin(), methods.end(), c.integrator.method) == methods.end()) {
-      const std::string s = SuggestKey(c.integrator.method, methods);
-      k.Fail("method", "unknown integrator '" + c.integrator.method + "'" +
-                           (s.empty() ? "" : " (did you mean '" + s + "'?)"));
-    }
-    if (c.integrator.step <= 0 || c.integrator.step > 0.01) {
-      k.Fail("step", "must be in (0, 0.01] s");
-    }
-    k.CheckNoUnknownKeys();
+  if (s.tangential_stiffness <= 0) k.Fail("tangential_stiffness", "must be > 0");
+  if (s.tangential_damping < 0) k.Fail("tangential_damping", "must be >= 0");
+  if (s.stiffness <= 0) k.Fail("stiffness", "must be > 0");
+  if (s.damping < 0) k.Fail("damping", "must be >= 0");
+  if (s.mu_static < 0) k.Fail("mu_static", "must be >= 0");
+  if (s.mu_dynamic < 0 || s.mu_dynamic > s.mu_static) {
+    k.Fail("mu_dynamic", "must be in [0, mu_static]");
   }
-  if (r.Has("mujoco")) c.mujoco = ParseMujocoSettings(r.Child("mujoco"), c.integrator.step);
+  if (s.transition_velocity <= 0) k.Fail("transition_velocity", "must be > 0");
+  k.CheckNoUnknownKeys();
+}
+
+void ParseIntegrator(const ConfigReader& k, IntegratorSettings& s) {
+  s.method = k.GetString("method", s.method);
+  s.step = k.GetDouble("step", s.step);
+  const std::vector<std::string> methods = {"semi_implicit_euler",
+                                            "semi_explicit_euler",
+                                            "semi_explicit_euler2",
+                                            "explicit_euler",
+                                            "rk2",
+                                            "rk3",
+                                            "rkm"};
+  if (std::find(methods.begin(), methods.end(), s.method) == methods.end()) {
+    const std::string suggestion = SuggestKey(s.method, methods);
+    k.Fail("method", "unknown integrator '" + s.method + "'" +
+                         (suggestion.empty() ? "" : " (did you mean '" + suggestion + "'?)"));
+  }
+  if (s.step <= 0 || s.step > 0.01) k.Fail("step", "must be in (0, 0.01] s");
+  k.CheckNoUnknownKeys();
+}
+
+// The combinations of engine, stepper and servo solve that exist.
+void CheckSolverCombination(const ConfigReader& r, EnvConfig& c) {
   // The coupled solve lives in walkopt's stepper: Simbody's integrators get the diagonal one
   // unless the config asks for coupled, which is then an error.
   if (!r.Has("servo_solve") && c.integrator.method != "semi_implicit_euler") {
@@ -176,6 +162,28 @@ void ParseEnvKeys(const ConfigReader& r, EnvConfig& c) {
       r.Child("servo").Child(joint).Fail("law", "velocity needs servo_solve coupled");
     }
   }
+}
+
+void ParseEnvKeys(const ConfigReader& r, EnvConfig& c) {
+  c.profile = ParseRobotProfile(r);
+  RejectProfileOverrides(r, c.profile);
+  c.engine = r.GetString("engine", c.engine);
+  if (c.engine != "simbody" && c.engine != "mujoco") {
+    r.Fail("engine", "must be simbody or mujoco, got '" + c.engine + "'");
+  }
+  c.urdf = r.GetString("urdf", c.urdf);
+  c.actuated = r.GetStringList("actuated", c.actuated);
+  if (r.Has("initial_pose")) {
+    ConfigReader pose = r.Child("initial_pose");
+    c.initial_pose.clear();
+    for (const auto& key : pose.Keys()) c.initial_pose[key] = pose.GetDouble(key, 0);
+  }
+  ParseServoKeys(r, c);
+  c.gravity = r.GetDouble("gravity", c.gravity);
+  if (r.Has("contact")) ParseContact(r.Child("contact"), c.contact);
+  if (r.Has("integrator")) ParseIntegrator(r.Child("integrator"), c.integrator);
+  if (r.Has("mujoco")) c.mujoco = ParseMujocoSettings(r.Child("mujoco"), c.integrator.step);
+  CheckSolverCombination(r, c);
 }
 
 // Course segments are at least this long, so a contact sphere near a kink only ever meets

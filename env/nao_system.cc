@@ -66,99 +66,7 @@ struct NaoSystem::BodyBuild {
   std::vector<PlacedLink> links;  // the URDF links merged into this body (for drawing)
 };
 
-SphereContactForce::SphereContactForce(const SimTK::SimbodyMatterSubsystem& matter,
-                                       const Terrain& terrain, std::vector<ContactSphere> spheres,
-                                       ContactSettings settings)
-    : matter_(matter), terrain_(terrain), spheres_(std::move(spheres)), settings_(settings) {
-  ResetAnchors();
-}
-
-void SphereContactForce::ResetAnchors() {
-  anchors_.assign(spheres_.size(), Vec3(0));
-  anchored_.assign(spheres_.size(), 0);
-}
-
-void SphereContactForce::UpdateAnchors(const SimTK::State& state) {
-  const double mu_s = settings_.mu_static * friction_scale_;
-  const double mu_d = settings_.mu_dynamic * friction_scale_;
-  for (size_t i = 0; i < spheres_.size(); ++i) {
-    const ContactSphere& s = spheres_[i];
-    const Vec3 p = matter_.getMobilizedBody(s.body).getBodyTransform(state) * s.station;
-    std::array<double, 3> n3;
-    const double pen = terrain_.Penetration({p[0], p[1], p[2]}, s.radius, n3);
-    if (pen <= 0) {
-      anchored_[i] = 0;
-      continue;
-    }
-    const Vec3 n(n3[0], n3[1], n3[2]);
-    const Vec3 contact = p - s.radius * n;
-    if (!anchored_[i]) {
-      anchors_[i] = contact;
-      anchored_[i] = 1;
-      continue;
-    }
-    Vec3 d = contact - anchors_[i];
-    d -= (~d * n) * n;
-    const double stretch = d.norm();
-    const double fn = settings_.stiffness * pen;
-    if (settings_.tangential_stiffness * stretch > mu_s * fn && stretch > 0) {
-      // Sliding: the anchor follows so the spring holds the dynamic friction force.
-      anchors_[i] = contact - (mu_d * fn / settings_.tangential_stiffness / stretch) * d;
-    }
-  }
-}
-
-void SphereContactForce::calcForce(const SimTK::State& state,
-                                   SimTK::Vector_<SimTK::SpatialVec>& body_forces,
-                                   SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
-  foot_force_[0] = foot_force_[1] = 0;
-  const double k = settings_.stiffness;
-  const double c = settings_.damping;
-  const double mu_s = settings_.mu_static * friction_scale_;
-  const double mu_d = settings_.mu_dynamic * friction_scale_;
-  const double vt_ref = settings_.transition_velocity;
-  for (const ContactSphere& s : spheres_) {
-    const MobilizedBody& body = matter_.getMobilizedBody(s.body);
-    const Transform& X_GB = body.getBodyTransform(state);
-    const Vec3 p = X_GB * s.station;
-    std::array<double, 3> n3;
-    const double pen = terrain_.Penetration({p[0], p[1], p[2]}, s.radius, n3);
-    if (pen <= 0) continue;
-    const Vec3 n(n3[0], n3[1], n3[2]);
-    const Vec3 v = body.findStationVelocityInGround(state, s.station);
-    const double vn = ~v * n;
-    const double fn = k * pen - c * vn;  // damper only while penetrating; never pulls
-    if (fn <= 0) continue;
-    const Vec3 vt = v - vn * n;
-    const double speed = vt.norm();
-    Vec3 force = fn * n;
-    const size_t i = &s - spheres_.data();
-    if (anchored_[i]) {
-      Vec3 d = (p - s.radius * n) - anchors_[i];
-      d -= (~d * n) * n;
-      Vec3 ft = -settings_.tangential_stiffness * d - settings_.tangential_damping * vt;
-      const double limit = mu_s * fn;
-      const double mag = ft.norm();
-      if (mag > limit) ft *= limit / mag;
-      force += ft;
-    } else if (!uses_anchors() && speed > 1e-12) {
-      // Regularised Coulomb: linear below vt_ref (no stick-slip discontinuity), static
-      // coefficient at vt_ref decaying towards the dynamic one when sliding faster.
-      const double mu = speed < vt_ref
-                            ? mu_s * speed / vt_ref
-                            : mu_d + (mu_s - mu_d) * std::exp(-(speed - vt_ref) / vt_ref);
-      force -= (mu * fn / speed) * vt;
-    }
-    // Force acts at the contact point on the sphere's surface.
-    const Vec3 contact_station = s.station + ~X_GB.R() * (-s.radius * n);
-    body.applyForceToBodyPoint(state, contact_station, force, body_forces);
-    if (s.foot >= 0) foot_force_[s.foot] += force[2];
-  }
-}
-
-NaoSystem::NaoSystem(const UrdfModel& urdf, const EnvConfig& config)
-    : matter_(system_), forces_(system_), terrain_(config.terrain), config_(config) {
-  SimTK::Force::Gravity(forces_, matter_, -SimTK::ZAxis, config.gravity);
+void NaoSystem::CheckActuated(const UrdfModel& urdf, const EnvConfig& config) {
   for (const auto& name : config.actuated) {
     const UrdfJoint* j = urdf.FindJoint(name);
     if (!j || j->type == "fixed") {
@@ -171,13 +79,43 @@ NaoSystem::NaoSystem(const UrdfModel& urdf, const EnvConfig& config)
                         "(one motor); actuate LHipYawPitch instead");
     }
   }
+}
+
+NaoSystem::NaoSystem(const UrdfModel& urdf, const EnvConfig& config)
+    : matter_(system_), forces_(system_), terrain_(config.terrain), config_(config) {
+  SimTK::Force::Gravity(forces_, matter_, -SimTK::ZAxis, config.gravity);
+  CheckActuated(urdf, config);
   total_mass_ = urdf.TotalMass();
 
   std::vector<BodyBuild> bodies(1);
   bodies[0].name = urdf.RootLink();
   AddSubtree(urdf, bodies[0].name, 0, Transform(), bodies);
-
   std::vector<ContactSphere> spheres;
+  const std::map<std::string, MobilizedBodyIndex> joint_body = AddBodies(bodies, spheres);
+  AddGeometry(bodies);
+  for (const ContactSphere& c : spheres) {
+    // Mobilized bodies were added in `bodies` order after Ground: body b has index b + 1.
+    geometry_.spheres.push_back({static_cast<int>(c.body) - 1,
+                                 {c.station[0], c.station[1], c.station[2]},
+                                 c.radius,
+                                 c.foot});
+  }
+  const std::vector<ServoForce::Joint> servo_joints = AddActuatedJoints(urdf, joint_body);
+
+  contact_ = new SphereContactForce(matter_, terrain_, spheres, config.contact);
+  SimTK::Force::Custom(forces_, contact_);
+  servos_ = new ServoForce(matter_, servo_joints);
+  SimTK::Force::Custom(forces_, servos_);
+  push_ = new PushForce(matter_, torso_index_);
+  SimTK::Force::Custom(forces_, push_);
+  system_.realizeTopology();
+  zero_pose_height_ = ZeroPoseHeight(spheres);
+}
+
+// The torso is free, every other body hangs from its parent on a pin; returns each joint's
+// body and collects the contact spheres with their bodies.
+std::map<std::string, MobilizedBodyIndex> NaoSystem::AddBodies(
+    const std::vector<BodyBuild>& bodies, std::vector<ContactSphere>& spheres) {
   std::vector<MobilizedBodyIndex> index(bodies.size());
   std::map<std::string, MobilizedBodyIndex> joint_body;
   for (size_t b = 0; b < bodies.size(); ++b) {
@@ -203,29 +141,26 @@ NaoSystem::NaoSystem(const UrdfModel& urdf, const EnvConfig& config)
     }
   }
   torso_index_ = index[0];
-  AddGeometry(bodies);
-  for (const ContactSphere& c : spheres) {
-    // Mobilized bodies were added in `bodies` order after Ground: body b has index b + 1.
-    geometry_.spheres.push_back({static_cast<int>(c.body) - 1,
-                                 {c.station[0], c.station[1], c.station[2]},
-                                 c.radius,
-                                 c.foot});
-  }
+  return joint_body;
+}
 
+// The actuated joints' limits, initial angles and servos; one motor drives both HipYawPitch
+// joints, so q_R = q_L is a constraint.
+std::vector<ServoForce::Joint> NaoSystem::AddActuatedJoints(
+    const UrdfModel& urdf, const std::map<std::string, MobilizedBodyIndex>& joint_body) {
   std::vector<ServoForce::Joint> servo_joints;
-  for (const auto& name : config.actuated) {
+  for (const auto& name : config_.actuated) {
     const UrdfJoint* j = urdf.FindJoint(name);
     actuated_.push_back(name);
     actuated_bodies_.push_back(joint_body.at(name));
     lower_.push_back(j->lower);
     upper_.push_back(j->upper);
-    auto it = config.initial_pose.find(name);
+    auto it = config_.initial_pose.find(name);
     initial_.push_back(
-        std::clamp(it == config.initial_pose.end() ? 0.0 : it->second, j->lower, j->upper));
-    servo_joints.push_back({joint_body.at(name), config.ServoFor(name), j->lower, j->upper});
+        std::clamp(it == config_.initial_pose.end() ? 0.0 : it->second, j->lower, j->upper));
+    servo_joints.push_back({joint_body.at(name), config_.ServoFor(name), j->lower, j->upper});
   }
   if (joint_body.count("RHipYawPitch")) {
-    // One motor drives both HipYawPitch joints: q_R = q_L.
     SimTK::Vector coefficients(3);
     coefficients[0] = 1;
     coefficients[1] = -1;
@@ -236,16 +171,11 @@ NaoSystem::NaoSystem(const UrdfModel& urdf, const EnvConfig& config)
     SimTK::Constraint::CoordinateCoupler(matter_, new SimTK::Function::Linear(coefficients),
                                          coupled, qs);
   }
+  return servo_joints;
+}
 
-  contact_ = new SphereContactForce(matter_, terrain_, spheres, config.contact);
-  SimTK::Force::Custom(forces_, contact_);
-  servos_ = new ServoForce(matter_, servo_joints);
-  SimTK::Force::Custom(forces_, servos_);
-  push_ = new PushForce(matter_, torso_index_);
-  SimTK::Force::Custom(forces_, push_);
-  system_.realizeTopology();
-
-  // Torso origin above the soles with every joint at zero (straight legs).
+// Torso origin above the soles with every joint at zero (straight legs).
+double NaoSystem::ZeroPoseHeight(const std::vector<ContactSphere>& spheres) const {
   SimTK::State s = system_.getDefaultState();
   system_.realize(s, SimTK::Stage::Position);
   double lowest = 1e9;
@@ -254,7 +184,7 @@ NaoSystem::NaoSystem(const UrdfModel& urdf, const EnvConfig& config)
     const Vec3 p = matter_.getMobilizedBody(c.body).findStationLocationInGround(s, c.station);
     lowest = std::min(lowest, p[2] - c.radius);
   }
-  zero_pose_height_ = -lowest;
+  return -lowest;
 }
 
 MergedBody NaoSystem::Describe(const BodyBuild& bb, const Vec3& com) {

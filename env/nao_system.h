@@ -180,6 +180,12 @@ class NaoSystem {
 
  private:
   struct BodyBuild;
+  static void CheckActuated(const UrdfModel& urdf, const EnvConfig& config);
+  std::map<std::string, SimTK::MobilizedBodyIndex> AddBodies(const std::vector<BodyBuild>& bodies,
+                                                             std::vector<ContactSphere>& spheres);
+  std::vector<ServoForce::Joint> AddActuatedJoints(
+      const UrdfModel& urdf, const std::map<std::string, SimTK::MobilizedBodyIndex>& joint_body);
+  double ZeroPoseHeight(const std::vector<ContactSphere>& spheres) const;
   void AddGeometry(const std::vector<BodyBuild>& bodies);
   static MergedBody Describe(const BodyBuild& bb, const SimTK::Vec3& com);
   void AddSubtree(const UrdfModel& urdf, const std::string& link, int body,

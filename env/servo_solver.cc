@@ -57,6 +57,19 @@ Piece PieceAt(const ServoStepJoint& j, double h, double u) {
   return pd;
 }
 
+// The step t in (0, 1] to F's minimum along the Newton direction: 1 when F still falls there,
+// else the root of its slope by 40 halvings.
+template <typename Slope>
+double LineSearch(const Slope& slope) {
+  if (!(slope(1.0) > 0)) return 1.0;
+  double lo = 0, hi = 1;
+  for (int k = 0; k < 40; ++k) {
+    const double t = 0.5 * (lo + hi);
+    (slope(t) > 0 ? hi : lo) = t;
+  }
+  return 0.5 * (lo + hi);
+}
+
 }  // namespace
 
 StopLaw JointStop(const ServoSettings& servo, double q, double lower, double upper, double h) {
@@ -113,15 +126,7 @@ ServoStepResult SolveServoStep(const Eigen::MatrixXd& A, double h, const Eigen::
       torque_at(trial, tau);
       return w.dot(trial - u_free) / h - d.dot(tau);
     };
-    double t = 1.0;
-    if (slope(1.0) > 0) {
-      double lo = 0, hi = 1;
-      for (int k = 0; k < 40; ++k) {
-        t = 0.5 * (lo + hi);
-        (slope(t) > 0 ? hi : lo) = t;
-      }
-      t = 0.5 * (lo + hi);
-    }
+    const double t = LineSearch(slope);
     u += t * d;
     bool same = t == 1.0;
     for (int i = 0; same && i < n; ++i) same = PieceAt(joints[i], h, u[i]).id == pieces[i].id;

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -106,7 +104,7 @@ class WalkingEnv::Impl {
       nao_.Start(pose, friction_scale);
       if (config_.episode.settle_time > 0) nao_.Advance(config_.episode.settle_time);
     } catch (const std::exception& e) {
-      if (std::getenv("WALKOPT_DEBUG")) std::fprintf(stderr, "reset: %s\n", e.what());
+      info_.error = e.what();
       return BlowUp();
     }
     t0_ = Now();
@@ -131,15 +129,7 @@ class WalkingEnv::Impl {
       return r;
     }
     const double before = CurrentScore();
-    std::vector<double> clamped(n_);
-    const double target_noise = config_.noise.target_stddev;
-    for (int i = 0; i < n_; ++i) {
-      double t = i < static_cast<int>(targets.size()) && std::isfinite(targets[i])
-                     ? targets[i]
-                     : nao_.targets()[i];
-      if (target_noise > 0) t += target_noise * noise_->Normal();
-      clamped[i] = clamp_targets_ ? std::clamp(t, nao_.lower()[i], nao_.upper()[i]) : t;
-    }
+    const std::vector<double> held = HeldTargets(targets);
     const double tick = config_.episode.control_tick;
     const double t_next = t0_ + (info_.ticks + 1) * tick;
     if (config_.noise.push_stddev > 0) {
@@ -149,10 +139,10 @@ class WalkingEnv::Impl {
     }
     bool ok = true;
     try {
-      nao_.SetTargets(clamped);
+      nao_.SetTargets(held);
       nao_.Advance(t_next);
     } catch (const std::exception& e) {
-      if (std::getenv("WALKOPT_DEBUG")) std::fprintf(stderr, "step: %s\n", e.what());
+      info_.error = e.what();
       ok = false;
     }
     if (!ok || !Finite()) {
@@ -167,20 +157,7 @@ class WalkingEnv::Impl {
       z_max_ = std::max(z_max_, Elevation(p));
       x_best_ = std::max(x_best_, p[0]);
       Record();
-      const EpisodeSettings& e = config_.episode;
-      if (Elevation(p) < z_max_ - e.fall_drop) {
-        End(true, "fall");
-      } else if (InLane() && std::abs(dy_) > e.ramp_max_drift) {
-        End(true, "ramp_drift");
-      } else if (WentBackwards(p[0])) {
-        End(true, "ramp_backwards");
-      } else if (terrain.is_course() && p[0] >= terrain.finish_x()) {
-        End(false, "course_complete");
-      } else if (e.max_distance > 0 && std::hypot(dx_, dy_) >= e.max_distance) {
-        End(false, "max_distance");
-      } else if (e.time_limit > 0 && info_.ticks * tick >= e.time_limit - 1e-9) {
-        End(false, "time_limit");
-      }
+      ApplyEndRules(p);
     }
     info_.time = info_.ticks * tick;
     r.observation = Observation();
@@ -189,6 +166,41 @@ class WalkingEnv::Impl {
     r.truncated = done_ && !info_.fell;
     r.info = info_;
     return r;
+  }
+
+  // The targets held for the next tick: a missing or non-finite entry keeps the joint's last
+  // target; target noise is added, then the joint limits clamp (unless the profile says not).
+  std::vector<double> HeldTargets(const std::vector<double>& targets) {
+    std::vector<double> held(n_);
+    const double target_noise = config_.noise.target_stddev;
+    for (int i = 0; i < n_; ++i) {
+      double t = i < static_cast<int>(targets.size()) && std::isfinite(targets[i])
+                     ? targets[i]
+                     : nao_.targets()[i];
+      if (target_noise > 0) t += target_noise * noise_->Normal();
+      held[i] = clamp_targets_ ? std::clamp(t, nao_.lower()[i], nao_.upper()[i]) : t;
+    }
+    return held;
+  }
+
+  // Ends the episode after a tick that left the torso at p, by the first rule that applies.
+  void ApplyEndRules(const Vec3& p) {
+    const EpisodeSettings& e = config_.episode;
+    const Terrain& terrain = nao_.terrain();
+    if (Elevation(p) < z_max_ - e.fall_drop) {
+      End(true, "fall");
+    } else if (InLane() && std::abs(dy_) > e.ramp_max_drift) {
+      End(true, "ramp_drift");
+    } else if (WentBackwards(p[0])) {
+      End(true, "ramp_backwards");
+    } else if (terrain.is_course() && p[0] >= terrain.finish_x()) {
+      End(false, "course_complete");
+    } else if (e.max_distance > 0 && std::hypot(dx_, dy_) >= e.max_distance) {
+      End(false, "max_distance");
+    } else if (e.time_limit > 0 &&
+               info_.ticks * config_.episode.control_tick >= e.time_limit - 1e-9) {
+      End(false, "time_limit");
+    }
   }
 
   // The ramp's stop rules (drift, backwards) hold on a ramp and on a course.

@@ -31,6 +31,7 @@ struct StepResult {
     bool blew_up = false;
     std::string end_reason;  // "", time_limit, fall, blow_up, ramp_drift, ramp_backwards,
                              // max_distance, course_complete
+    std::string error;       // blow_up: what the physics threw, if it threw
   } info;
 };
 
