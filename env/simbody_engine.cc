@@ -1,14 +1,13 @@
 // The reference engine: walkopt's NaoSystem (Simbody multibody system, sphere contact and servo
 // forces) advanced by its Stepper.
 
-#include <dlfcn.h>
-
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 #include "env/nao_system.h"
 #include "env/physics_engine.h"
+#include "env/simbody_library.h"
 #include "env/stepper.h"
 
 namespace walkopt {
@@ -106,25 +105,14 @@ class SimbodyEngine : public PhysicsEngine {
 
 // Simbody's headers change class layouts with NDEBUG, so a program that loads a Simbody built
 // the other way than env/ was compiled for (an installed binary finding another copy of the
-// library) would crash while realizing the topology. A debug-checked SimTKcommon exports this
-// symbol, an NDEBUG one does not: refuse the mismatch in one line instead.
+// library) would crash while realizing the topology: refuse the mismatch in one line instead.
 void CheckSimbodyMatchesHeaders() {
   static const std::string error = [] {
-    const SimTK::State probe;  // keeps libSimTKcommon linked and loaded
-    const bool library_debug =
-        dlsym(RTLD_DEFAULT,
-              "_ZNK5SimTK14CacheEntryInfo28validatePrerequisiteVersionsERKNS_9StateImplE") !=
-        nullptr;
-    if (library_debug == (WALKOPT_SIMBODY_NDEBUG == 0)) return std::string();
-    Dl_info info{};
-    const char* file = "libSimTKcommon";
-    void* constructor = dlsym(RTLD_DEFAULT, "_ZN5SimTK5StateC1Ev");
-    if (constructor && dladdr(constructor, &info) && info.dli_fname) {
-      file = info.dli_fname;
-    }
-    return std::string("Simbody library ") + file + " was built " +
-           (library_debug ? "with" : "without") + " its debug checks, walkopt for the other " +
-           "kind (docs/simbody-build.md)";
+    const SimbodyLibrary library = LoadedSimbodyLibrary();
+    if (library.debug_checks == (WALKOPT_SIMBODY_NDEBUG == 0)) return std::string();
+    return "Simbody library " + library.file + " was built " +
+           (library.debug_checks ? "with" : "without") + " its debug checks, walkopt for the " +
+           "other kind (docs/simbody-build.md)";
   }();
   if (!error.empty()) throw std::runtime_error(error);
 }

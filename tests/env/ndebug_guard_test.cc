@@ -1,7 +1,7 @@
-#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include "SimTKsimbody.h"
+#include "env/simbody_library.h"
 
 // Simbody's headers change class layouts with NDEBUG, so env/ must include them with the
 // setting its Simbody library was built with (env/simbody.cmake): Debian's libsimbody-dev
@@ -15,11 +15,6 @@ constexpr bool kHeadersNdebug = true;
 constexpr bool kHeadersNdebug = false;
 #endif
 
-// Declared by the headers and exported by the library only without NDEBUG.
-constexpr const char* kDebugOnlySymbol =
-    "_ZNK5SimTK14CacheEntryInfo28validatePrerequisiteVersionsERKNS_9StateImplE";
-constexpr const char* kStateConstructor = "_ZN5SimTK5StateC1Ev";  // in every build
-
 TEST(NdebugGuardTest, HeadersSeeTheConfiguredSetting) {
   EXPECT_EQ(kHeadersNdebug, WALKOPT_SIMBODY_NDEBUG == 1)
       << "env/ must see Simbody's headers with NDEBUG exactly when its library has it";
@@ -27,16 +22,10 @@ TEST(NdebugGuardTest, HeadersSeeTheConfiguredSetting) {
 
 TEST(NdebugGuardTest, LoadedLibraryMatchesTheHeaders) {
   // The library loaded at run time, whichever the loader found (RPATH, LD_LIBRARY_PATH).
-  const SimTK::State probe;  // keeps libSimTKcommon linked in
-  const bool library_debug = dlsym(RTLD_DEFAULT, kDebugOnlySymbol) != nullptr;
-  Dl_info info{};
-  void* constructor = dlsym(RTLD_DEFAULT, kStateConstructor);
-  ASSERT_NE(constructor, nullptr) << "libSimTKcommon is not loaded";
-  dladdr(constructor, &info);
-  EXPECT_EQ(library_debug, !kHeadersNdebug)
-      << (info.dli_fname ? info.dli_fname : "libSimTKcommon") << " was built "
-      << (library_debug ? "without" : "with") << " NDEBUG, the headers were included "
-      << (kHeadersNdebug ? "with" : "without") << " it";
+  const walkopt::SimbodyLibrary library = walkopt::LoadedSimbodyLibrary();
+  EXPECT_EQ(library.debug_checks, !kHeadersNdebug)
+      << library.file << " was built " << (library.debug_checks ? "without" : "with")
+      << " NDEBUG, the headers were included " << (kHeadersNdebug ? "with" : "without") << " it";
 }
 
 TEST(NdebugGuardTest, SimbodyRealizesTopology) {
