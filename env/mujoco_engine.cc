@@ -13,7 +13,7 @@
 
 #include "env/config_reader.h"
 #include "env/mujoco_model.h"
-#include "env/nao_system.h"
+#include "env/nao_engine.h"
 #include "env/physics_engine.h"
 #include "env/servo_solver.h"
 
@@ -40,27 +40,27 @@ mjModel* LoadModel(const std::string& xml, const std::string& source) {
   return model;
 }
 
-class MujocoEngine : public PhysicsEngine {
+class MujocoEngine : public NaoEngine {
  public:
   MujocoEngine(const EnvConfig& config, const UrdfModel& urdf)
-      : config_(config),
-        nao_(urdf, config),
-        model_(LoadModel(MujocoModelXml(nao_, config), urdf.file)),
+      : NaoEngine(urdf, config),
+        config_(config),
+        model_(LoadModel(MujocoModelXml(nao(), config), urdf.file)),
         data_(mj_makeData(model_)),
-        n_(static_cast<int>(nao_.actuated().size())) {
+        n_(static_cast<int>(nao().actuated().size())) {
     for (int i = 0; i < n_; ++i) {
-      const int j = mj_name2id(model_, mjOBJ_JOINT, nao_.actuated()[i].c_str());
+      const int j = mj_name2id(model_, mjOBJ_JOINT, nao().actuated()[i].c_str());
       joint_q_.push_back(model_->jnt_qposadr[j]);
       joint_u_.push_back(model_->jnt_dofadr[j]);
-      const ServoForce::Joint& s = nao_.servos().joints()[i];
+      const ServoForce::Joint& s = nao().servos().joints()[i];
       servo_step_.push_back({s.servo, 0, 0, s.lower, s.upper});
     }
     const int coupled = mj_name2id(model_, mjOBJ_JOINT, "RHipYawPitch");
     coupled_q_ = coupled < 0 ? -1 : model_->jnt_qposadr[coupled];
-    for (int b = 0; b < static_cast<int>(nao_.body_names().size()); ++b) {
-      bodies_.push_back(mj_name2id(model_, mjOBJ_BODY, nao_.body_names()[b].c_str()));
+    for (int b = 0; b < static_cast<int>(nao().body_names().size()); ++b) {
+      bodies_.push_back(mj_name2id(model_, mjOBJ_BODY, nao().body_names()[b].c_str()));
     }
-    const std::vector<ModelGeometry::Sphere>& spheres = nao_.Geometry().spheres;
+    const std::vector<ModelGeometry::Sphere>& spheres = nao().Geometry().spheres;
     geom_foot_.assign(model_->ngeom, -1);
     for (size_t i = 0; i < spheres.size(); ++i) {
       const std::string name = "sphere" + std::to_string(i);
@@ -81,16 +81,9 @@ class MujocoEngine : public PhysicsEngine {
   MujocoEngine(const MujocoEngine&) = delete;
   MujocoEngine& operator=(const MujocoEngine&) = delete;
 
-  const std::vector<std::string>& actuated() const override { return nao_.actuated(); }
-  const std::vector<double>& lower() const override { return nao_.lower(); }
-  const std::vector<double>& upper() const override { return nao_.upper(); }
-  const std::vector<double>& initial_angles() const override { return nao_.initial_angles(); }
-  const std::vector<std::string>& body_names() const override { return nao_.body_names(); }
-  const ModelGeometry& Geometry() const override { return nao_.Geometry(); }
   double total_mass() const override { return total_mass_; }
   double zero_pose_torso_height() const override { return zero_pose_height_; }
   int degrees_of_freedom() const override { return model_->nv; }
-  const Terrain& terrain() const override { return nao_.terrain(); }
 
   void Start(const std::vector<double>& pose, double friction_scale) override;
   void SetTargets(const std::vector<double>& targets) override { targets_ = targets; }
@@ -128,7 +121,6 @@ class MujocoEngine : public PhysicsEngine {
   double LowestSolePoint() const;
 
   const EnvConfig& config_;
-  NaoSystem nao_;  // the robot's description: the tree MuJoCo is given, geometry, limits, servos
   mjModel* model_;
   mjData* data_;
   int n_;
@@ -150,7 +142,7 @@ double MujocoEngine::LowestSolePoint() const {
   for (int g = 0; g < model_->ngeom; ++g) {
     if (geom_foot_[g] < 0) continue;
     const mjtNum* p = data_->geom_xpos + 3 * g;
-    lowest = std::min(lowest, p[2] - model_->geom_size[3 * g] - nao_.terrain().HeightAt(p[0]));
+    lowest = std::min(lowest, p[2] - model_->geom_size[3 * g] - nao().terrain().HeightAt(p[0]));
   }
   return lowest;
 }
@@ -163,7 +155,7 @@ void MujocoEngine::Start(const std::vector<double>& pose, double friction_scale)
   for (int i = 0; i < n_; ++i) data_->qpos[joint_q_[i]] = pose[i];
   if (coupled_q_ >= 0) {
     for (int i = 0; i < n_; ++i) {
-      if (nao_.actuated()[i] == "LHipYawPitch") data_->qpos[coupled_q_] = pose[i];
+      if (nao().actuated()[i] == "LHipYawPitch") data_->qpos[coupled_q_] = pose[i];
     }
   }
   data_->qpos[2] = 1.0;  // free joint: x y z, then the quaternion (1 0 0 0 from the reset)

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "env/nao_system.h"
+#include "env/nao_engine.h"
 #include "env/physics_engine.h"
 #include "env/simbody_library.h"
 #include "env/stepper.h"
@@ -15,37 +15,30 @@ namespace {
 
 using SimTK::Vec3;
 
-class SimbodyEngine : public PhysicsEngine {
+class SimbodyEngine : public NaoEngine {
  public:
   SimbodyEngine(const EnvConfig& config, const UrdfModel& urdf)
-      : nao_(urdf, config), stepper_(config, nao_) {}
+      : NaoEngine(urdf, config), stepper_(config, nao()) {}
 
-  const std::vector<std::string>& actuated() const override { return nao_.actuated(); }
-  const std::vector<double>& lower() const override { return nao_.lower(); }
-  const std::vector<double>& upper() const override { return nao_.upper(); }
-  const std::vector<double>& initial_angles() const override { return nao_.initial_angles(); }
-  const std::vector<std::string>& body_names() const override { return nao_.body_names(); }
-  const ModelGeometry& Geometry() const override { return nao_.Geometry(); }
-  double total_mass() const override { return nao_.total_mass(); }
-  double zero_pose_torso_height() const override { return nao_.zero_pose_torso_height(); }
-  int degrees_of_freedom() const override { return nao_.system().getDefaultState().getNU(); }
-  const Terrain& terrain() const override { return nao_.terrain(); }
+  double total_mass() const override { return nao().total_mass(); }
+  double zero_pose_torso_height() const override { return nao().zero_pose_torso_height(); }
+  int degrees_of_freedom() const override { return nao().system().getDefaultState().getNU(); }
 
   void Start(const std::vector<double>& pose, double friction_scale) override {
-    nao_.contact().set_friction_scale(friction_scale);
-    nao_.push().set(Vec3(0), -1);
-    SimTK::State state = nao_.system().getDefaultState();
-    nao_.Pose(state, pose);
-    nao_.servos().set_targets(pose);
+    nao().contact().set_friction_scale(friction_scale);
+    nao().push().set(Vec3(0), -1);
+    SimTK::State state = nao().system().getDefaultState();
+    nao().Pose(state, pose);
+    nao().servos().set_targets(pose);
     stepper_.Initialize(state);
   }
   void SetTargets(const std::vector<double>& targets) override {
-    nao_.servos().set_targets(targets);
+    nao().servos().set_targets(targets);
     stepper_.TargetsChanged();
   }
-  const std::vector<double>& targets() const override { return nao_.servos().targets(); }
+  const std::vector<double>& targets() const override { return nao().servos().targets(); }
   void SetPush(const std::array<double, 3>& f, double until) override {
-    nao_.push().set(Vec3(f[0], f[1], f[2]), until);
+    nao().push().set(Vec3(f[0], f[1], f[2]), until);
   }
   void Advance(double t_end) override { stepper_.Advance(t_end); }
 
@@ -62,10 +55,10 @@ class SimbodyEngine : public PhysicsEngine {
   }
   TorsoState Torso() const override {
     const SimTK::State& s = State();
-    nao_.system().realize(s, SimTK::Stage::Velocity);
-    const SimTK::Transform& X = nao_.torso().getBodyTransform(s);
+    nao().system().realize(s, SimTK::Stage::Velocity);
+    const SimTK::Transform& X = nao().torso().getBodyTransform(s);
     const SimTK::Quaternion q = X.R().convertRotationToQuaternion();
-    const SimTK::SpatialVec& v = nao_.torso().getBodyVelocity(s);
+    const SimTK::SpatialVec& v = nao().torso().getBodyVelocity(s);
     TorsoState t;
     for (int i = 0; i < 3; ++i) {
       t.position[i] = X.p()[i];
@@ -81,25 +74,24 @@ class SimbodyEngine : public PhysicsEngine {
   double JointU(int i) const override {
     return Joint(i).getOneU(State(), SimTK::MobilizerUIndex(0));
   }
-  double FootForce(int foot) const override { return nao_.contact().foot_force(foot); }
+  double FootForce(int foot) const override { return nao().contact().foot_force(foot); }
   std::array<double, 7> BodyPose(int b) const override {
     const SimTK::State& s = State();
-    nao_.system().realize(s, SimTK::Stage::Position);
+    nao().system().realize(s, SimTK::Stage::Position);
     // Mobilized bodies follow Ground in body_names order.
     const SimTK::Transform& X =
-        nao_.matter().getMobilizedBody(SimTK::MobilizedBodyIndex(b + 1)).getBodyTransform(s);
+        nao().matter().getMobilizedBody(SimTK::MobilizedBodyIndex(b + 1)).getBodyTransform(s);
     const SimTK::Quaternion q = X.R().convertRotationToQuaternion();
     return {X.p()[0], X.p()[1], X.p()[2], q[0], q[1], q[2], q[3]};
   }
-  const std::vector<double>& LastTorques() const override { return nao_.servos().last_torques(); }
+  const std::vector<double>& LastTorques() const override { return nao().servos().last_torques(); }
 
  private:
   const SimTK::State& State() const { return stepper_.state(); }
   const SimTK::MobilizedBody& Joint(int i) const {
-    return nao_.matter().getMobilizedBody(nao_.actuated_body(i));
+    return nao().matter().getMobilizedBody(nao().actuated_body(i));
   }
 
-  NaoSystem nao_;
   Stepper stepper_;
 };
 
