@@ -123,6 +123,9 @@ BenchRun BenchRunFromAnswer(const nlohmann::json& answer) {
   return r;
 }
 
-void RegisterBenchRequests() { RegisterRequestKind(kKind, AnswerJob); }
+void RegisterBenchRequests() {
+  RegisterRequestKind(kKind,
+                      [](Problem*, const nlohmann::json& request) { return AnswerJob(request); });
+}
 
 }  // namespace walkopt

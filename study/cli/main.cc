@@ -9,6 +9,7 @@
 #include "study/benchmark/bench_jobs.h"
 #include "study/cli/commands.h"
 #include "study/run/cluster.h"
+#include "study/walking/episode_requests.h"
 
 namespace {
 
@@ -63,6 +64,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   walkopt::RegisterBenchRequests();
+  walkopt::RegisterEpisodeRequests();
   if (walkopt::cluster::Rank() != 0) return walkopt::cluster::Serve();
   const int exit_code = RunCommand(argc, argv);
   if (exit_code == 1 && walkopt::cluster::Size() > 1) {

@@ -14,6 +14,7 @@
 #include "study/run/task_server.h"
 #include "study/run/text_format.h"
 #include "study/walking/course_report.h"
+#include "study/walking/episode_requests.h"
 
 namespace walkopt {
 namespace {

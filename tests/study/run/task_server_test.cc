@@ -68,32 +68,37 @@ TEST(TaskServerTest, ARebuiltCrossEngineProblemAnswersBitForBit) {
   }
 }
 
-TEST(TaskServerTest, AnEpisodeSpecCarriesTheReplayAdjustments) {
-  std::unique_ptr<WalkingProblem> walking =
-      WalkingProblem::FromConfig(ConfigReader(WalkingSettings(), "test", "problem"));
-  walking->mutable_env_config().terrain.type = "ramp";
-  walking->mutable_env_config().episode.max_distance = 3.5;
-  walking->set_runs(4);
-  const std::unique_ptr<Problem> rebuilt = BuildSpecProblem(EpisodeSpec(*walking));
-  auto* copy = dynamic_cast<WalkingProblem*>(rebuilt.get());
-  ASSERT_NE(copy, nullptr);
-  EXPECT_EQ(copy->env_config().terrain.type, "ramp");
-  EXPECT_EQ(copy->env_config().episode.max_distance, 3.5);
-  EXPECT_EQ(copy->runs(), 4);
-  const std::map<std::string, double> genes = walking->NamedGenes(Middle(*walking));
-  const RunRecord direct = walking->RunEpisode(genes, 5);
-  const RunRecord remote = RunFromAnswer(RunRequest(rebuilt.get(), EpisodeRequest(genes, 5)));
-  EXPECT_TRUE(SameBits(direct.score, remote.score));
-}
-
 TEST(TaskServerTest, BadRequestsAreAnswersNotCrashes) {
   const std::unique_ptr<Problem> sphere = MakeTestProblem("sphere", 3);
   const nlohmann::json unknown = RunRequest(sphere.get(), {{"kind", "dance"}, {"seed", 1}});
   EXPECT_TRUE(unknown.contains("error"));
   EXPECT_THROW(RecordFromAnswer(unknown), std::runtime_error);
-  EXPECT_TRUE(RunRequest(sphere.get(), EpisodeRequest({}, 1)).contains("error"));
+  EXPECT_TRUE(RunRequest(nullptr, EvaluateRequest({1, 2, 3}, 1)).contains("error"));
   EXPECT_THROW(BuildSpecProblem(ProblemSpec(YAML::Load("{type: no_such_problem}"))),
                std::exception);
+  nlohmann::json unregistered = ProblemSpec(YAML::Load("{type: sphere, dimension: 3}"));
+  unregistered["no_such_section"] = nlohmann::json::object();
+  EXPECT_THROW(BuildSpecProblem(unregistered), std::invalid_argument);
+}
+
+// A registered section builds the problem from the settings and the section; a registered
+// kind is answered on the rank's problem.
+TEST(TaskServerTest, RegisteredSectionsAndKindsReachTheirHandlers) {
+  RegisterSpecSection("test_dimension", [](const ConfigReader& settings, const nlohmann::json& s) {
+    YAML::Node node = YAML::Clone(settings.node());
+    node["dimension"] = s.at("dimension").get<int>();
+    return MakeProblem(ConfigReader(node, "test", "problem"));
+  });
+  RegisterRequestKind("test_dimension", [](Problem* problem, const nlohmann::json&) {
+    return nlohmann::json{{"dimension", problem ? problem->Dimension() : -1}};
+  });
+  nlohmann::json spec = ProblemSpec(YAML::Load("{type: sphere, dimension: 3}"));
+  spec["test_dimension"] = {{"dimension", 5}};
+  const std::unique_ptr<Problem> rebuilt = BuildSpecProblem(FromWire(ToWire(spec)));
+  ASSERT_NE(rebuilt, nullptr);
+  EXPECT_EQ(rebuilt->Dimension(), 5);
+  EXPECT_EQ(RunRequest(rebuilt.get(), {{"kind", "test_dimension"}}).at("dimension"), 5);
+  EXPECT_EQ(RunRequest(nullptr, {{"kind", "test_dimension"}}).at("dimension"), -1);
 }
 
 TEST(WorkerPoolTest, AnswersEveryTicketAsTheProblemWould) {
