@@ -34,25 +34,29 @@ walkopt_study_library(walkopt_study_cli cli walkopt_study_walking walkopt_study_
 # The viewer of `study view`: its page, script and Debian's three.js (libjs-three) compiled in,
 # so the pages it writes stand alone offline and the binary reads nothing at run time.
 set(WALKOPT_THREE_DIR /usr/share/javascript/three CACHE PATH "libjs-three's folder")
-set(WALKOPT_VIEW_FILES ${CMAKE_CURRENT_SOURCE_DIR}/viewer/page.html
-    ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.js ${WALKOPT_THREE_DIR}/build/three.min.js
-    ${WALKOPT_THREE_DIR}/examples/js/controls/OrbitControls.js)
+# The viewer's script is its files in the order they run, each adding its part to
+# window.walkoptView: the recording, terrain, robot, scene, episode table, then playback.
+set(viewer_scripts recording terrain robot scene panel viewer)
+list(TRANSFORM viewer_scripts PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/)
+list(TRANSFORM viewer_scripts APPEND .js)
+set(page ${CMAKE_CURRENT_SOURCE_DIR}/viewer/page.html)
+set(three ${WALKOPT_THREE_DIR}/build/three.min.js)
+set(controls ${WALKOPT_THREE_DIR}/examples/js/controls/OrbitControls.js)
+set(WALKOPT_VIEW_FILES ${page} ${viewer_scripts} ${three} ${controls})
 foreach(file ${WALKOPT_VIEW_FILES})
   if(NOT EXISTS ${file})
     message(FATAL_ERROR "${file} is missing: run scripts/install-deps (Debian package libjs-three)")
   endif()
 endforeach()
-list(GET WALKOPT_VIEW_FILES 0 page)
-list(GET WALKOPT_VIEW_FILES 1 viewer)
-list(GET WALKOPT_VIEW_FILES 2 three)
-list(GET WALKOPT_VIEW_FILES 3 controls)
+list(JOIN viewer_scripts "|" viewer)  # one argument (a ; would split it), quoted by VERBATIM
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/view_assets.cc
   COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/view_assets.cc -DPAGE=${page}
           -DVIEWER=${viewer} -DTHREE=${three} -DCONTROLS=${controls}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed.cmake
   DEPENDS ${WALKOPT_VIEW_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed.cmake
-  COMMENT "Embedding the viewer's files")
+  COMMENT "Embedding the viewer's files"
+  VERBATIM)
 target_sources(walkopt_study_walking PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/view_assets.cc)
 
 # Everything study/ offers, for the tests and the micro-benchmarks.
