@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <mutex>
 #include <thread>
 
 #include "optimizers/rng.h"
@@ -15,10 +14,11 @@ namespace walkopt {
 class ParallelEvaluator::Impl {
  public:
   Impl(const Problem& prototype, int threads) {
-    // Runs side by side (`study bench`) may share one prototype; cloning it (its YAML settings
-    // included) is kept serial as it is not known to be thread-safe.
-    static std::mutex clone_mutex;
-    std::lock_guard<std::mutex> lock(clone_mutex);
+    // Runs side by side (`study bench`) share one prototype and clone it at once, unlocked:
+    // every Clone() only reads the prototype's plain members (EnvConfig, genome, bounds), and
+    // the walking problem's YAML::Clone of its settings walks the tree through yaml-cpp's
+    // const accessors, which write nothing (its only mutable caches are filled by size(),
+    // which Clone() does not call).
     prototype_ = prototype.Clone();
     const int n = ResolveThreads(threads);
     // One clone per worker, kept across batches: a walking problem builds its Simbody system

@@ -1,12 +1,15 @@
 // ParallelEvaluator and ProblemObjective on real test problems.
+#include <gtest/gtest.h>
+
 #include <atomic>
 #include <cmath>
 #include <stdexcept>
+#include <thread>
 
-#include <gtest/gtest.h>
-
+#include "env/config_reader.h"
 #include "optimizers/rng.h"
 #include "problems/registry.h"
+#include "study/run/config.h"
 #include "study/run/parallel_evaluator.h"
 #include "study/run/problem_objective.h"
 
@@ -45,15 +48,52 @@ TEST(StudyParallelEvaluatorTest, ResultsDoNotDependOnTheThreadCount) {
   EXPECT_TRUE(one.Evaluate({}, 1, 0).empty());
 }
 
+// `study bench` builds evaluators for runs side by side from one shared prototype: cloning it
+// on several threads at once (no lock) gives clones that rebuild and score exactly as a clone
+// made alone. Also run under ThreadSanitizer (scripts/sanitize --tsan).
+TEST(StudyParallelEvaluatorTest, RunsSideBySideCloneOneSharedPrototype) {
+  const YAML::Node settings = YAML::Load(
+      "{type: walking, runs: 1, terrain: {type: flat}, episode: {time_limit: 0.2}, "
+      "engines: [simbody, mujoco]}");
+  const std::unique_ptr<Problem> shared = MakeProblem(ConfigReader(settings, "test", "problem"));
+  Vector middle(static_cast<size_t>(shared->Dimension()));
+  for (size_t i = 0; i < middle.size(); ++i) {
+    middle[i] = 0.5 * (shared->Lower()[i] + shared->Upper()[i]);
+  }
+  const double alone = shared->Clone()->Evaluate(middle, 7).fitness;
+  const std::string emitted = EmitYaml(shared->Settings());
+  constexpr int kRuns = 4;
+  std::vector<double> fitness(kRuns);
+  std::vector<std::string> settings_seen(kRuns);
+  std::vector<std::thread> runs;
+  for (int r = 0; r < kRuns; ++r) {
+    runs.emplace_back([&, r] {
+      ParallelEvaluator evaluator(*shared, 2);
+      settings_seen[r] = EmitYaml(evaluator.prototype().Settings());
+      fitness[r] = evaluator.Evaluate({middle}, 0, 0)[0].fitness;
+    });
+  }
+  for (auto& t : runs) t.join();
+  const double expected = ParallelEvaluator(*shared, 1).Evaluate({middle}, 0, 0)[0].fitness;
+  EXPECT_EQ(shared->Clone()->Evaluate(middle, 7).fitness, alone);
+  for (int r = 0; r < kRuns; ++r) {
+    EXPECT_EQ(fitness[r], expected) << r;
+    EXPECT_EQ(settings_seen[r], emitted) << r;
+  }
+  EXPECT_EQ(EmitYaml(shared->Settings()), emitted);
+}
+
 TEST(StudyParallelEvaluatorTest, HeartbeatReportsCompletedCounts) {
   const auto problem = MakeTestProblem("sphere", 2);
   ParallelEvaluator evaluator(*problem, 2);
   evaluator.set_eval_delay_ms(20);
   std::vector<int64_t> seen;
-  evaluator.set_progress([&](int64_t done, int64_t total) {
-    EXPECT_EQ(total, 10);
-    seen.push_back(done);
-  }, 0.01);
+  evaluator.set_progress(
+      [&](int64_t done, int64_t total) {
+        EXPECT_EQ(total, 10);
+        seen.push_back(done);
+      },
+      0.01);
   const auto records = evaluator.Evaluate(Points(10, 2, 1), 1, 0);
   ASSERT_EQ(records.size(), 10u);
   ASSERT_FALSE(seen.empty());  // 10 evals x 20 ms on 2 threads = 100 ms, beats every 10 ms
@@ -98,9 +138,8 @@ TEST(StudyProblemObjectiveTest, ReplayCacheServesMatchingPointsAndRejectsDiverge
   ProblemObjective objective(evaluator, 1, 0);
   objective.set_replay_cache(cache);
   std::vector<EvaluatedPoint> seen;
-  objective.set_on_batch([&](const std::vector<EvaluatedPoint>& b) {
-    seen.insert(seen.end(), b.begin(), b.end());
-  });
+  objective.set_on_batch(
+      [&](const std::vector<EvaluatedPoint>& b) { seen.insert(seen.end(), b.begin(), b.end()); });
   // A batch straddling the end of the cache: two cached, one fresh.
   const auto f = objective.EvaluateBatch({{1, 1}, {2, 2}, {3, 0}});
   EXPECT_EQ(f, (std::vector<double>{123.0, 456.0, 9.0}));
@@ -131,7 +170,7 @@ TEST(StudyProblemObjectiveTest, ResidualsAreTheProblemsOwn) {
   ASSERT_EQ(b.objectives.size(), 1u);
   EXPECT_NEAR(sum, objective.EvaluateBatch({x})[0], 1e-9);
   EXPECT_NEAR(b.objectives[0], sum, 1e-9);  // for Rosenbrock the objective is sum r^2
-  EXPECT_EQ(objective.next_index(), 2);  // the residual evaluation counts as an evaluation
+  EXPECT_EQ(objective.next_index(), 2);     // the residual evaluation counts as an evaluation
 }
 
 }  // namespace
