@@ -39,7 +39,7 @@ install(TARGETS study RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # solve) include Simbody, MuJoCo or their neighbours: they stay in the tree, so no installed
 # header needs Simbody's (C++17-only, NDEBUG-sensitive) headers.
 set(WALKOPT_INTERNAL_HEADERS env/nao_system.h env/stepper.h env/mujoco_model.h
-    env/physics_engine.h env/servo_solver.h)
+    env/physics_engine.h env/servo_solver.h env/nao_engine.h env/simbody_library.h)
 foreach(folder env problems optimizers study/run study/walking study/benchmark study/cli)
   file(GLOB headers RELATIVE ${WALKOPT_SOURCE_DIR} CONFIGURE_DEPENDS
        ${WALKOPT_SOURCE_DIR}/${folder}/*.h)
