@@ -115,11 +115,19 @@ void SinusoidGait::Reset() {
 
 void SinusoidGait::StartSteady() {
   Reset();
-  const double hip_phase0 = oscillators_[kHipPitch].phase0;
-  for (auto& o : oscillators_) {
-    o.phase = WrapUnit(o.phase0 - hip_phase0);
-    o.ramp = 1.0;
+  // A running gait's joints do not keep their tau offsets from the hip: each wraps to 0 rather
+  // than to phase - 1, so at a cycle boundary their offsets are whole ticks. Running the
+  // oscillators to the hip's second wrap (every joint has wrapped once by then) gives exactly
+  // the phases the gait has at any later boundary; starting from the taus instead put some
+  // joints a tick out of step with the others, enough to make the robot fall.
+  const double dphase = tick_s_ / period_s_;
+  int hip_wraps = 0;
+  while (hip_wraps < 2) {
+    for (size_t i = 0; i < oscillators_.size(); ++i) {
+      if (oscillators_[i].Advance(dphase) && i == kHipPitch) ++hip_wraps;
+    }
   }
+  for (auto& o : oscillators_) o.ramp = 1.0;
 }
 
 std::vector<double> SinusoidGait::NextTargets(double torso_yaw, double lateral_offset,

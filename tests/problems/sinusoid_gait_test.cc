@@ -327,6 +327,37 @@ TEST(SinusoidGaitTest, PhasesOutsideUnitIntervalWrap) {
   }
 }
 
+// A gait library switches to a gait with StartSteady at the old gait's cycle boundary: the new
+// gait must then command exactly what it would at a boundary of its own steady walk. The taus
+// lie before and after the hip's and T is not a whole number of ticks, where each joint's wrap
+// to 0 moves it off its tau by part of a tick.
+TEST(SinusoidGaitTest, StartSteadyCommandsWhatTheRunningGaitDoesAtACycleBoundary) {
+  auto genes = Genes();
+  genes["T"] = 238.9;
+  genes["th"] = 0.0178;
+  genes["tj"] = 0.0959;
+  genes["ts"] = 0.6;
+  genes["Oa"] = 0.05;
+  genes["F"] = 0.1;
+  genes["Fb"] = 0.07;
+  genes["ta"] = 0.3;
+  SinusoidGait running(genes, kTick);
+  int boundaries = 0;
+  while (boundaries < 6) {
+    running.NextTargets();
+    if (running.cycle_ended()) ++boundaries;
+  }
+  SinusoidGait started(genes, kTick);
+  RunTicks(started, 7);  // mid-cycle: StartSteady must not depend on where it is called
+  started.StartSteady();
+  const auto expected = RunTicks(running, 25), got = RunTicks(started, 25);
+  for (int i = 0; i < 25; ++i) {
+    for (size_t j = 0; j < expected[i].size(); ++j) {
+      EXPECT_NEAR(got[i][j], expected[i][j], kTol) << "tick " << i << ", joint " << j;
+    }
+  }
+}
+
 TEST(SinusoidGaitTest, MissingGeneOrBadPeriodThrows) {
   auto genes = Genes();
   genes.erase("Cb");
