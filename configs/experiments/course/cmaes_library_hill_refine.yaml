@@ -1,0 +1,50 @@
+# The gait library on the hill course, second stage (docs/courses.md): CMA-ES from the first
+# stage's pick (configs/individuals/cmaes_library_hill_graded.yaml) with the flat gait's
+# posture and pitch loop freed too, 6 course runs per evaluation for reliability, smaller steps.
+# Run: bin/study run configs/experiments/course/cmaes_library_hill_refine.yaml
+study: cmaes_library_hill_refine
+seed: 101
+threads: 0                # all cores; results do not depend on it
+checkpoint_every: 1
+problem:
+  type: walking
+  runs: 6
+  terrain: {type: course, course: hill}
+  library:
+    flat: configs/individuals/cmaes_downhill_graded.yaml
+    up: configs/individuals/cmaes_ramp_pitch3.yaml
+  env: {servo_solve: coupled, integrator: {step: 0.001}}
+  episode:
+    control_tick: 0.025
+    time_limit: 40.0
+    fall_drop: 0.15
+  noise: {initial_joint_stddev: 0.01, target_stddev: 0.005, friction_rel_stddev: 0.05}
+  genome:
+    - {name: Su, lower: 0.0, upper: 0.1}      # rad of sensed slope that starts the up gait
+    - {name: Sf, lower: 0.0, upper: 0.08}     # under which the up gait hands back to flat
+    - {name: Sb, lower: 0.0, upper: 1.5}      # blend time (s)
+    - {name: Sc, lower: 1.0, upper: 3.0}      # cycles the sensed terrain must persist
+    - {name: Zf, lower: -0.06, upper: 0.04}   # the flat gait's reading on flat ground
+    - {name: Oc, lower: -1.0, upper: 0.0}     # the flat gait's hip pitch neutral ...
+    - {name: Ky, lower: -3.0, upper: 3.0}     # ... heading loop
+    - {name: Kl, lower: -3.0, upper: 3.0}     # ... pull back to the start line
+    - {name: Kp, lower: -2.0, upper: 2.0}     # ... pitch loop
+    - {name: Pr, lower: -0.3, upper: 0.3}
+    - {name: Oa, lower: -0.3, upper: 0.3}     # ... ankle lean
+    - {name: up.T, lower: 200, upper: 600}
+    - {name: up.A, lower: -1.0, upper: -0.2}
+    - {name: up.B, lower: -0.4, upper: 0.0}
+    - {name: up.Oc, lower: -1.0, upper: 0.0}
+    - {name: up.C, lower: 0.0, upper: 3.1}
+    - {name: up.Oj, lower: 0.0, upper: 2.0}
+    - {name: up.Ky, lower: -3.0, upper: 3.0}
+    - {name: up.Cb, lower: 0.0, upper: 1.0}
+    - {name: up.Kp, lower: -2.0, upper: 2.0}
+    - {name: up.Pr, lower: -0.3, upper: 0.3}
+optimizer:
+  name: cmaes
+  start: configs/individuals/cmaes_library_hill_graded.yaml
+  params: {sigma0: 0.03}
+budget:
+  max_evaluations: 480
+rescore: {top: 5, runs: 10}
