@@ -121,7 +121,9 @@ void SinusoidGait::StartSteady() {
   // the phases the gait has at any later boundary; starting from the taus instead put some
   // joints a tick out of step with the others, enough to make the robot fall.
   const double dphase = tick_s_ / period_s_;
-  int hip_wraps = 0;
+  // A period of over a million ticks (T past hours) would take that many steps, or never wrap
+  // once dphase is below the phase's rounding: such a gait keeps its start phases.
+  int hip_wraps = dphase < 1e-6 ? 2 : 0;
   while (hip_wraps < 2) {
     for (size_t i = 0; i < oscillators_.size(); ++i) {
       if (oscillators_[i].Advance(dphase) && i == kHipPitch) ++hip_wraps;

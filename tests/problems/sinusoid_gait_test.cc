@@ -358,6 +358,14 @@ TEST(SinusoidGaitTest, StartSteadyCommandsWhatTheRunningGaitDoesAtACycleBoundary
   }
 }
 
+TEST(SinusoidGaitTest, StartSteadyReturnsForAnAbsurdlyLongPeriod) {
+  auto genes = Genes();
+  genes["T"] = 1e300;  // finite and positive, so accepted; no oscillator would ever wrap
+  SinusoidGait gait(genes, kTick);
+  gait.StartSteady();
+  for (const double target : RunTicks(gait, 2)[1]) EXPECT_TRUE(std::isfinite(target));
+}
+
 TEST(SinusoidGaitTest, MissingGeneOrBadPeriodThrows) {
   auto genes = Genes();
   genes.erase("Cb");
