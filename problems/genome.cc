@@ -120,6 +120,9 @@ GenomeSpec GenomeSpec::PaperDefault() {
             "pitch feedback gain: both ankle pitch targets + Kp (pitch - Pr), pitch = torso "
             "pitch (rad, > 0 forward) filtered over a gait cycle; 0 = no pitch loop"),
       Fixed("Pr", 0.0, "reference torso pitch of the pitch loop (rad)"),
+      Fixed("Kd", 0.0,
+            "pitch rate gain: the ankle correction + Kd x the torso pitch's rate (rad/s), "
+            "low-passed over 25 ms; 0 = none"),
       // Beyond the paper (whose ankles only keep the feet parallel to the torso): an ankle
       // pitch sinusoid added to that compensation.
       Fixed("Oa", 0.0, "ankle pitch offset added to the foot-parallel angle (rad; > 0 toes down)"),

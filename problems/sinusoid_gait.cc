@@ -50,9 +50,11 @@ SinusoidGait::SinusoidGait(const std::map<std::string, double>& genes, double co
   if (auto it = genes.find("Kl"); it != genes.end()) lateral_gain_ = it->second;
   if (auto it = genes.find("Kp"); it != genes.end()) pitch_gain_ = it->second;
   if (auto it = genes.find("Pr"); it != genes.end()) pitch_reference_ = it->second;
+  if (auto it = genes.find("Kd"); it != genes.end()) pitch_rate_gain_ = it->second;
   if (!std::isfinite(heading_gain_) || !std::isfinite(lateral_gain_) ||
-      !std::isfinite(pitch_gain_) || !std::isfinite(pitch_reference_)) {
-    throw std::invalid_argument("sinusoid gait: genes Ky, Kl, Kp and Pr must be finite");
+      !std::isfinite(pitch_gain_) || !std::isfinite(pitch_reference_) ||
+      !std::isfinite(pitch_rate_gain_)) {
+    throw std::invalid_argument("sinusoid gait: genes Ky, Kl, Kp, Pr and Kd must be finite");
   }
   if (!(period_s_ > 0) || !std::isfinite(period_s_)) {
     throw std::invalid_argument("sinusoid gait: gene T must be a positive period in ms");
@@ -109,7 +111,7 @@ void SinusoidGait::Reset() {
   tick_ = 0;
   steer_ = yaw_sum_ = 0.0;
   yaw_count_ = 0;
-  pitch_filtered_ = 0.0;
+  pitch_filtered_ = pitch_last_ = pitch_rate_ = 0.0;
   pitch_started_ = false;
 }
 
@@ -138,15 +140,19 @@ std::vector<double> SinusoidGait::NextTargets(double torso_yaw, double lateral_o
   targets.reserve(JointNames().size());
   const double steer = steer_;
   double ankle_correction = 0.0;
-  if (pitch_gain_ != 0.0) {
+  if (pitch_gain_ != 0.0 || pitch_rate_gain_ != 0.0) {
     if (!pitch_started_) {
       pitch_filtered_ = torso_pitch;
       pitch_started_ = true;
     } else {
       pitch_filtered_ += std::min(1.0, tick_s_ / period_s_) * (torso_pitch - pitch_filtered_);
+      const double rate = (torso_pitch - pitch_last_) / tick_s_;
+      pitch_rate_ += tick_s_ / (tick_s_ + kPitchRateTau) * (rate - pitch_rate_);
     }
-    ankle_correction = std::clamp(pitch_gain_ * (pitch_filtered_ - pitch_reference_),
-                                  -kMaxPitchCorrection, kMaxPitchCorrection);
+    pitch_last_ = torso_pitch;
+    ankle_correction = std::clamp(
+        pitch_gain_ * (pitch_filtered_ - pitch_reference_) + pitch_rate_gain_ * pitch_rate_,
+        -kMaxPitchCorrection, kMaxPitchCorrection);
   }
   for (int side = 0; side < 2; ++side) {
     const Oscillator* o = &oscillators_[side * kPerSide];

@@ -25,6 +25,9 @@ namespace walkopt {
 // get Kp (pitch - Pr), pitch the torso pitch (rad, > 0 leaning forward) low-pass filtered with
 // a time constant of one gait cycle, so a robot tipping back as it meets a slope leans its
 // feet against it; the correction is kept within +-kMaxPitchCorrection.
+// Gene Kd (default 0) adds the pitch's rate to that correction, Kd x (rad/s), the rate taken
+// tick to tick and low-passed over kPitchRateTau: the cycle-long filter of Kp answers a slope,
+// too slowly for a push or the servo noise within a step.
 // yaw is the torso yaw averaged over the last gait cycle, taken when the left hip's phase wraps
 // (the torso sways in yaw within every step; feeding that back would shake the gait), so a
 // factor changes only where both hips' sines are zero and the targets never jump.
@@ -41,10 +44,12 @@ class SinusoidGait {
   void Reset();
   // Targets for the current tick (before any joint-limit clamp), then advances the phases.
   // `torso_yaw` (rad, about the vertical) and `lateral_offset` (m, the torso's dy since the
-  // start) are only read when Ky != 0, `torso_pitch` (rad) only when Kp != 0.
+  // start) are only read when Ky != 0, `torso_pitch` (rad) only when Kp or Kd != 0.
   std::vector<double> NextTargets(double torso_yaw = 0.0, double lateral_offset = 0.0,
                                   double torso_pitch = 0.0);
-  bool uses_feedback() const { return heading_gain_ != 0.0 || pitch_gain_ != 0.0; }
+  bool uses_feedback() const {
+    return heading_gain_ != 0.0 || pitch_gain_ != 0.0 || pitch_rate_gain_ != 0.0;
+  }
   // Whether the last NextTargets ended a gait cycle (the left hip pitch's phase wrapped).
   bool cycle_ended() const { return cycle_ended_; }
   // Restarts the gait at the start of a cycle (left hip pitch at phase 0, every joint at its
@@ -52,6 +57,7 @@ class SinusoidGait {
   // library switches to it at the previous gait's cycle boundary (problems/gait_library.h).
   void StartSteady();
   static constexpr double kMaxPitchCorrection = 0.3;  // rad
+  static constexpr double kPitchRateTau = 0.025;      // s
   double time() const;                                // time of the next tick (s)
 
  private:
@@ -74,6 +80,9 @@ class SinusoidGait {
   double pitch_reference_ = 0.0;
   double pitch_filtered_ = 0.0;
   bool pitch_started_ = false;  // the filter starts at the first pitch read
+  double pitch_rate_gain_ = 0.0;
+  double pitch_last_ = 0.0;  // the pitch read at the previous tick, once pitch_started_
+  double pitch_rate_ = 0.0;  // rad/s, filtered
   int tick_ = 0;
   bool cycle_ended_ = false;
 };

@@ -262,6 +262,33 @@ TEST(SinusoidGaitTest, PitchLoopAddsAFilteredCorrectionToBothAnkles) {
   EXPECT_THROW(SinusoidGait(genes, kTick), std::invalid_argument);
 }
 
+TEST(SinusoidGaitTest, PitchRateGainAddsTheFilteredRateToBothAnkles) {
+  std::map<std::string, double> genes = Genes();
+  genes["Kd"] = 0.01;
+  SinusoidGait loop(genes, kTick);
+  EXPECT_TRUE(loop.uses_feedback());  // Kd alone reads the pitch
+  SinusoidGait reference(Genes(), kTick);
+  const auto plain = RunTicks(reference, 12);
+  // A step of 0.1 rad after the first tick: 4 rad/s for one tick, low-passed with weight
+  // a = tick / (tick + 25 ms) per tick, then decaying by (1 - a) while the pitch holds.
+  const double a = kTick / (kTick + SinusoidGait::kPitchRateTau);
+  for (int k = 0; k < 12; ++k) {
+    const auto t = loop.NextTargets(0.0, 0.0, k == 0 ? 0.1 : 0.2);
+    const double rate = k == 0 ? 0.0 : a * (0.1 / kTick) * std::pow(1 - a, k - 1);
+    EXPECT_NEAR(t[kLAnklePitch], plain[k][kLAnklePitch] + 0.01 * rate, kTol) << k;
+    EXPECT_NEAR(t[kRAnklePitch], plain[k][kRAnklePitch] + 0.01 * rate, kTol) << k;
+    EXPECT_EQ(t[kLHipPitch], plain[k][kLHipPitch]);
+  }
+  // A restart forgets the last pitch: no rate from the jump to the first pitch read after it.
+  loop.StartSteady();
+  SinusoidGait steady(Genes(), kTick);
+  steady.StartSteady();
+  EXPECT_EQ(loop.NextTargets(0.0, 0.0, -0.5)[kLAnklePitch],
+            steady.NextTargets(0.0, 0.0, -0.5)[kLAnklePitch]);
+  genes["Kd"] = std::nan("");
+  EXPECT_THROW(SinusoidGait(genes, kTick), std::invalid_argument);
+}
+
 TEST(SinusoidGaitTest, HipRollMirroredOnTheRight) {
   SinusoidGait gait(Genes(), kTick);
   const auto t = RunTicks(gait, 50);
