@@ -134,7 +134,7 @@ std::vector<double> GaitLibrary::NextTargets(const GaitSenses& s) {
     ++slope_count_;
   }
   auto run = [&s](SinusoidGait& gait) {
-    return gait.NextTargets(s.torso_yaw, s.lateral_offset, s.torso_pitch);
+    return gait.NextTargets(s.torso_yaw, s.lateral_offset, s.torso_pitch, s.torso_roll);
   };
   std::vector<double> targets = run(*gaits_[active_]);
   if (previous_ >= 0) {

@@ -15,6 +15,7 @@ struct GaitSenses {
   double torso_yaw = 0;       // rad
   double lateral_offset = 0;  // m, the torso's dy since the start
   double torso_pitch = 0;     // rad, > 0 leaning forward
+  double torso_roll = 0;      // rad, > 0 leaning right
   // Pitch (rad, > 0 toes down) of the foot bearing the robot's weight, from the torso pitch
   // and that leg's hip, knee and ankle pitch angles; valid only when `stance`.
   double stance_foot_pitch = 0;

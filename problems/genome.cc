@@ -123,6 +123,9 @@ GenomeSpec GenomeSpec::PaperDefault() {
       Fixed("Kd", 0.0,
             "pitch rate gain: the ankle correction + Kd x the torso pitch's rate (rad/s), "
             "low-passed over 25 ms; 0 = none"),
+      Fixed("Kr", 0.0,
+            "roll rate gain: both ankle roll targets + Kr x the torso roll's rate (rad/s, > 0 "
+            "leaning right), low-passed over 25 ms, within +-0.1 rad; 0 = none"),
       // Beyond the paper (whose ankles only keep the feet parallel to the torso): an ankle
       // pitch sinusoid added to that compensation.
       Fixed("Oa", 0.0, "ankle pitch offset added to the foot-parallel angle (rad; > 0 toes down)"),

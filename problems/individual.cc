@@ -87,7 +87,7 @@ Individual LoadIndividual(const std::string& file) {
     // written before them are the gaits they always were (Ky = 0 is the open-loop gait).
     static const std::map<std::string, double> kLaterGenes = {
         {"Ky", 0.0}, {"Kl", 0.0}, {"Oa", 0.0}, {"F", 0.0}, {"Fb", 0.0},
-        {"ta", 0.0}, {"Kp", 0.0}, {"Pr", 0.0}, {"Kd", 0.0}};
+        {"ta", 0.0}, {"Kp", 0.0}, {"Pr", 0.0}, {"Kd", 0.0}, {"Kr", 0.0}};
     for (const auto& [name, value] : kLaterGenes) {
       for (const char* prefix : {"", "up.", "down."}) {
         if (Contains(known, prefix + name)) ind.genes.emplace(prefix + name, value);

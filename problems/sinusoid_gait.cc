@@ -51,10 +51,11 @@ SinusoidGait::SinusoidGait(const std::map<std::string, double>& genes, double co
   if (auto it = genes.find("Kp"); it != genes.end()) pitch_gain_ = it->second;
   if (auto it = genes.find("Pr"); it != genes.end()) pitch_reference_ = it->second;
   if (auto it = genes.find("Kd"); it != genes.end()) pitch_rate_gain_ = it->second;
+  if (auto it = genes.find("Kr"); it != genes.end()) roll_rate_gain_ = it->second;
   if (!std::isfinite(heading_gain_) || !std::isfinite(lateral_gain_) ||
       !std::isfinite(pitch_gain_) || !std::isfinite(pitch_reference_) ||
-      !std::isfinite(pitch_rate_gain_)) {
-    throw std::invalid_argument("sinusoid gait: genes Ky, Kl, Kp, Pr and Kd must be finite");
+      !std::isfinite(pitch_rate_gain_) || !std::isfinite(roll_rate_gain_)) {
+    throw std::invalid_argument("sinusoid gait: genes Ky, Kl, Kp, Pr, Kd and Kr must be finite");
   }
   if (!(period_s_ > 0) || !std::isfinite(period_s_)) {
     throw std::invalid_argument("sinusoid gait: gene T must be a positive period in ms");
@@ -113,6 +114,8 @@ void SinusoidGait::Reset() {
   yaw_count_ = 0;
   pitch_filtered_ = pitch_last_ = pitch_rate_ = 0.0;
   pitch_started_ = false;
+  roll_last_ = roll_rate_ = 0.0;
+  roll_started_ = false;
 }
 
 void SinusoidGait::StartSteady() {
@@ -134,26 +137,40 @@ void SinusoidGait::StartSteady() {
   for (auto& o : oscillators_) o.ramp = 1.0;
 }
 
+double SinusoidGait::PitchCorrection(double torso_pitch) {
+  if (pitch_gain_ == 0.0 && pitch_rate_gain_ == 0.0) return 0.0;
+  if (!pitch_started_) {
+    pitch_filtered_ = torso_pitch;
+    pitch_started_ = true;
+  } else {
+    pitch_filtered_ += std::min(1.0, tick_s_ / period_s_) * (torso_pitch - pitch_filtered_);
+    const double rate = (torso_pitch - pitch_last_) / tick_s_;
+    pitch_rate_ += tick_s_ / (tick_s_ + kPitchRateTau) * (rate - pitch_rate_);
+  }
+  pitch_last_ = torso_pitch;
+  return std::clamp(
+      pitch_gain_ * (pitch_filtered_ - pitch_reference_) + pitch_rate_gain_ * pitch_rate_,
+      -kMaxPitchCorrection, kMaxPitchCorrection);
+}
+
+double SinusoidGait::RollCorrection(double torso_roll) {
+  if (roll_rate_gain_ == 0.0) return 0.0;
+  if (roll_started_) {
+    const double rate = (torso_roll - roll_last_) / tick_s_;
+    roll_rate_ += tick_s_ / (tick_s_ + kPitchRateTau) * (rate - roll_rate_);
+  }
+  roll_started_ = true;
+  roll_last_ = torso_roll;
+  return std::clamp(roll_rate_gain_ * roll_rate_, -kMaxRollCorrection, kMaxRollCorrection);
+}
+
 std::vector<double> SinusoidGait::NextTargets(double torso_yaw, double lateral_offset,
-                                              double torso_pitch) {
+                                              double torso_pitch, double torso_roll) {
   std::vector<double> targets;
   targets.reserve(JointNames().size());
   const double steer = steer_;
-  double ankle_correction = 0.0;
-  if (pitch_gain_ != 0.0 || pitch_rate_gain_ != 0.0) {
-    if (!pitch_started_) {
-      pitch_filtered_ = torso_pitch;
-      pitch_started_ = true;
-    } else {
-      pitch_filtered_ += std::min(1.0, tick_s_ / period_s_) * (torso_pitch - pitch_filtered_);
-      const double rate = (torso_pitch - pitch_last_) / tick_s_;
-      pitch_rate_ += tick_s_ / (tick_s_ + kPitchRateTau) * (rate - pitch_rate_);
-    }
-    pitch_last_ = torso_pitch;
-    ankle_correction = std::clamp(
-        pitch_gain_ * (pitch_filtered_ - pitch_reference_) + pitch_rate_gain_ * pitch_rate_,
-        -kMaxPitchCorrection, kMaxPitchCorrection);
-  }
+  const double ankle_correction = PitchCorrection(torso_pitch);
+  const double roll_correction = RollCorrection(torso_roll);
   for (int side = 0; side < 2; ++side) {
     const Oscillator* o = &oscillators_[side * kPerSide];
     const double hip_roll = o[kHipRoll].Angle();
@@ -169,7 +186,7 @@ std::vector<double> SinusoidGait::NextTargets(double torso_yaw, double lateral_o
     // Ankles compensate the commanded hip and knee so the foot stays parallel to the torso;
     // beyond the paper, genes Oa, F, Fb, ta add an ankle pitch sinusoid (a push-off).
     targets.push_back(-(hip_pitch + knee) + o[kAnkle].Angle() + ankle_correction);
-    targets.push_back(-hip_roll);
+    targets.push_back(-hip_roll + roll_correction);
   }
   targets.push_back(oscillators_[kShoulder].Angle());
   targets.push_back(oscillators_[kPerSide + kShoulder].Angle());

@@ -28,6 +28,9 @@ namespace walkopt {
 // Gene Kd (default 0) adds the pitch's rate to that correction, Kd x (rad/s), the rate taken
 // tick to tick and low-passed over kPitchRateTau: the cycle-long filter of Kp answers a slope,
 // too slowly for a push or the servo noise within a step.
+// Gene Kr (default 0) is its sideways twin: both ankle roll targets get Kr x the torso roll's
+// rate (rad/s, roll > 0 leaning right), taken and low-passed the same way, within
+// +-kMaxRollCorrection.
 // yaw is the torso yaw averaged over the last gait cycle, taken when the left hip's phase wraps
 // (the torso sways in yaw within every step; feeding that back would shake the gait), so a
 // factor changes only where both hips' sines are zero and the targets never jump.
@@ -44,11 +47,13 @@ class SinusoidGait {
   void Reset();
   // Targets for the current tick (before any joint-limit clamp), then advances the phases.
   // `torso_yaw` (rad, about the vertical) and `lateral_offset` (m, the torso's dy since the
-  // start) are only read when Ky != 0, `torso_pitch` (rad) only when Kp or Kd != 0.
+  // start) are only read when Ky != 0, `torso_pitch` (rad) only when Kp or Kd != 0,
+  // `torso_roll` (rad) only when Kr != 0.
   std::vector<double> NextTargets(double torso_yaw = 0.0, double lateral_offset = 0.0,
-                                  double torso_pitch = 0.0);
+                                  double torso_pitch = 0.0, double torso_roll = 0.0);
   bool uses_feedback() const {
-    return heading_gain_ != 0.0 || pitch_gain_ != 0.0 || pitch_rate_gain_ != 0.0;
+    return heading_gain_ != 0.0 || pitch_gain_ != 0.0 || pitch_rate_gain_ != 0.0 ||
+           roll_rate_gain_ != 0.0;
   }
   // Whether the last NextTargets ended a gait cycle (the left hip pitch's phase wrapped).
   bool cycle_ended() const { return cycle_ended_; }
@@ -57,7 +62,8 @@ class SinusoidGait {
   // library switches to it at the previous gait's cycle boundary (problems/gait_library.h).
   void StartSteady();
   static constexpr double kMaxPitchCorrection = 0.3;  // rad
-  static constexpr double kPitchRateTau = 0.025;      // s
+  static constexpr double kPitchRateTau = 0.025;      // s, also the roll rate's
+  static constexpr double kMaxRollCorrection = 0.1;   // rad; the ankle roll's range is ~1.2
   double time() const;                                // time of the next tick (s)
 
  private:
@@ -83,6 +89,13 @@ class SinusoidGait {
   double pitch_rate_gain_ = 0.0;
   double pitch_last_ = 0.0;  // the pitch read at the previous tick, once pitch_started_
   double pitch_rate_ = 0.0;  // rad/s, filtered
+  double roll_rate_gain_ = 0.0;
+  bool roll_started_ = false;
+  double roll_last_ = 0.0;
+  double roll_rate_ = 0.0;  // rad/s, filtered
+  // The loops' ankle corrections for this tick (0 when their gains are), their filters advanced.
+  double PitchCorrection(double torso_pitch);
+  double RollCorrection(double torso_roll);
   int tick_ = 0;
   bool cycle_ended_ = false;
 };

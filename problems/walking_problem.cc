@@ -162,6 +162,13 @@ double TorsoPitch(const std::vector<double>& observation) {
   return std::asin(std::clamp(2.0 * (w * y - z * x), -1.0, 1.0));
 }
 
+// Roll (rad, about the torso's own forward axis; > 0 leaning right): the last angle of the
+// z-y-x sequence.
+double TorsoRoll(const std::vector<double>& observation) {
+  const double w = observation[3], x = observation[4], y = observation[5], z = observation[6];
+  return std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
+}
+
 }  // namespace
 
 WalkingEnv* WalkingProblem::env() { return walking_env_.get(); }
@@ -215,6 +222,7 @@ GaitSenses ReadSenses(const std::vector<double>& o, const SenseIndex& at, const 
   s.torso_yaw = TorsoYaw(o);
   s.lateral_offset = env.dy();
   s.torso_pitch = TorsoPitch(o);
+  s.torso_roll = TorsoRoll(o);
   const double left = o[at.force[0]], right = o[at.force[1]];
   const int foot = left >= right ? 0 : 1;
   const double load = std::max(left, right), total = left + right;
@@ -283,7 +291,8 @@ RunRecord WalkingProblem::RunEpisodeIn(WalkingEnv& env, const std::map<std::stri
     const std::vector<double> targets =
         gaits ? gaits->NextTargets(ReadSenses(observation, *senses, env))
         : gait.uses_feedback()
-            ? gait.NextTargets(TorsoYaw(observation), env.dy(), TorsoPitch(observation))
+            ? gait.NextTargets(TorsoYaw(observation), env.dy(), TorsoPitch(observation),
+                             TorsoRoll(observation))
             : gait.NextTargets();
     if (gaits && gaits->switches().size() > switches.size()) {
       const GaitLibrary::Switch& w = gaits->switches().back();

@@ -118,10 +118,11 @@ void BindGait(py::module_& m) {
       .def("reset", &SinusoidGait::Reset)
       .def(
           "next_targets",
-          [](SinusoidGait& g, double yaw, double dy, double pitch) {
-            return ToArray(g.NextTargets(yaw, dy, pitch));
+          [](SinusoidGait& g, double yaw, double dy, double pitch, double roll) {
+            return ToArray(g.NextTargets(yaw, dy, pitch, roll));
           },
-          py::arg("torso_yaw") = 0.0, py::arg("lateral_offset") = 0.0, py::arg("torso_pitch") = 0.0)
+          py::arg("torso_yaw") = 0.0, py::arg("lateral_offset") = 0.0, py::arg("torso_pitch") = 0.0,
+          py::arg("torso_roll") = 0.0)
       .def_property_readonly("uses_feedback", &SinusoidGait::uses_feedback);
 }
 

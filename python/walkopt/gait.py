@@ -22,6 +22,12 @@ def torso_pitch(obs):
     return math.asin(min(1.0, max(-1.0, 2.0 * (w * y - z * x))))
 
 
+def torso_roll(obs):
+    """Roll (rad, > 0 leaning right) of the same quaternion."""
+    w, x, y, z = obs[3], obs[4], obs[5], obs[6]
+    return math.atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
+
+
 class GaitController:
     """Targets of a gene map (every gene by name, e.g. an individual file's `genes`) for
     the env's actuated joints; joints the gait does not drive hold their pose."""
@@ -54,7 +60,8 @@ class GaitController:
 
     def __call__(self, obs, info):
         if self.gait.uses_feedback:
-            targets = self.gait.next_targets(torso_yaw(obs), info["dy"], torso_pitch(obs))
+            targets = self.gait.next_targets(torso_yaw(obs), info["dy"], torso_pitch(obs),
+                                             torso_roll(obs))
         else:
             targets = self.gait.next_targets()
         if self._direct:

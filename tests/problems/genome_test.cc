@@ -40,7 +40,7 @@ TEST(GenomeSpecTest, PaperDefaultHasTheAuthorsFreeGenesInOrder) {
             (std::vector<double>{200, -1.0, -0.4, -0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0}));
   EXPECT_EQ(spec.FreeUpper(),
             (std::vector<double>{600, -0.2, 0.0, 0.0, 3.1, 2.0, 0.5, 1.0, 1.0, 0.5}));
-  ASSERT_EQ(spec.genes().size(), 25u);
+  ASSERT_EQ(spec.genes().size(), 26u);
   EXPECT_EQ(*Gene(spec, "th").fixed, 0.0);
   EXPECT_EQ(*Gene(spec, "Os").fixed, 1.57);
   EXPECT_EQ(*Gene(spec, "ts").fixed, 0.0);
@@ -50,6 +50,7 @@ TEST(GenomeSpecTest, PaperDefaultHasTheAuthorsFreeGenesInOrder) {
   EXPECT_EQ(*Gene(spec, "Ky").fixed, 0.0);  // beyond the paper: heading loop, off
   EXPECT_EQ(*Gene(spec, "Kp").fixed, 0.0);  // beyond the paper: pitch loop, off
   EXPECT_EQ(*Gene(spec, "Kd").fixed, 0.0);  // ... and its rate term, off
+  EXPECT_EQ(*Gene(spec, "Kr").fixed, 0.0);  // ... and the roll rate's
   EXPECT_EQ(*Gene(spec, "Kl").fixed, 0.0);
   for (const auto& g : spec.genes()) EXPECT_FALSE(g.description.empty()) << g.name;
   EXPECT_NE(Gene(spec, "ts").description.find("0.5"), std::string::npos);
@@ -87,7 +88,7 @@ TEST(GenomeSpecTest, ExpandFillsFixedGenesAndCompressInverts) {
   const GenomeSpec spec = GenomeSpec::PaperDefault();
   const std::vector<double> free = {300, -0.5, -0.1, -0.2, 1.5, 0.6, 0.1, 0.3, 0.2, 0.05};
   const auto genes = spec.Expand(free);
-  ASSERT_EQ(genes.size(), 25u);
+  ASSERT_EQ(genes.size(), 26u);
   EXPECT_EQ(genes.at("T"), 300);
   EXPECT_EQ(genes.at("E"), 0.05);
   EXPECT_EQ(genes.at("Os"), 1.57);

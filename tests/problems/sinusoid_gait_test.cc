@@ -289,6 +289,43 @@ TEST(SinusoidGaitTest, PitchRateGainAddsTheFilteredRateToBothAnkles) {
   EXPECT_THROW(SinusoidGait(genes, kTick), std::invalid_argument);
 }
 
+TEST(SinusoidGaitTest, RollRateGainAddsTheFilteredRateToBothAnkleRolls) {
+  std::map<std::string, double> genes = Genes();
+  genes["Kr"] = 0.01;
+  SinusoidGait loop(genes, kTick);
+  EXPECT_TRUE(loop.uses_feedback());  // Kr alone reads the roll
+  SinusoidGait reference(Genes(), kTick);
+  const auto plain = RunTicks(reference, 12);
+  // The roll steps by 0.1 rad after the first tick, as the pitch does in the Kd test; the
+  // pitch moves too, and Kr's correction must not take it in.
+  const double a = kTick / (kTick + SinusoidGait::kPitchRateTau);
+  for (int k = 0; k < 12; ++k) {
+    const double roll = k == 0 ? 0.1 : 0.2;
+    const auto t = loop.NextTargets(0.0, 0.0, roll, roll);
+    const double rate = k == 0 ? 0.0 : a * (0.1 / kTick) * std::pow(1 - a, k - 1);
+    EXPECT_NEAR(t[kLAnkleRoll], plain[k][kLAnkleRoll] + 0.01 * rate, kTol) << k;
+    EXPECT_NEAR(t[kRAnkleRoll], plain[k][kRAnkleRoll] + 0.01 * rate, kTol) << k;
+    EXPECT_EQ(t[kLAnklePitch], plain[k][kLAnklePitch]);
+    EXPECT_EQ(t[kLHipRoll], plain[k][kLHipRoll]);
+  }
+  // A roll rate of 20 rad/s held for a second asks for 0.2 rad: clamped.
+  SinusoidGait strong(genes, kTick);
+  std::vector<double> t;
+  for (int k = 0; k < 40; ++k) t = strong.NextTargets(0.0, 0.0, 0.0, 0.5 * k);
+  SinusoidGait reference40(Genes(), kTick);
+  const auto plain40 = RunTicks(reference40, 40);
+  EXPECT_NEAR(t[kLAnkleRoll], plain40[39][kLAnkleRoll] + SinusoidGait::kMaxRollCorrection, kTol);
+  EXPECT_NEAR(t[kRAnkleRoll], plain40[39][kRAnkleRoll] + SinusoidGait::kMaxRollCorrection, kTol);
+  // A restart forgets the last roll.
+  loop.StartSteady();
+  SinusoidGait steady(Genes(), kTick);
+  steady.StartSteady();
+  EXPECT_EQ(loop.NextTargets(0.0, 0.0, 0.0, -0.5)[kLAnkleRoll],
+            steady.NextTargets(0.0, 0.0, 0.0, -0.5)[kLAnkleRoll]);
+  genes["Kr"] = std::nan("");
+  EXPECT_THROW(SinusoidGait(genes, kTick), std::invalid_argument);
+}
+
 TEST(SinusoidGaitTest, HipRollMirroredOnTheRight) {
   SinusoidGait gait(Genes(), kTick);
   const auto t = RunTicks(gait, 50);

@@ -109,6 +109,19 @@ def test_python_gait_loop_matches_cpp_episode(robust_genes):
     assert run.dx > 0.3  # it walks
 
 
+def test_python_gait_loop_matches_cpp_episode_with_rate_terms(robust_genes):
+    """The pitch and roll rate terms read the torso attitude the same way in both loops."""
+    individual = source_path("configs", "individuals", "cmaes_flat_robust.yaml")
+    overrides = {"episode": {"time_limit": 2.0}}
+    env = walkopt.WalkingEnv(individual, **overrides)
+    problem = walkopt.WalkingProblem(individual, **overrides)
+    genes = dict(robust_genes, Kd=0.01, Kr=0.015)
+    info = walkopt.run_gait_episode(env, genes, 7)
+    run = problem.run_episode(genes, 7)
+    assert info["score"] == run.score and info["dy"] == run.dy
+    assert run.score != problem.run_episode(robust_genes, 7).score  # the terms act
+
+
 def test_render_returns_pose_recording(short_episode):
     env = walkopt.WalkingEnv(render_mode="poses", **short_episode)
     obs, _ = env.reset(seed=2)
