@@ -112,10 +112,10 @@ void SinusoidGait::Reset() {
   tick_ = 0;
   steer_ = yaw_sum_ = 0.0;
   yaw_count_ = 0;
-  pitch_filtered_ = pitch_last_ = pitch_rate_ = 0.0;
+  pitch_filtered_ = 0.0;
   pitch_started_ = false;
-  roll_last_ = roll_rate_ = 0.0;
-  roll_started_ = false;
+  pitch_rate_.Restart();
+  roll_rate_.Restart();
 }
 
 void SinusoidGait::StartSteady() {
@@ -137,6 +137,13 @@ void SinusoidGait::StartSteady() {
   for (auto& o : oscillators_) o.ramp = 1.0;
 }
 
+double SinusoidGait::RateFilter::Update(double angle, double tick_s) {
+  if (started) rate += tick_s / (tick_s + kPitchRateTau) * ((angle - last) / tick_s - rate);
+  started = true;
+  last = angle;
+  return rate;
+}
+
 double SinusoidGait::PitchCorrection(double torso_pitch) {
   if (pitch_gain_ == 0.0 && pitch_rate_gain_ == 0.0) return 0.0;
   if (!pitch_started_) {
@@ -144,24 +151,16 @@ double SinusoidGait::PitchCorrection(double torso_pitch) {
     pitch_started_ = true;
   } else {
     pitch_filtered_ += std::min(1.0, tick_s_ / period_s_) * (torso_pitch - pitch_filtered_);
-    const double rate = (torso_pitch - pitch_last_) / tick_s_;
-    pitch_rate_ += tick_s_ / (tick_s_ + kPitchRateTau) * (rate - pitch_rate_);
   }
-  pitch_last_ = torso_pitch;
-  return std::clamp(
-      pitch_gain_ * (pitch_filtered_ - pitch_reference_) + pitch_rate_gain_ * pitch_rate_,
-      -kMaxPitchCorrection, kMaxPitchCorrection);
+  const double rate = pitch_rate_.Update(torso_pitch, tick_s_);
+  return std::clamp(pitch_gain_ * (pitch_filtered_ - pitch_reference_) + pitch_rate_gain_ * rate,
+                    -kMaxPitchCorrection, kMaxPitchCorrection);
 }
 
 double SinusoidGait::RollCorrection(double torso_roll) {
   if (roll_rate_gain_ == 0.0) return 0.0;
-  if (roll_started_) {
-    const double rate = (torso_roll - roll_last_) / tick_s_;
-    roll_rate_ += tick_s_ / (tick_s_ + kPitchRateTau) * (rate - roll_rate_);
-  }
-  roll_started_ = true;
-  roll_last_ = torso_roll;
-  return std::clamp(roll_rate_gain_ * roll_rate_, -kMaxRollCorrection, kMaxRollCorrection);
+  return std::clamp(roll_rate_gain_ * roll_rate_.Update(torso_roll, tick_s_), -kMaxRollCorrection,
+                    kMaxRollCorrection);
 }
 
 std::vector<double> SinusoidGait::NextTargets(double torso_yaw, double lateral_offset,

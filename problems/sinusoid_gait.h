@@ -86,13 +86,19 @@ class SinusoidGait {
   double pitch_reference_ = 0.0;
   double pitch_filtered_ = 0.0;
   bool pitch_started_ = false;  // the filter starts at the first pitch read
+  // An angle's rate (rad/s): its change per tick, low-passed over kPitchRateTau; 0 until the
+  // second reading after a Restart.
+  struct RateFilter {
+    bool started = false;
+    double last = 0.0;
+    double rate = 0.0;
+    double Update(double angle, double tick_s);
+    void Restart() { *this = RateFilter(); }
+  };
   double pitch_rate_gain_ = 0.0;
-  double pitch_last_ = 0.0;  // the pitch read at the previous tick, once pitch_started_
-  double pitch_rate_ = 0.0;  // rad/s, filtered
+  RateFilter pitch_rate_;
   double roll_rate_gain_ = 0.0;
-  bool roll_started_ = false;
-  double roll_last_ = 0.0;
-  double roll_rate_ = 0.0;  // rad/s, filtered
+  RateFilter roll_rate_;
   // The loops' ankle corrections for this tick (0 when their gains are), their filters advanced.
   double PitchCorrection(double torso_pitch);
   double RollCorrection(double torso_roll);

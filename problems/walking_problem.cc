@@ -11,6 +11,7 @@
 #include "problems/gait_library.h"
 #include "problems/individual.h"
 #include "problems/sinusoid_gait.h"
+#include "problems/torso_attitude.h"
 
 namespace walkopt {
 namespace {
@@ -147,30 +148,6 @@ uint64_t WalkingProblem::RunSeed(uint64_t seed, int run) {
   return z ^ (z >> 31);
 }
 
-namespace {
-
-// Yaw (rad, about the world's vertical) of the torso quaternion in observation[3..6] (w, x, y, z).
-double TorsoYaw(const std::vector<double>& observation) {
-  const double w = observation[3], x = observation[4], y = observation[5], z = observation[6];
-  return std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
-}
-
-// Pitch (rad, about the torso's own left-right axis after yaw; > 0 leaning forward) of the
-// same quaternion: the middle angle of the z-y-x Euler sequence.
-double TorsoPitch(const std::vector<double>& observation) {
-  const double w = observation[3], x = observation[4], y = observation[5], z = observation[6];
-  return std::asin(std::clamp(2.0 * (w * y - z * x), -1.0, 1.0));
-}
-
-// Roll (rad, about the torso's own forward axis; > 0 leaning right): the last angle of the
-// z-y-x sequence.
-double TorsoRoll(const std::vector<double>& observation) {
-  const double w = observation[3], x = observation[4], y = observation[5], z = observation[6];
-  return std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
-}
-
-}  // namespace
-
 WalkingEnv* WalkingProblem::env() { return walking_env_.get(); }
 
 WalkingEnv& WalkingProblem::Env() {
@@ -219,10 +196,11 @@ constexpr double kStanceMinForce = 20.0;  // N; the NAO weighs ~53 N
 
 GaitSenses ReadSenses(const std::vector<double>& o, const SenseIndex& at, const WalkingEnv& env) {
   GaitSenses s;
-  s.torso_yaw = TorsoYaw(o);
+  const TorsoAttitude torso = TorsoAttitudeOf(o);
+  s.torso_yaw = torso.yaw;
   s.lateral_offset = env.dy();
-  s.torso_pitch = TorsoPitch(o);
-  s.torso_roll = TorsoRoll(o);
+  s.torso_pitch = torso.pitch;
+  s.torso_roll = torso.roll;
   const double left = o[at.force[0]], right = o[at.force[1]];
   const int foot = left >= right ? 0 : 1;
   const double load = std::max(left, right), total = left + right;
@@ -288,12 +266,15 @@ RunRecord WalkingProblem::RunEpisodeIn(WalkingEnv& env, const std::map<std::stri
   std::vector<GaitSwitch> switches;
   while (!env.done()) {
     const double t = env.time();
-    const std::vector<double> targets =
-        gaits ? gaits->NextTargets(ReadSenses(observation, *senses, env))
-        : gait.uses_feedback()
-            ? gait.NextTargets(TorsoYaw(observation), env.dy(), TorsoPitch(observation),
-                             TorsoRoll(observation))
-            : gait.NextTargets();
+    std::vector<double> targets;
+    if (gaits) {
+      targets = gaits->NextTargets(ReadSenses(observation, *senses, env));
+    } else if (gait.uses_feedback()) {
+      const TorsoAttitude torso = TorsoAttitudeOf(observation);
+      targets = gait.NextTargets(torso.yaw, env.dy(), torso.pitch, torso.roll);
+    } else {
+      targets = gait.NextTargets();
+    }
     if (gaits && gaits->switches().size() > switches.size()) {
       const GaitLibrary::Switch& w = gaits->switches().back();
       switches.push_back({w.time, env.TorsoPosition()[0], GaitLibrary::TerrainName(w.to), w.slope});

@@ -9,6 +9,7 @@
 #include "optimizers/rng.h"
 #include "problems/registry.h"
 #include "problems/sinusoid_gait.h"
+#include "problems/torso_attitude.h"
 #include "problems/walking_problem.h"
 #include "python/src/bindings.h"
 #include "study/run/task_scheduler.h"
@@ -124,6 +125,15 @@ void BindGait(py::module_& m) {
           py::arg("torso_yaw") = 0.0, py::arg("lateral_offset") = 0.0, py::arg("torso_pitch") = 0.0,
           py::arg("torso_roll") = 0.0)
       .def_property_readonly("uses_feedback", &SinusoidGait::uses_feedback);
+  m.def(
+      "torso_attitude",
+      [](const std::vector<double>& observation) {
+        if (observation.size() < 7) throw py::value_error("torso_attitude: needs obs[3:7]");
+        const TorsoAttitude a = TorsoAttitudeOf(observation);
+        return py::make_tuple(a.yaw, a.pitch, a.roll);
+      },
+      py::arg("obs"),
+      "(yaw, pitch, roll) of the torso quaternion obs[3:7], as the gaits' loops read them");
 }
 
 // A problem's clones on worker threads (each owns its Simbody system, built once), evaluating

@@ -3,7 +3,7 @@ callables, and every registered optimizer with pycma's ask/tell (docs/python.md)
 
 from ._walkopt import ConfigError
 from .env import WalkingEnv
-from .gait import GaitController, SinusoidGait, run_gait_episode
+from .gait import GaitController, SinusoidGait, run_gait_episode, torso_attitude
 from .optimize import Optimizer, Result, make_optimizer, minimize, optimizer_names
 from .problems import (
     EvaluationRecord,
@@ -37,4 +37,5 @@ __all__ = [
     "run_study",
     "test_function",
     "test_problem_names",
+    "torso_attitude",
 ]

@@ -1,31 +1,12 @@
 """The paper's sinusoid gait driving a WalkingEnv from Python, tick by tick, exactly as the
 walking problem drives it in C++ (WalkingProblem::RunEpisode)."""
 
-import math
-
 import numpy as np
 
 from . import _walkopt
 
 SinusoidGait = _walkopt.SinusoidGait
-
-
-def torso_yaw(obs):
-    """Yaw (rad) of the torso quaternion obs[3:7] (w, x, y, z)."""
-    w, x, y, z = obs[3], obs[4], obs[5], obs[6]
-    return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
-
-
-def torso_pitch(obs):
-    """Pitch (rad, > 0 leaning forward) of the same quaternion."""
-    w, x, y, z = obs[3], obs[4], obs[5], obs[6]
-    return math.asin(min(1.0, max(-1.0, 2.0 * (w * y - z * x))))
-
-
-def torso_roll(obs):
-    """Roll (rad, > 0 leaning right) of the same quaternion."""
-    w, x, y, z = obs[3], obs[4], obs[5], obs[6]
-    return math.atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
+torso_attitude = _walkopt.torso_attitude
 
 
 class GaitController:
@@ -60,8 +41,8 @@ class GaitController:
 
     def __call__(self, obs, info):
         if self.gait.uses_feedback:
-            targets = self.gait.next_targets(torso_yaw(obs), info["dy"], torso_pitch(obs),
-                                             torso_roll(obs))
+            yaw, pitch, roll = torso_attitude(obs)
+            targets = self.gait.next_targets(yaw, info["dy"], pitch, roll)
         else:
             targets = self.gait.next_targets()
         if self._direct:

@@ -122,6 +122,19 @@ def test_python_gait_loop_matches_cpp_episode_with_rate_terms(robust_genes):
     assert run.score != problem.run_episode(robust_genes, 7).score  # the terms act
 
 
+def test_torso_attitude_reads_the_quaternion():
+    half = 0.5 * 0.2  # a 0.2 rad rotation about each axis in turn
+    for axis, index in (("roll", 4), ("pitch", 5), ("yaw", 6)):
+        obs = np.zeros(13)
+        obs[3], obs[index] = np.cos(half), np.sin(half)
+        yaw, pitch, roll = walkopt.torso_attitude(obs)
+        got = {"yaw": yaw, "pitch": pitch, "roll": roll}
+        for name, value in got.items():
+            assert value == pytest.approx(0.2 if name == axis else 0.0, abs=1e-12), (axis, name)
+    with pytest.raises(ValueError):
+        walkopt.torso_attitude(np.zeros(5))
+
+
 def test_render_returns_pose_recording(short_episode):
     env = walkopt.WalkingEnv(render_mode="poses", **short_episode)
     obs, _ = env.reset(seed=2)
