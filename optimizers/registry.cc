@@ -4,6 +4,7 @@
 #include "optimizers/cmaes.h"
 #include "optimizers/ga.h"
 #include "optimizers/nlopt_optimizer.h"
+#include "optimizers/pagmo_optimizer.h"
 #include "optimizers/random_search.h"
 #include "optimizers/trust_region_bo.h"
 
@@ -11,8 +12,10 @@ namespace walkopt {
 namespace {
 
 const std::string kNloptPrefix = "nlopt:";
+const std::string kPagmoPrefix = "pagmo:";
 
 bool IsNlopt(const std::string& name) { return name.rfind(kNloptPrefix, 0) == 0; }
+bool IsPagmo(const std::string& name) { return name.rfind(kPagmoPrefix, 0) == 0; }
 
 }  // namespace
 
@@ -21,6 +24,7 @@ std::vector<std::string> OptimizerNames() {
   for (const std::string& a : NloptOptimizer::Algorithms()) names.push_back(kNloptPrefix + a);
   names.push_back("ceres:lsq");
   names.push_back("ceres:lbfgs");
+  for (const PagmoAlgorithmInfo& a : PagmoAlgorithms()) names.push_back(kPagmoPrefix + a.name);
   return names;
 }
 
@@ -50,6 +54,10 @@ std::string DescribeOptimizer(const std::string& name) {
     const std::string d = NloptOptimizer::Describe(name.substr(kNloptPrefix.size()));
     if (!d.empty()) return d;
   }
+  if (IsPagmo(name)) {
+    const PagmoAlgorithmInfo* a = FindPagmoAlgorithm(name.substr(kPagmoPrefix.size()));
+    if (a) return "pagmo2 " + a->name + ": " + a->description;
+  }
   return "unknown optimizer";
 }
 
@@ -77,6 +85,10 @@ std::unique_ptr<Optimizer> MakeOptimizer(const std::string& name, const nlohmann
         return std::make_unique<NloptOptimizer>(NloptOptions::FromJson(algorithm, params));
       }
     }
+  }
+  if (IsPagmo(name) && FindPagmoAlgorithm(name.substr(kPagmoPrefix.size()))) {
+    return std::make_unique<PagmoOptimizer>(
+        PagmoOptions::FromJson(name.substr(kPagmoPrefix.size()), params));
   }
   std::string known;
   for (const std::string& n : OptimizerNames()) known += (known.empty() ? "" : ", ") + n;

@@ -27,7 +27,8 @@ constexpr int kDim = 5;
 //  * ga: the paper's GA has no step-size adaptation (mutation stddev 1.0 absolute);
 //  * ISRES, ESCH: NLopt's evolution strategies converge slowly (0.16 and 4e-3 seen);
 //  * turbo: built for a few hundred expensive evaluations, its GP costs grow with the data:
-//    a small model and candidate set keep these tests fast.
+//    a small model and candidate set keep these tests fast;
+//  * pagmo's sga, gwo, sea, simulated_annealing and gaco (see their cases).
 struct Case {
   nlohmann::json params = nlohmann::json::object();
   int64_t budget = 5000;
@@ -44,6 +45,15 @@ Case CaseFor(const std::string& name) {
       {"nlopt:GN_ISRES", {{}, 5000, 0.5}},
       {"nlopt:GN_ESCH", {{}, 5000, 0.1}},
       {"nlopt:GN_AGS", {{}, 5000, 1e-1}},  // only where libnlopt was built with AGS
+      // pagmo's GA, grey wolf, (N+1)-EA, annealing and ant colony have no step-size adaptation
+      // fast enough for 1e-6 in 5000 evaluations (seen: 7e-4, 5e-6, 1e-4, 3e-2, 5e-5);
+      // compass search stops at its stop_range (0.01 by default, giving 5e-3).
+      {"pagmo:sga", {{}, 5000, 1e-2}},
+      {"pagmo:gwo", {{}, 5000, 1e-4}},
+      {"pagmo:sea", {{}, 5000, 1e-2}},
+      {"pagmo:simulated_annealing", {{}, 5000, 0.2}},
+      {"pagmo:compass_search", {{{"stop_range", 1e-6}}, 5000, 1e-6}},
+      {"pagmo:gaco", {{}, 5000, 1e-3}},
   };
   auto it = cases.find(name);
   return it == cases.end() ? Case{} : it->second;

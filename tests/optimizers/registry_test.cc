@@ -14,11 +14,29 @@ bool Has(const std::vector<std::string>& names, const std::string& n) {
 
 TEST(RegistryTest, ListsEveryFamily) {
   const std::vector<std::string> names = OptimizerNames();
-  for (const char* n :
-       {"ga", "cmaes", "random", "nlopt:LN_BOBYQA", "nlopt:LN_COBYLA", "nlopt:LN_NELDERMEAD",
-        "nlopt:LN_SBPLX", "nlopt:LN_NEWUOA_BOUND", "nlopt:LN_PRAXIS", "nlopt:GN_DIRECT",
-        "nlopt:GN_DIRECT_L", "nlopt:GN_DIRECT_L_RAND", "nlopt:GN_CRS2_LM", "nlopt:GN_ISRES",
-        "nlopt:GN_ESCH", "nlopt:GN_MLSL_LDS", "ceres:lsq", "ceres:lbfgs"}) {
+  for (const char* n : {"ga",
+                        "cmaes",
+                        "random",
+                        "nlopt:LN_BOBYQA",
+                        "nlopt:LN_COBYLA",
+                        "nlopt:LN_NELDERMEAD",
+                        "nlopt:LN_SBPLX",
+                        "nlopt:LN_NEWUOA_BOUND",
+                        "nlopt:LN_PRAXIS",
+                        "nlopt:GN_DIRECT",
+                        "nlopt:GN_DIRECT_L",
+                        "nlopt:GN_DIRECT_L_RAND",
+                        "nlopt:GN_CRS2_LM",
+                        "nlopt:GN_ISRES",
+                        "nlopt:GN_ESCH",
+                        "nlopt:GN_MLSL_LDS",
+                        "ceres:lsq",
+                        "ceres:lbfgs",
+                        "pagmo:sade",
+                        "pagmo:pso_gen",
+                        "pagmo:gwo",
+                        "pagmo:bee_colony",
+                        "pagmo:xnes"}) {
     EXPECT_TRUE(Has(names, n)) << n;
   }
   EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
@@ -32,7 +50,9 @@ TEST(RegistryTest, EveryNameIsDescribedAndConstructible) {
     EXPECT_NE(d, "unknown optimizer") << name;
     const auto optimizer = MakeOptimizer(name);
     EXPECT_EQ(optimizer->Name(), name);
-    EXPECT_EQ(optimizer->OwnsLoop(), name.rfind("nlopt:", 0) == 0 || name.rfind("ceres:", 0) == 0);
+    const bool library_loop = name.rfind("nlopt:", 0) == 0 || name.rfind("ceres:", 0) == 0 ||
+                              name.rfind("pagmo:", 0) == 0;
+    EXPECT_EQ(optimizer->OwnsLoop(), library_loop) << name;
   }
   EXPECT_EQ(DescribeOptimizer("nope"), "unknown optimizer");
 }

@@ -150,7 +150,8 @@ TEST(StudyRunCliTest, EveryOutputFileParses) {
 
 TEST(StudyRunCliTest, ResultsAreIdenticalAtOneAndTwoThreads) {
   TempDir tmp;
-  for (const std::string& optimizer : {std::string(kGa), std::string("{name: random}")}) {
+  for (const std::string& optimizer : {std::string(kGa), std::string("{name: random}"),
+                                        std::string("{name: 'pagmo:pso_gen'}")}) {
     const std::string config = tmp / "study.yaml";
     WriteFile(config, SphereStudy(optimizer, 5));
     const std::string one = tmp / ("one" + std::to_string(optimizer.size()));
@@ -236,6 +237,12 @@ TEST(StudyRunCliTest, KilledAndResumedAskTellRunEqualsUninterruptedRun) {
 // evaluations from evaluations.csv.
 TEST(StudyRunCliTest, KilledAndResumedLoopOwningRunEqualsUninterruptedRun) {
   KillAndResume(Study("{name: 'nlopt:LN_BOBYQA'}", "{max_evaluations: 160}", "rosenbrock"));
+}
+
+// pagmo owns its loop too; pso_gen evaluates its generations as batches.
+TEST(StudyRunCliTest, KilledAndResumedPagmoRunEqualsUninterruptedRun) {
+  KillAndResume(Study("{name: 'pagmo:pso_gen', params: {population: 8}}", "{max_evaluations: 160}",
+                      "rosenbrock"));
 }
 
 // ceres:lsq asks for residuals: the resumed run gets them from residuals.csv.

@@ -1,0 +1,32 @@
+# pagmo2's algorithms beside the project's GA and CMA-ES on the four 10-D test functions of
+# configs/bench/test_functions.yaml (same seeds, budget and targets, so its table compares):
+#   study bench configs/bench/test_functions_pagmo.yaml --threads 2
+# docs/benchmarks.md, "pagmo2's algorithms", has the table.
+bench: test_functions_pagmo
+seeds: 10
+budget:
+  max_evaluations: 10000
+optimizers:
+  - name: ga
+  - name: cmaes
+    params: {initial_mean: random}
+  - name: pagmo:de
+  - name: pagmo:sade
+  - name: pagmo:de1220
+  - name: pagmo:pso
+  - name: pagmo:pso_gen
+  - name: pagmo:sga
+  - name: pagmo:gwo
+  - name: pagmo:bee_colony
+  - name: pagmo:cmaes
+  - name: pagmo:xnes
+  - name: pagmo:sea
+  - name: pagmo:ihs
+  - name: pagmo:simulated_annealing
+  - name: pagmo:compass_search
+  - name: pagmo:gaco
+problems:
+  - {type: sphere, dimension: 10, target: 1.0e-8}
+  - {type: ellipsoid, dimension: 10, target: 1.0e-8}
+  - {type: rosenbrock, dimension: 10, target: 1.0e-8}
+  - {type: rastrigin, dimension: 10, target: 1.0e-2}
