@@ -82,6 +82,7 @@ void LoopEvaluator::CompleteGeneration() {
   p.best_objective = best_.f;
   p.best_x = best_.x;
   p.generation_objectives = std::move(objectives);
+  if (front_) p.front = *front_;
   try {
     if (!observer_->OnGeneration(p)) Stop(StopReason::kStoppedByCaller, "");
   } catch (const std::exception& e) {

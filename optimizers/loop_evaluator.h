@@ -36,6 +36,8 @@ class LoopEvaluator {
   StopReason reason() const { return reason_; }
   const std::string& message() const { return message_; }
   void Stop(StopReason reason, std::string message);
+  // Multi-objective runs: the non-dominated set each observer report carries (Progress::front).
+  void set_front(const std::vector<ParetoPoint>* front) { front_ = front; }
   // Evaluations the budget still allows (INT64_MAX without a limit).
   int64_t remaining() const;
   int64_t evaluations() const { return evaluations_; }
@@ -55,6 +57,7 @@ class LoopEvaluator {
   BatchObjective& objective_;
   Budget budget_;
   Observer* observer_;
+  const std::vector<ParetoPoint>* front_ = nullptr;
   int64_t interval_;
   std::chrono::steady_clock::time_point start_;
   int64_t evaluations_ = 0;

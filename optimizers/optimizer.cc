@@ -32,6 +32,12 @@ BatchObjective::ResidualBatch BatchObjective::EvaluateResidualsBatch(
   return out;
 }
 
+std::vector<Vector> BatchObjective::EvaluateObjectivesBatch(const std::vector<Vector>& xs) {
+  std::vector<Vector> out;
+  for (double f : EvaluateBatch(xs)) out.push_back({f});
+  return out;
+}
+
 std::string ToString(StopReason reason) {
   switch (reason) {
     case StopReason::kNone:

@@ -32,6 +32,12 @@ class BatchObjective {
   };
   virtual int NumResiduals() const { return 1; }
   virtual ResidualBatch EvaluateResidualsBatch(const std::vector<Vector>& xs);
+
+  // Multi-objective view, used by the multi-objective optimizers: every objective of each x,
+  // all minimised. EvaluateBatch then gives what single-objective optimizers minimise (the
+  // first objective or a declared weighting). The default is the one objective.
+  virtual int NumObjectives() const { return 1; }
+  virtual std::vector<Vector> EvaluateObjectivesBatch(const std::vector<Vector>& xs);
 };
 
 // Called after each generation; returning false stops the run (kStoppedByCaller).
@@ -110,8 +116,8 @@ class AskTellOptimizer : public Optimizer {
 // The single run loop over ask/tell: ask, evaluate, tell, check budget/target/observer/
 // convergence. Assumes Initialize() (or LoadState()) was called. `evaluations_done` and
 // `generations_done` let a resumed run continue its counters.
-OptimizeResult RunAskTell(AskTellOptimizer& optimizer, BatchObjective& objective, const Budget& budget,
-                          Observer* observer, int64_t evaluations_done = 0,
+OptimizeResult RunAskTell(AskTellOptimizer& optimizer, BatchObjective& objective,
+                          const Budget& budget, Observer* observer, int64_t evaluations_done = 0,
                           int64_t generations_done = 0, double elapsed_before = 0);
 
 }  // namespace walkopt

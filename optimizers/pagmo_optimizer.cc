@@ -12,6 +12,10 @@
 #include <pagmo/algorithms/gaco.hpp>
 #include <pagmo/algorithms/gwo.hpp>
 #include <pagmo/algorithms/ihs.hpp>
+#include <pagmo/algorithms/maco.hpp>
+#include <pagmo/algorithms/moead.hpp>
+#include <pagmo/algorithms/nsga2.hpp>
+#include <pagmo/algorithms/nspso.hpp>
 #include <pagmo/algorithms/pso.hpp>
 #include <pagmo/algorithms/pso_gen.hpp>
 #include <pagmo/algorithms/sade.hpp>
@@ -27,6 +31,7 @@
 
 #include "optimizers/loop_evaluator.h"
 #include "optimizers/param_reader.h"
+#include "optimizers/pareto.h"
 #include "optimizers/registry.h"
 #include "optimizers/rng.h"
 
@@ -37,30 +42,72 @@ namespace {
 // pagmo's evolve (pagmo calls fitness on the caller's thread and lets exceptions through).
 struct RunStopped {};
 
-// The problem pagmo sees: the study's objective behind the run's LoopEvaluator.
-struct EvaluatorProblem {
+// How a pagmo callback reaches the study: the run's LoopEvaluator (budget, best point,
+// observer) and the batch function it evaluates with; for a multi-objective run the function
+// leaves every objective of its last batch in `last`.
+struct EvaluationChannel {
   LoopEvaluator* evaluator = nullptr;
+  LoopEvaluator::BatchFunction function;
+  std::vector<Vector> last;
+  int objectives = 1;
+};
+
+// The problem pagmo sees: the study's objective behind the channel.
+struct EvaluatorProblem {
+  EvaluationChannel* channel = nullptr;
   pagmo::vector_double lower, upper;
 
   pagmo::vector_double fitness(const pagmo::vector_double& x) const {
-    const std::vector<double> f = evaluator->Evaluate({x});
+    const std::vector<double> f = channel->evaluator->EvaluateWith({x}, channel->function);
     if (f.empty()) throw RunStopped{};
-    return {f[0]};
+    return channel->objectives > 1 ? channel->last[0] : pagmo::vector_double{f[0]};
   }
   pagmo::vector_double batch_fitness(const pagmo::vector_double& dvs) const {
     const size_t n = lower.size();
     std::vector<Vector> xs;
-    for (size_t i = 0; i + n <= dvs.size(); i += n)
+    for (size_t i = 0; i + n <= dvs.size(); i += n) {
       xs.emplace_back(dvs.begin() + i, dvs.begin() + i + n);
-    std::vector<double> f = evaluator->Evaluate(xs);
+    }
+    std::vector<double> f = channel->evaluator->EvaluateWith(xs, channel->function);
     if (f.size() < xs.size()) throw RunStopped{};
-    return f;
+    if (channel->objectives == 1) return f;
+    pagmo::vector_double all;
+    for (const Vector& v : channel->last) all.insert(all.end(), v.begin(), v.end());
+    return all;
   }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
     return {lower, upper};
   }
+  pagmo::vector_double::size_type get_nobj() const {
+    return static_cast<pagmo::vector_double::size_type>(channel->objectives);
+  }
   std::string get_name() const { return "walkopt objective"; }
 };
+
+// A multi-objective batch: every objective of each point (NaN as +inf) into `last` and the
+// archive; the first objectives go back to the LoopEvaluator.
+LoopEvaluator::BatchFunction MultiObjectiveFunction(BatchObjective& objective,
+                                                    EvaluationChannel& channel,
+                                                    ParetoArchive& archive) {
+  return [&objective, &channel, &archive](const std::vector<Vector>& batch) {
+    std::vector<Vector> fs = objective.EvaluateObjectivesBatch(batch);
+    if (fs.size() != batch.size()) throw std::runtime_error("objectives batch of the wrong size");
+    std::vector<double> first;
+    for (size_t k = 0; k < fs.size(); ++k) {
+      if (static_cast<int>(fs[k].size()) != channel.objectives) {
+        throw std::runtime_error("a point came back with " + std::to_string(fs[k].size()) +
+                                 " objectives instead of " + std::to_string(channel.objectives));
+      }
+      for (double& v : fs[k]) {
+        if (std::isnan(v)) v = std::numeric_limits<double>::infinity();
+      }
+      archive.Offer({batch[k], fs[k]});
+      first.push_back(fs[k][0]);
+    }
+    channel.last = std::move(fs);
+    return first;
+  };
+}
 
 // pagmo's messages carry its source location; the user needs the "what" line.
 std::string PagmoWhat(const std::string& message) {
@@ -141,6 +188,23 @@ pagmo::algorithm MakeAlgorithm(const PagmoOptions& o, unsigned span, int dimensi
     return WithBatches(pagmo::gaco(span, u("ker"), d("q"), d("oracle"), d("acc"), u("threshold"),
                                    u("n_gen_mark"), u("impstop"), u("evalstop"), d("focus"), false,
                                    seed));
+  }
+  if (a == "nsga2") {
+    return WithBatches(pagmo::nsga2(span, d("cr"), d("eta_c"), d("m"), d("eta_m"), seed));
+  }
+  if (a == "moead") {
+    return pagmo::algorithm{pagmo::moead(span, c("weight_generation"), c("decomposition"),
+                                         u("neighbours"), d("CR"), d("F"), d("eta_m"), d("realb"),
+                                         u("limit"), true, seed)};
+  }
+  if (a == "nspso") {
+    return WithBatches(pagmo::nspso(span, d("omega"), d("c1"), d("c2"), d("chi"), d("v_coeff"),
+                                    u("leader_selection_range"), c("diversity_mechanism"), false,
+                                    seed));
+  }
+  if (a == "maco") {
+    return WithBatches(pagmo::maco(span, u("ker"), d("q"), u("threshold"), u("n_gen_mark"),
+                                   u("evalstop"), d("focus"), false, seed));
   }
   throw std::invalid_argument("unknown pagmo algorithm '" + a + "'");
 }
@@ -239,6 +303,10 @@ PagmoOptions PagmoOptions::FromJson(const std::string& algorithm, const nlohmann
     throw OptimizerConfigError("population", "pagmo:" + algorithm + ": population: at least " +
                                                  std::to_string(info.min_population));
   }
+  if (o.population % info.population_multiple != 0) {
+    throw OptimizerConfigError("population", "pagmo:" + algorithm + ": population: a multiple of " +
+                                                 std::to_string(info.population_multiple));
+  }
   std::string why;
   if (!o.IsValid(&why)) throw OptimizerConfigError("", "pagmo:" + algorithm + ": " + why);
   return o;
@@ -261,6 +329,22 @@ OptimizeResult PagmoOptimizer::Minimize(BatchObjective& objective, const Budget&
   const int size = PopulationSize();
   const int n = bounds_.Dimension();
   LoopEvaluator evaluator(objective, budget, observer, size);
+  EvaluationChannel channel;
+  channel.evaluator = &evaluator;
+  ParetoArchive archive;
+  if (info.multi_objective) {
+    channel.objectives = objective.NumObjectives();
+    if (channel.objectives < 2) {
+      evaluator.Stop(StopReason::kFailure, Name() + " needs a problem with at least 2 objectives");
+      return evaluator.Finish(Name(), seed_, StopReason::kFailure, "");
+    }
+    channel.function = MultiObjectiveFunction(objective, channel, archive);
+    evaluator.set_front(&archive.points());
+  } else {
+    channel.function = [&objective](const std::vector<Vector>& batch) {
+      return objective.EvaluateBatch(batch);
+    };
+  }
 
   // The initial population: a warm start first (when given), the rest uniform in the bounds
   // from walkopt's generator, evaluated as one batch.
@@ -272,13 +356,14 @@ OptimizeResult PagmoOptimizer::Minimize(BatchObjective& objective, const Budget&
     for (int i = 0; i < n; ++i) x[i] = rng.Uniform(bounds_.lower[i], bounds_.upper[i]);
     xs.push_back(std::move(x));
   }
-  const std::vector<double> fs = evaluator.Evaluate(xs);
-  std::string message = "pagmo: " + info.name + " ended on its own criteria";
+  const std::vector<double> fs = evaluator.EvaluateWith(xs, channel.function);
   if (fs.size() == xs.size() && !evaluator.stopped()) {
     const auto pagmo_seed = static_cast<unsigned>(DeriveSeed(seed_, 2));
-    pagmo::problem problem{EvaluatorProblem{&evaluator, bounds_.lower, bounds_.upper}};
+    pagmo::problem problem{EvaluatorProblem{&channel, bounds_.lower, bounds_.upper}};
     pagmo::population population{problem, 0u, pagmo_seed};
-    for (size_t i = 0; i < xs.size(); ++i) population.push_back(xs[i], {fs[i]});
+    for (size_t i = 0; i < xs.size(); ++i) {
+      population.push_back(xs[i], channel.objectives > 1 ? channel.last[i] : Vector{fs[i]});
+    }
     try {
       pagmo::algorithm algorithm = MakeAlgorithm(options_, Span(info, budget, size), n, pagmo_seed);
       algorithm.evolve(population);
@@ -288,7 +373,9 @@ OptimizeResult PagmoOptimizer::Minimize(BatchObjective& objective, const Budget&
       evaluator.Stop(StopReason::kFailure, "pagmo: " + PagmoWhat(e.what()));
     }
   }
-  OptimizeResult result = evaluator.Finish(Name(), seed_, StopReason::kConverged, message);
+  OptimizeResult result = evaluator.Finish(Name(), seed_, StopReason::kConverged,
+                                           "pagmo: " + info.name + " ended on its own criteria");
+  result.front = archive.points();
   Record(result);
   return result;
 }

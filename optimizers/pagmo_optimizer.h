@@ -46,10 +46,13 @@ struct PagmoAlgorithmInfo {
   bool batch;  // evaluates each generation as one batch through pagmo's bfe
   std::vector<PagmoNumber> numbers;
   std::vector<PagmoChoice> choices;
+  bool multi_objective = false;  // needs BatchObjective::NumObjectives() >= 2
+  int population_multiple = 1;   // nsga2: the population a multiple of 4
 };
 
-// Every single-objective pagmo 2.18 algorithm that fits a box-bounded problem without
-// gradients (ipopt and nlopt are not in Debian's build; NLopt is registered on its own).
+// Every pagmo 2.18 algorithm that fits a box-bounded problem without gradients (ipopt and nlopt
+// are not in Debian's build; NLopt is registered on its own): the single-objective ones, then
+// the multi-objective nsga2, moead, nspso and maco.
 const std::vector<PagmoAlgorithmInfo>& PagmoAlgorithms();
 const PagmoAlgorithmInfo* FindPagmoAlgorithm(const std::string& name);
 

@@ -28,6 +28,12 @@ std::vector<std::string> OptimizerNames() {
   return names;
 }
 
+bool IsMultiObjectiveOptimizer(const std::string& name) {
+  if (!IsPagmo(name)) return false;
+  const PagmoAlgorithmInfo* a = FindPagmoAlgorithm(name.substr(kPagmoPrefix.size()));
+  return a && a->multi_objective;
+}
+
 std::string DescribeOptimizer(const std::string& name) {
   if (name == "ga") {
     return "steady-state GA as in the paper (GAlib 2.4.7): pop 150, 80% replacement, BLX-0.5, "

@@ -2,10 +2,9 @@
 #define WALKOPT_OPTIMIZERS_REGISTRY_H_
 
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "optimizers/optimizer.h"
 
@@ -26,6 +25,9 @@ class OptimizerConfigError : public std::invalid_argument {
 // Every registered name: "ga", "cmaes", "random", "nlopt:LN_BOBYQA", ..., "ceres:lsq",
 // "ceres:lbfgs".
 std::vector<std::string> OptimizerNames();
+
+// Whether the optimizer needs several objectives (BatchObjective::NumObjectives() >= 2).
+bool IsMultiObjectiveOptimizer(const std::string& name);
 
 // One line per name, for `study optimize --list`.
 std::string DescribeOptimizer(const std::string& name);

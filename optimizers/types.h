@@ -41,6 +41,12 @@ struct Budget {
   std::optional<double> target;  // stop once best objective <= target
 };
 
+// An evaluated point of a multi-objective run: every objective, all minimised.
+struct ParetoPoint {
+  Vector x;
+  Vector f;
+};
+
 // Reported to the observer after every generation (ask/tell) or iteration (loop-owning).
 struct Progress {
   int64_t generation = 0;
@@ -49,6 +55,9 @@ struct Progress {
   double best_objective = 0;
   Vector best_x;
   Vector generation_objectives;  // objectives evaluated in this generation, in order
+  // Multi-objective runs: the non-dominated set of every point evaluated so far (empty else);
+  // generation_objectives and best_* then hold the first objective.
+  std::vector<ParetoPoint> front;
 };
 
 struct OptimizeResult {
@@ -60,7 +69,8 @@ struct OptimizeResult {
   int64_t generations = 0;
   double wall_seconds = 0;
   StopReason stop_reason = StopReason::kNone;
-  std::string message;  // failure text or convergence detail
+  std::string message;             // failure text or convergence detail
+  std::vector<ParetoPoint> front;  // multi-objective runs: the final non-dominated set
 
   // One line, as Ceres's Summary::BriefReport: "<stop reason> (<message>) after N evaluations".
   std::string BriefReport() const;

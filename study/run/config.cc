@@ -115,6 +115,12 @@ void ReadOptimizer(const ConfigReader& root, StudyConfig& config) {
     optimizer.Fail("name", WithSuggestion("unknown optimizer '" + config.optimizer_name + "'",
                                           config.optimizer_name, names));
   }
+  // Every study problem has one objective so far; the multi-objective optimizers work on the
+  // C++ BatchObjective with NumObjectives() >= 2 (docs/optimizers.md).
+  if (IsMultiObjectiveOptimizer(config.optimizer_name)) {
+    optimizer.Fail("name", "'" + config.optimizer_name +
+                               "' needs a problem with at least 2 objectives; this problem has 1");
+  }
   try {
     MakeOptimizer(config.optimizer_name, config.optimizer_params);
   } catch (const OptimizerConfigError& e) {

@@ -186,8 +186,17 @@ std::string TestName(const ::testing::TestParamInfo<std::string>& info) {
   return s;
 }
 
-INSTANTIATE_TEST_SUITE_P(AllOptimizers, ConformanceTest, ::testing::ValuesIn(OptimizerNames()),
-                         TestName);
+// The multi-objective ones have their own contract (tests/optimizers/multi_objective_test.cc).
+std::vector<std::string> SingleObjectiveNames() {
+  std::vector<std::string> names;
+  for (const std::string& name : OptimizerNames()) {
+    if (!IsMultiObjectiveOptimizer(name)) names.push_back(name);
+  }
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllOptimizers, ConformanceTest,
+                         ::testing::ValuesIn(SingleObjectiveNames()), TestName);
 
 }  // namespace
 }  // namespace walkopt

@@ -112,6 +112,15 @@ TEST_F(StudyConfigTest, BadValuesThrowConfigErrorWithThePath) {
             file + ": budget.max_wall_seconds: expected a number, got 'soon'");
 }
 
+TEST_F(StudyConfigTest, AMultiObjectiveOptimizerNeedsSeveralObjectives) {
+  const std::string file = tmp_ / "study.yaml";
+  EXPECT_EQ(LoadError("study: s4\nproblem: {type: sphere, dimension: 2}\n"
+                      "optimizer: {name: 'pagmo:nsga2'}\nbudget: {max_evaluations: 10}\n"),
+            file +
+                ": optimizer.name: 'pagmo:nsga2' needs a problem with at least 2 objectives; "
+                "this problem has 1");
+}
+
 TEST_F(StudyConfigTest, OptimizerStartIsAListOrAnIndividual) {
   const StudyConfig listed = LoadStudyConfig(
       Write("study: w1\nproblem: {type: sphere, dimension: 2}\n"
