@@ -32,6 +32,12 @@ Budget BudgetFromJson(const nlohmann::json& j) {
 }  // namespace
 
 AskTellDriver::AskTellDriver(Setup setup) : setup_(std::move(setup)) {
+  // Ask/tell carries one objective per point.
+  if (IsMultiObjectiveOptimizer(setup_.name)) {
+    throw std::invalid_argument(setup_.name +
+                                " needs a problem with at least 2 objectives; ask/tell "
+                                "takes one objective per point");
+  }
   optimizer_ = MakeOptimizer(setup_.name, setup_.params);
   optimizer_->SetStartPoint(setup_.start);
   optimizer_->Initialize(setup_.bounds, setup_.seed);

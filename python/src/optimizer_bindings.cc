@@ -70,6 +70,7 @@ void Tell(AskTellDriver& d, const std::vector<std::vector<double>>& xs,
 
 void BindOptimizers(py::module_& m) {
   m.def("optimizer_names", &OptimizerNames);
+  m.def("is_multi_objective_optimizer", &IsMultiObjectiveOptimizer, py::arg("name"));
   m.def("describe_optimizer", &DescribeOptimizer, py::arg("name"));
   py::class_<AskTellDriver>(m, "AskTell", "A registered optimizer; use walkopt.make_optimizer")
       .def(py::init(&MakeDriver), py::arg("name"), py::arg("lower"), py::arg("upper"),

@@ -153,6 +153,10 @@ StudyConfig OptimizeConfig(const OptimizeArgs& args) {
     throw ConfigError("--optimizer: unknown optimizer '" + args.optimizer + "'" +
                       Suggest(args.optimizer, optimizers) + "; see study optimize --list");
   }
+  if (IsMultiObjectiveOptimizer(args.optimizer)) {
+    throw ConfigError("--optimizer: '" + args.optimizer +
+                      "' needs a problem with at least 2 objectives; the test functions have 1");
+  }
   StudyConfig config;
   config.name = args.optimizer + " on " + args.problem;
   const int dim = static_cast<int>(ParseInt("--dim", args.dim, 1, 100000));

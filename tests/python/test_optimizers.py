@@ -62,6 +62,10 @@ def test_same_best_as_study_optimize(name, params):
 def test_every_registered_optimizer_asks_and_tells():
     sphere = walkopt.test_function("sphere", 2)
     for name in walkopt.optimizer_names():
+        if walkopt._walkopt.is_multi_objective_optimizer(name):
+            with pytest.raises(ValueError, match="at least 2 objectives"):
+                walkopt.make_optimizer(name, sphere.lower, sphere.upper, seed=3)
+            continue
         opt = walkopt.make_optimizer(name, sphere.lower, sphere.upper, seed=3,
                                      max_evaluations=60)
         for _ in range(3):
