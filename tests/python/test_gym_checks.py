@@ -1,17 +1,12 @@
-"""Gymnasium's env checker when gymnasium is importable (not packaged in Debian 12), and the
-same checks written out so they run without it."""
+"""Gymnasium's checks written out so they run without gymnasium (not packaged in Debian 12);
+the checker itself runs in test_gymnasium_checker.py, a ctest entry of its own that reports a
+skip when gymnasium is missing."""
 
 import numpy as np
-import pytest
 
 import walkopt
 
 SHORT = {"episode": {"time_limit": 0.5}, "noise": {"initial_joint_stddev": 0.01}}
-
-
-def test_gymnasium_env_checker():
-    checker = pytest.importorskip("gymnasium.utils.env_checker")
-    checker.check_env(walkopt.WalkingEnv(**SHORT), skip_render_check=True)
 
 
 def test_space_attributes_as_gymnasium_checks():
