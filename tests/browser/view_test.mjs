@@ -2,7 +2,8 @@
 // playwright-core. Writes a page of two 15 s runs of the flat gait cmaes_flat_coupled_many, opens it from disk
 // with the network cut off, checks what the page reports, moves the time scrubber with the
 // mouse and the keyboard and compares the torso the page shows with `study replay --record`'s, and checks two
-// screenshots (kept in OUT_DIR) are neither blank nor equal.
+// screenshots of the 3-D scene alone (cropped between the panel and the controls, kept in OUT_DIR)
+// are neither blank nor equal, so the panel and the scrubber cannot pass them over an empty scene.
 //
 // usage: node view_test.mjs STUDY_BIN SOURCE_DIR OUT_DIR      exit 0 pass, 1 fail, 77 skip
 import { execFileSync } from 'node:child_process';
@@ -89,13 +90,21 @@ try {
   check(Number(ds.frames) === 2 * reference.length,
     `frames loaded: ${ds.frames}, replay --record has ${reference.length} per run`);
 
+  // The crop of the 3-D scene no page element covers: below the panel and the status line,
+  // above the controls, the page's full width.
+  const boxes = await tab.evaluate(() => Object.fromEntries(['panel', 'status', 'controls'].map(
+    (id) => [id, document.getElementById(id).getBoundingClientRect().toJSON()])));
+  const top = Math.ceil(Math.max(boxes.panel.bottom, boxes.status.bottom)) + 1;
+  const sceneClip = { x: 0, y: top, width: 1000, height: Math.floor(boxes.controls.top) - 1 - top };
+  check(sceneClip.height > 200, `the scene crop is ${sceneClip.width} x ${sceneClip.height} px`);
   const scrubber = tab.locator('#scrubber');
   const readState = () => status.evaluate((s) => ({ time: Number(s.dataset.time),
     torso: s.dataset.torso.split(',').map(Number) }));
   await scrubber.focus();
   await tab.keyboard.press('Home');
   await tab.waitForTimeout(300);
-  const shotStart = await tab.screenshot({ path: path.join(outDir, 'view_test_start.png') });
+  const shotStart = await tab.screenshot({ path: path.join(outDir, 'view_test_start.png'),
+    clip: sceneClip });
   const atStart = await readState();
   // A click a third of the way along the scrubber (about 5 s), then 4 steps of one tick.
   const box = await scrubber.boundingBox();
@@ -103,7 +112,8 @@ try {
   const clicked = await readState();
   for (let i = 0; i < 4; ++i) await tab.keyboard.press('ArrowRight');
   await tab.waitForTimeout(300);
-  const shotLater = await tab.screenshot({ path: path.join(outDir, 'view_test_later.png') });
+  const shotLater = await tab.screenshot({ path: path.join(outDir, 'view_test_later.png'),
+    clip: sceneClip });
   const later = await readState();
   check(clicked.time > 3 && clicked.time < 7, `a click on the scrubber went to ${clicked.time} s`);
   check(Math.abs(later.time - clicked.time - 0.1) < 1e-6,
@@ -122,7 +132,8 @@ try {
   const ended = await tab.locator('#episodes tbody tr').first().locator('td').nth(6).textContent();
   check(rowEnd === '' && ended.length > 0, `the end reason shows at the end: '${ended}'`);
 
-  // Screenshots: real content (many colours, not one flat fill) and different at 0 s and later.
+  // The scene's screenshots: real content (many colours, not one flat fill) and different at 0 s
+  // and later.
   const a = PNG.sync.read(shotStart), b = PNG.sync.read(shotLater);
   const colours = new Set();
   let differing = 0;
@@ -133,8 +144,8 @@ try {
     if (d > 30) differing += 1;
   }
   const share = differing / (a.width * a.height);
-  check(colours.size > 200, `screenshot not blank: ${colours.size} colours`);
-  check(share > 0.01, `screenshots at 0 s and ${later.time} s differ in ${(100 * share).toFixed(1)}% of pixels`);
+  check(colours.size > 200, `scene not blank: ${colours.size} colours`);
+  check(share > 0.01, `the scene at 0 s and ${later.time} s differs in ${(100 * share).toFixed(1)}% of pixels`);
   const rendered = Number(await status.getAttribute('data-rendered'));
   check(rendered > Number(ds.rendered), `kept rendering (${rendered} frames)`);
   check(errors.length === 0, `no page errors${errors.length ? ': ' + errors.join(' | ') : ''}`);

@@ -180,9 +180,10 @@ TEST(CourseTerrainTest, TheRobotStandsOnASlopeSegment) {
     EXPECT_EQ(env.info().end_reason, "time_limit") << angle;
     const auto end = env.TorsoPosition();
     EXPECT_LT(std::hypot(end[0] - start[0], end[2] - start[2]), 0.02) << angle;
-    // Both feet carry the robot's weight (5.3 kg) through their contact spheres on the slope.
+    // Both feet carry the robot's weight (5.3054 kg: 52.05 N; V-REP's body would give 50.45 N)
+    // through their contact spheres on the slope.
     const double feet = obs[obs.size() - 2] + obs[obs.size() - 1];
-    EXPECT_NEAR(feet, 5.305 * 9.81, 0.1 * 5.305 * 9.81) << angle;
+    EXPECT_NEAR(feet, 5.3054 * 9.81, 0.5) << angle;
   }
 }
 

@@ -40,8 +40,8 @@ TEST_P(MujocoEngineTest, SeesTheSameRobotAsSimbody) {
   const ModelFacts s = simbody.Facts();
   const ModelFacts m = mujoco.Facts();
   EXPECT_NEAR(m.total_mass_kg, s.total_mass_kg, 1e-9);
-  // The datasheet's 5.305 kg, V-REP's model 5.142 kg.
-  EXPECT_NEAR(m.total_mass_kg, GetParam() == "datasheet" ? 5.305 : 5.142, 0.002);
+  // The datasheet's 5.3054 kg, V-REP's model 5.1423 kg: 0.16 kg apart, far outside 1 g.
+  EXPECT_NEAR(m.total_mass_kg, GetParam() == "datasheet" ? 5.3054 : 5.1423, 0.001);
   EXPECT_NEAR(m.zero_pose_torso_height_m, s.zero_pose_torso_height_m, 1e-6);
   EXPECT_EQ(m.degrees_of_freedom, s.degrees_of_freedom);
   EXPECT_EQ(m.simulated_bodies, s.simulated_bodies);
@@ -63,7 +63,9 @@ TEST_P(MujocoEngineTest, StandsStillInTheInitialPoseFor15Seconds) {
   EXPECT_LT(std::hypot(end[0] - start[0], end[1] - start[1], end[2] - start[2]), 0.01);
   const std::vector<double> obs = env.Step(hold).observation;
   const int n = static_cast<int>(env.ActuatedJoints().size());
-  EXPECT_NEAR(obs[13 + 2 * n] + obs[14 + 2 * n], 5.305 * 9.81, 2.0);  // the soles carry it
+  // The soles carry this robot's weight: 52.05 N (datasheet) or 50.45 N (V-REP), 1.6 N apart.
+  const double weight = (GetParam() == "datasheet" ? 5.3054 : 5.1423) * 9.81;
+  EXPECT_NEAR(obs[13 + 2 * n] + obs[14 + 2 * n], weight, 0.5);
 }
 
 TEST_P(MujocoEngineTest, APushedRobotFallsAndTheFallIsDetected) {

@@ -17,7 +17,7 @@ int Index(const WalkingEnv& env, const std::string& joint) {
 TEST(WalkingEnvTest, ModelFactsMatchTheNaoSheet) {
   WalkingEnv env(EnvConfig{});
   ModelFacts f = env.Facts();
-  EXPECT_NEAR(f.total_mass_kg, 5.305, 0.001 * 5.305);
+  EXPECT_NEAR(f.total_mass_kg, 5.3054, 0.001);  // V-REP's body: 5.1423 kg
   EXPECT_NEAR(f.zero_pose_torso_height_m, 0.333, 0.002);
   EXPECT_EQ(f.urdf_links, 27);  // 25 bodies + 2 massless sole frames
   // Torso (with head, pelvis), 2 arms, 2 x 5 leg bodies once locked joints are merged.
@@ -51,7 +51,8 @@ TEST(WalkingEnvTest, ObservationLayoutAndWeightOnTheFeet) {
   EXPECT_NEAR(qnorm, 1.0, 1e-9);
   EXPECT_NEAR(obs[2], env.TorsoPosition()[2], 1e-12);
   const double feet = obs[13 + 2 * n] + obs[14 + 2 * n];
-  EXPECT_NEAR(feet, 5.305 * 9.81, 2.0);  // standing still: the soles carry the weight
+  // Standing still: the soles carry the weight, 52.05 N (V-REP's body would give 50.45 N).
+  EXPECT_NEAR(feet, 5.3054 * 9.81, 0.5);
   EXPECT_NEAR(obs[13 + 2 * n], obs[14 + 2 * n], 5.0);
 }
 

@@ -40,15 +40,26 @@ inline std::vector<double> Draw(const Problem& p, int i, std::mt19937_64& rng) {
 }
 
 struct Tally {
-  int evaluated = 0, errors = 0, falls = 0, blow_ups = 0;
+  int evaluated = 0, errors = 0, non_finite = 0, falls = 0, blow_ups = 0;
 };
 
-// Evaluates `count` genomes on short episodes; every record must be finite data: a finite
-// fitness, finite run fields, and a reason for anything that did not walk.
-inline Tally Check(int count, uint64_t seed) {
-  const YAML::Node node = YAML::Load(
-      "{type: walking, runs: 1, episode: {time_limit: 1.5}, env: {servo_solve: diagonal, "
-      "integrator: {step: 0.002}}}");
+// The physics the genomes run under: the default (the full servo solve at the default step),
+// and the cheaper diagonal servo solve at 2 ms, the one of the 10,000-genome run.
+inline constexpr const char* kDefaultPhysics = "{}";
+inline constexpr const char* kDiagonalAt2ms = "{servo_solve: diagonal, integrator: {step: 0.002}}";
+
+inline void Print(const char* physics, const Tally& t) {
+  std::cout << t.evaluated << " genomes under " << physics << ": " << t.errors
+            << " reported in error (" << t.non_finite << " NaN/inf), " << t.falls << " falls, "
+            << t.blow_ups << " blow-ups\n";
+}
+
+// Evaluates `count` genomes on short episodes under the env settings `env`; every record must
+// be finite data: a finite fitness, finite run fields, and a reason for anything that did not
+// walk.
+inline Tally Check(int count, uint64_t seed, const std::string& env = kDiagonalAt2ms) {
+  const YAML::Node node =
+      YAML::Load("{type: walking, runs: 1, episode: {time_limit: 1.5}, env: " + env + "}");
   auto problem = WalkingProblem::FromConfig(ConfigReader(node, "random.yaml", "problem"));
   std::mt19937_64 rng(seed);
   Tally tally;
@@ -59,6 +70,7 @@ inline Tally Check(int count, uint64_t seed) {
     EXPECT_TRUE(std::isfinite(r.fitness)) << "genome " << i;
     if (!r.error.empty()) {
       ++tally.errors;
+      tally.non_finite += i % 4 == 3;
       if (tally.errors <= 3 || i % 4 != 3) std::cout << "genome " << i << ": " << r.error << "\n";
       EXPECT_EQ(r.fitness, problem->WorstFitness()) << "genome " << i << ": " << r.error;
       continue;

@@ -87,8 +87,11 @@ def killed_run(study, config, out, rng, max_delay, log):
     except subprocess.TimeoutExpired:
         proc.send_signal(signal.SIGKILL)
         proc.wait()
-        log.append("killed after %.3f s" % delay)
-        return False
+        if proc.returncode != -signal.SIGKILL and proc.returncode != 0:
+            raise RuntimeError("run ended with %d, not by the SIGKILL" % proc.returncode)
+        if proc.returncode == -signal.SIGKILL:  # else it finished just before the kill
+            log.append("killed after %.3f s" % delay)
+            return False
     err = proc.stderr.read().decode()
     if proc.returncode != 0:
         raise RuntimeError("run exited %d: %s" % (proc.returncode, err.strip()))

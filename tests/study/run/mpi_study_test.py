@@ -10,6 +10,7 @@ Usage: mpi_study_test.py STUDY_BIN MPIRUN
 import json
 import os
 import pathlib
+import re
 import signal
 import subprocess
 import sys
@@ -116,6 +117,14 @@ def rank_one_pid(root_pid):
     return None
 
 
+def expect_partial(out, reference, what):
+    """A killed run's folder: an intact checkpoint of some but not all generations, no summary."""
+    done = json.loads((reference / "summary.json").read_text())["generations"]
+    got = json.loads((out / "checkpoint.json").read_text())["generations"]
+    check(0 < got < done, "%s left a partial checkpoint: %d of %d generations" % (what, got, done))
+    check(not (out / "summary.json").exists(), "%s wrote no summary" % what)
+
+
 def killed_rank(study, mpirun, tmp):
     reference = tmp / "sphere_ref"
     r = launch(study, mpirun, 0, ["run", str(SPHERE), "--out", str(reference), "--threads", "2"])
@@ -135,9 +144,14 @@ def killed_rank(study, mpirun, tmp):
         os.kill(victim, signal.SIGKILL)
     _, err = p.communicate(timeout=60)
     check(p.returncode != 0, "the launch ends when a rank dies (exit %s)" % p.returncode)
+    # The victim is mpirun's grandchild, not ours to wait for: mpirun reports how it ended.
+    # (OpenMPI names the pid, or 0 when it no longer knows it.)
+    noticed = re.search(r"rank 1 with PID (\d+) on node \S+ exited on signal 9", " ".join(err.split()))
+    check(noticed is not None and int(noticed.group(1)) in (0, victim),
+          "mpirun saw rank 1 (pid %s) end on SIGKILL: %s" % (victim, noticed and noticed.group(0)))
     ours = [l for l in err.splitlines() if l.startswith("study: this launch was ended")]
     check(len(ours) == 1 and "--resume" in ours[0], "rank 0 says in one line how to go on: %s" % ours)
-    check(json.loads((out / "checkpoint.json").read_text())["generations"] > 0, "the last checkpoint is intact")
+    expect_partial(out, reference, "the killed MPI run")
     resumed = launch(study, mpirun, 0, ["run", str(SPHERE), "--out", str(out), "--threads", "2", "--resume"])
     check(resumed.returncode == 0, "the killed MPI run resumes on threads")
     check(facts(out) == facts(reference), "resumed on threads: identical to the uninterrupted run")
@@ -151,6 +165,8 @@ def killed_rank(study, mpirun, tmp):
     time.sleep(0.5)
     p.kill()
     p.wait()
+    check(p.returncode == -signal.SIGKILL, "the threaded run died by SIGKILL (%s)" % p.returncode)
+    expect_partial(out2, reference, "the killed threaded run")
     resumed = launch(study, mpirun, 2, ["run", str(SPHERE), "--out", str(out2), "--threads", "1", "--resume"])
     check(resumed.returncode == 0, "the killed threaded run resumes on 2 ranks")
     check(facts(out2) == facts(reference), "resumed on ranks: identical to the uninterrupted run")
@@ -160,9 +176,12 @@ def bad_timeout(study, mpirun, tmp):
     env = dict(ENV, WALKOPT_RANK_TIMEOUT_S="soon")
     out = tmp / "bad_timeout"
     r = launch(study, mpirun, 2, ["run", str(SPHERE), "--out", str(out)], env=env, timeout=60)
-    ours = [l for l in r.stderr.splitlines() if l.startswith("study:")]
+    # Each rank may say it, and mpirun's own banner can cut into a rank's line: look for the
+    # message itself, whole on one line.
+    ours = [l for l in r.stderr.splitlines() if "WALKOPT_RANK_TIMEOUT_S" in l]
     check(r.returncode == 2, "a bad WALKOPT_RANK_TIMEOUT_S exits 2 (exit %s)" % r.returncode)
-    check(len(ours) == 1 and "WALKOPT_RANK_TIMEOUT_S" in ours[0], "one line names it: %s" % ours)
+    check(any(l.startswith("study: WALKOPT_RANK_TIMEOUT_S: expected a positive number") for l in ours),
+          "one line names it: %s" % ours)
     check(not out.exists(), "nothing is written")
 
 

@@ -6,7 +6,9 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -174,8 +176,12 @@ pid_t Spawn(const std::vector<std::string>& args) {
   posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
   pid_t pid = -1;
-  posix_spawn(&pid, WALKOPT_STUDY_BIN, &actions, nullptr, argv.data(), environ);
+  const int error = posix_spawn(&pid, WALKOPT_STUDY_BIN, &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
+  if (error != 0) {
+    ADD_FAILURE() << "posix_spawn " << WALKOPT_STUDY_BIN << ": " << std::strerror(error);
+    return -1;
+  }
   return pid;
 }
 
@@ -186,7 +192,7 @@ size_t Rows(const fs::path& csv) { return fs::exists(csv) ? Lines(ReadFile(csv))
 // Returns false if the run finished first.
 bool RunAndKill(const std::string& config, const std::string& out, size_t rows, int extra_ms) {
   const pid_t pid = Spawn({"run", config, "--out", out, "--resume", "--debug-eval-delay-ms", "8"});
-  EXPECT_GT(pid, 0);
+  if (pid <= 0) return false;  // never kill(-1, ...): that signals every process
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   int status = 0;
   while (Rows(fs::path(out) / "generations.csv") < rows + 1) {
@@ -195,9 +201,10 @@ bool RunAndKill(const std::string& config, const std::string& out, size_t rows, 
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(extra_ms));
-  kill(pid, SIGKILL);
-  waitpid(pid, &status, 0);
-  return WIFSIGNALED(status);
+  EXPECT_EQ(kill(pid, SIGKILL), 0) << std::strerror(errno);
+  EXPECT_EQ(waitpid(pid, &status, 0), pid) << std::strerror(errno);
+  // Killed by our SIGKILL, not ended on its own nor by another signal.
+  return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
 }
 
 void KillAndResume(const std::string& study) {
@@ -211,6 +218,7 @@ void KillAndResume(const std::string& study) {
   const std::string out = tmp / "killed";
   ASSERT_TRUE(RunAndKill(config, out, 2, 0)) << "the run finished before the first kill";
   EXPECT_FALSE(fs::exists(fs::path(out) / "summary.json"));
+  EXPECT_TRUE(fs::exists(fs::path(out) / "checkpoint.json")) << "killed after 2 generations";
   ASSERT_TRUE(RunAndKill(config, out, 5, 13)) << "the run finished before the second kill";
   EXPECT_FALSE(fs::exists(fs::path(out) / "summary.json"));
   // As if a kill had hit inside an atomic write: the resumed run clears the leftover.
