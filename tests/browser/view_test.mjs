@@ -94,8 +94,10 @@ try {
   // above the controls, the page's full width.
   const boxes = await tab.evaluate(() => Object.fromEntries(['panel', 'status', 'controls'].map(
     (id) => [id, document.getElementById(id).getBoundingClientRect().toJSON()])));
-  const top = Math.ceil(Math.max(boxes.panel.bottom, boxes.status.bottom)) + 1;
-  const sceneClip = { x: 0, y: top, width: 1000, height: Math.floor(boxes.controls.top) - 1 - top };
+  const shadow = 6;  // the panels' box-shadow reaches 5 px beyond them
+  const top = Math.ceil(Math.max(boxes.panel.bottom, boxes.status.bottom)) + shadow;
+  const sceneClip = { x: 0, y: top, width: 1000,
+    height: Math.floor(boxes.controls.top) - shadow - top };
   check(sceneClip.height > 200, `the scene crop is ${sceneClip.width} x ${sceneClip.height} px`);
   const scrubber = tab.locator('#scrubber');
   const readState = () => status.evaluate((s) => ({ time: Number(s.dataset.time),
@@ -134,17 +136,25 @@ try {
 
   // The scene's screenshots: real content (many colours, not one flat fill) and different at 0 s
   // and later.
+  // The robots: their links are the scene's only saturated colours (orange and blue; the sky,
+  // the ground and the thin trails are grey, pale or a few pixels), about 1.6% of the crop.
   const a = PNG.sync.read(shotStart), b = PNG.sync.read(shotLater);
   const colours = new Set();
-  let differing = 0;
+  let differing = 0, robotA = 0, robotB = 0;
+  const saturated = (d, i) => Math.max(d[i], d[i + 1], d[i + 2]) - Math.min(d[i], d[i + 1], d[i + 2]) > 80;
   for (let i = 0; i < a.data.length; i += 4) {
     colours.add((a.data[i] << 16) | (a.data[i + 1] << 8) | a.data[i + 2]);
+    robotA += saturated(a.data, i);
+    robotB += saturated(b.data, i);
     const d = Math.abs(a.data[i] - b.data[i]) + Math.abs(a.data[i + 1] - b.data[i + 1]) +
       Math.abs(a.data[i + 2] - b.data[i + 2]);
     if (d > 30) differing += 1;
   }
   const share = differing / (a.width * a.height);
   check(colours.size > 200, `scene not blank: ${colours.size} colours`);
+  const pixels = a.width * a.height;
+  check(Math.min(robotA, robotB) > 0.005 * pixels, `the robots show in the scene: ` +
+    `${(100 * robotA / pixels).toFixed(2)}% and ${(100 * robotB / pixels).toFixed(2)}% of its pixels`);
   check(share > 0.01, `the scene at 0 s and ${later.time} s differs in ${(100 * share).toFixed(1)}% of pixels`);
   const rendered = Number(await status.getAttribute('data-rendered'));
   check(rendered > Number(ds.rendered), `kept rendering (${rendered} frames)`);
