@@ -115,6 +115,11 @@ set_tests_properties(DocTestNames PROPERTIES LABELS "fast;lint" TIMEOUT 60)
 add_test(NAME DocTestNamesSelfTest
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lint/doc_test_names.py --self-test)
 set_tests_properties(DocTestNamesSelfTest PROPERTIES LABELS "fast;lint" TIMEOUT 60)
+# The scripts' name selections fail on a renamed test (scripts/test-selection.sh).
+add_test(NAME TestSelectionSelfTest
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/test_selection_selftest.sh ${WALKOPT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR})
+set_tests_properties(TestSelectionSelfTest PROPERTIES LABELS "fast;lint" TIMEOUT 120)
 # Every ctest entry keeps its labels and timeout as ctest reads them (the gtest ones by folder).
 add_test(NAME CtestProperties
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lint/ctest_properties.py
