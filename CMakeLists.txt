@@ -9,8 +9,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Debian's Simbody 3.7 was built without NDEBUG and some of its header classes change
 # layout with it: code compiled with -DNDEBUG segfaults inside Simbody while realizing the
 # topology. So the optimised build is plain -O2, never CMake's Release (-O3 -DNDEBUG).
-# tests/env/ndebug_guard_test.cc fails if NDEBUG ever leaks back in. (Only env/ sees Simbody's
-# headers, and with Simbody built with NDEBUG it compiles with NDEBUG: env/simbody.cmake.)
+# tests/env/simbody/ndebug_guard_test.cc fails if NDEBUG ever leaks back in. (Only env/simbody/
+# sees Simbody's headers, and with Simbody built with NDEBUG it compiles with NDEBUG:
+# env/simbody/simbody.cmake.)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Optimized CACHE STRING "Build type" FORCE)
 endif()
@@ -41,7 +42,7 @@ macro(walkopt_require pkg debian)
   endif()
 endmacro()
 
-include(env/simbody.cmake)  # Debian's Simbody or the NDEBUG build of scripts/build-simbody
+include(env/simbody/simbody.cmake)  # Debian's Simbody or the NDEBUG build of scripts/build-simbody
 # Debian's mujocoConfig.cmake names a qhull include folder no package installs: find the library
 # and header directly.
 find_library(WALKOPT_MUJOCO_LIBRARY mujoco)

@@ -9,7 +9,8 @@ set(WALKOPT_INSTALL_INCLUDE_DIR ${CMAKE_INSTALL_INCLUDEDIR}/walkopt)
 set(WALKOPT_INSTALL_DATA_DIR ${CMAKE_INSTALL_DATADIR}/walkopt)
 
 # Each library exported as walkopt::<name without walkopt_>; walkopt::study is all of study/.
-set(WALKOPT_PACKAGE_LIBRARIES walkopt_env walkopt_problems walkopt_optimizers walkopt_tasks walkopt_study_run
+set(WALKOPT_PACKAGE_LIBRARIES walkopt_env_core walkopt_env_simbody walkopt_env_mujoco walkopt_env
+    walkopt_problems walkopt_optimizers walkopt_tasks walkopt_study_run
     walkopt_study_walking walkopt_study_benchmark walkopt_study_cli walkopt_study)
 foreach(target ${WALKOPT_PACKAGE_LIBRARIES})
   string(REPLACE "walkopt_" "" name ${target})
@@ -19,7 +20,7 @@ foreach(target ${WALKOPT_PACKAGE_LIBRARIES})
   # either "env/walking_env.h" or <walkopt/env/walking_env.h>.
   target_include_directories(${target} INTERFACE $<INSTALL_INTERFACE:${WALKOPT_INSTALL_INCLUDE_DIR}>
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  if(target STREQUAL "walkopt_env")
+  if(target MATCHES "^walkopt_env")
     target_compile_features(${target} INTERFACE cxx_std_17)  # itself C++17: Simbody
   else()
     target_compile_features(${target} INTERFACE cxx_std_20)
@@ -35,15 +36,13 @@ install(TARGETS ${WALKOPT_PACKAGE_LIBRARIES} EXPORT walkopt-targets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS study RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# Headers under include/walkopt/<folder>/. env/'s internal headers (the engines, the servo
-# solve) include Simbody, MuJoCo or their neighbours: they stay in the tree, so no installed
-# header needs Simbody's (C++17-only, NDEBUG-sensitive) headers.
-set(WALKOPT_INTERNAL_HEADERS env/nao_system.h env/stepper.h env/mujoco_model.h
-    env/physics_engine.h env/servo_solver.h env/nao_engine.h env/simbody_library.h)
+# Every header of these folders, under include/walkopt/<folder>/. The engines' folders
+# (env/simbody/, env/mujoco/) are their libraries' implementation and the only headers that
+# include Simbody's or MuJoCo's, so no installed header needs Simbody's (C++17-only,
+# NDEBUG-sensitive) headers.
 foreach(folder env problems optimizers study/run study/walking study/benchmark study/cli)
   file(GLOB headers RELATIVE ${WALKOPT_SOURCE_DIR} CONFIGURE_DEPENDS
        ${WALKOPT_SOURCE_DIR}/${folder}/*.h)
-  list(REMOVE_ITEM headers ${WALKOPT_INTERNAL_HEADERS})
   install(FILES ${headers} DESTINATION ${WALKOPT_INSTALL_INCLUDE_DIR}/${folder})
 endforeach()
 

@@ -15,7 +15,8 @@ endif()
 walkopt_require(pybind11 pybind11-dev CONFIG)
 
 # The static libraries end up inside a shared object.
-set_target_properties(walkopt_env walkopt_problems walkopt_optimizers walkopt_tasks
+set_target_properties(walkopt_env_core walkopt_env_simbody walkopt_env_mujoco walkopt_env
+                      walkopt_problems walkopt_optimizers walkopt_tasks
                       PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 file(GLOB WALKOPT_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)

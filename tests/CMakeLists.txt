@@ -63,6 +63,12 @@ if(TARGET _walkopt)
       ENVIRONMENT "PYTHONPATH=${WALKOPT_PYTHONPATH};PYTHONDONTWRITEBYTECODE=1;WALKOPT_STUDY=$<TARGET_FILE:study>")
   endforeach()
 endif()
+# env/ by engine: Simbody's headers only in env/simbody/, MuJoCo's only in env/mujoco/, and
+# neither the shared core nor the MuJoCo engine holds a Simbody symbol.
+add_test(NAME EngineBoundaries
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/env/engine_boundaries.sh ${WALKOPT_SOURCE_DIR}
+                 $<TARGET_FILE:walkopt_env_core> $<TARGET_FILE:walkopt_env_mujoco>)
+set_tests_properties(EngineBoundaries PROPERTIES LABELS "fast;env;lint" TIMEOUT 120)
 # The project's lint: no words of the development process in any tracked file, README.md at
 # most 250 lines, every study config under configs/ validates.
 add_test(NAME ProjectLint

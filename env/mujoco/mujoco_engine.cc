@@ -1,7 +1,7 @@
 // The MuJoCo engine: MuJoCo's rigid-body dynamics, contact solver and semi-implicit Euler on
-// the merged NAO (env/mujoco_model.h), with walkopt's servo model: every step the coupled servo
-// solve (SolveServoStep) gets the joints' block of MuJoCo's inverse mass matrix and the joints'
-// end-of-step speeds without servo torque, and its torques go in as applied joint forces.
+// the robot model (env/mujoco/mujoco_model.h), with walkopt's servo model: every step the coupled
+// servo solve (SolveServoStep) gets the joints' block of MuJoCo's inverse mass matrix and the
+// joints' end-of-step speeds without servo torque, and its torques go in as applied joint forces.
 
 #include <mujoco/mujoco.h>
 
@@ -12,9 +12,9 @@
 #include <stdexcept>
 
 #include "env/config_reader.h"
-#include "env/mujoco_model.h"
-#include "env/nao_engine.h"
+#include "env/mujoco/mujoco_model.h"
 #include "env/physics_engine.h"
+#include "env/robot_engine.h"
 #include "env/servo_solver.h"
 
 namespace walkopt {
@@ -40,27 +40,27 @@ mjModel* LoadModel(const std::string& xml, const std::string& source) {
   return model;
 }
 
-class MujocoEngine : public NaoEngine {
+class MujocoEngine : public RobotEngine {
  public:
   MujocoEngine(const EnvConfig& config, const UrdfModel& urdf)
-      : NaoEngine(urdf, config),
+      : RobotEngine(urdf, config),
         config_(config),
-        model_(LoadModel(MujocoModelXml(nao(), config), urdf.file)),
+        model_(LoadModel(MujocoModelXml(model(), config), urdf.file)),
         data_(mj_makeData(model_)),
-        n_(static_cast<int>(nao().actuated().size())) {
+        n_(static_cast<int>(actuated().size())) {
     for (int i = 0; i < n_; ++i) {
-      const int j = mj_name2id(model_, mjOBJ_JOINT, nao().actuated()[i].c_str());
+      const int j = mj_name2id(model_, mjOBJ_JOINT, actuated()[i].c_str());
       joint_q_.push_back(model_->jnt_qposadr[j]);
       joint_u_.push_back(model_->jnt_dofadr[j]);
-      const ServoForce::Joint& s = nao().servos().joints()[i];
+      const ServoJoint& s = model().servo_joints()[i];
       servo_step_.push_back({s.servo, 0, 0, s.lower, s.upper});
     }
     const int coupled = mj_name2id(model_, mjOBJ_JOINT, "RHipYawPitch");
     coupled_q_ = coupled < 0 ? -1 : model_->jnt_qposadr[coupled];
-    for (int b = 0; b < static_cast<int>(nao().body_names().size()); ++b) {
-      bodies_.push_back(mj_name2id(model_, mjOBJ_BODY, nao().body_names()[b].c_str()));
+    for (int b = 0; b < static_cast<int>(body_names().size()); ++b) {
+      bodies_.push_back(mj_name2id(model_, mjOBJ_BODY, body_names()[b].c_str()));
     }
-    const std::vector<ModelGeometry::Sphere>& spheres = nao().Geometry().spheres;
+    const std::vector<ModelGeometry::Sphere>& spheres = Geometry().spheres;
     geom_foot_.assign(model_->ngeom, -1);
     for (size_t i = 0; i < spheres.size(); ++i) {
       const std::string name = "sphere" + std::to_string(i);
@@ -142,7 +142,7 @@ double MujocoEngine::LowestSolePoint() const {
   for (int g = 0; g < model_->ngeom; ++g) {
     if (geom_foot_[g] < 0) continue;
     const mjtNum* p = data_->geom_xpos + 3 * g;
-    lowest = std::min(lowest, p[2] - model_->geom_size[3 * g] - nao().terrain().HeightAt(p[0]));
+    lowest = std::min(lowest, p[2] - model_->geom_size[3 * g] - terrain().HeightAt(p[0]));
   }
   return lowest;
 }
@@ -155,7 +155,7 @@ void MujocoEngine::Start(const std::vector<double>& pose, double friction_scale)
   for (int i = 0; i < n_; ++i) data_->qpos[joint_q_[i]] = pose[i];
   if (coupled_q_ >= 0) {
     for (int i = 0; i < n_; ++i) {
-      if (nao().actuated()[i] == "LHipYawPitch") data_->qpos[coupled_q_] = pose[i];
+      if (actuated()[i] == "LHipYawPitch") data_->qpos[coupled_q_] = pose[i];
     }
   }
   data_->qpos[2] = 1.0;  // free joint: x y z, then the quaternion (1 0 0 0 from the reset)

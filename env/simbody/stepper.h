@@ -1,7 +1,7 @@
-#ifndef WALKOPT_ENV_STEPPER_H_
-#define WALKOPT_ENV_STEPPER_H_
+#ifndef WALKOPT_ENV_SIMBODY_STEPPER_H_
+#define WALKOPT_ENV_SIMBODY_STEPPER_H_
 
-// Internal to env/: advances the NAO's Simbody system in time, with walkopt's own
+// The Simbody engine: advances the NAO's Simbody system in time, with walkopt's own
 // semi-implicit Euler (EnvConfig integrator "semi_implicit_euler") or one of Simbody's
 // integrators, and with the servo torques solved per joint or coupled (EnvConfig::servo_solve).
 
@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "env/env_config.h"
-#include "env/nao_system.h"
 #include "env/servo_solver.h"
+#include "env/simbody/nao_system.h"
 
 namespace walkopt {
 
@@ -57,4 +57,4 @@ class Stepper {
 
 }  // namespace walkopt
 
-#endif  // WALKOPT_ENV_STEPPER_H_
+#endif  // WALKOPT_ENV_SIMBODY_STEPPER_H_

@@ -1,26 +1,27 @@
-// The reference engine: walkopt's NaoSystem (Simbody multibody system, sphere contact and servo
-// forces) advanced by its Stepper.
+// The reference engine: the robot model as a Simbody multibody system with walkopt's sphere
+// contact and servo forces (NaoSystem), advanced by its Stepper.
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "env/nao_engine.h"
 #include "env/physics_engine.h"
-#include "env/simbody_library.h"
-#include "env/stepper.h"
+#include "env/robot_engine.h"
+#include "env/simbody/nao_system.h"
+#include "env/simbody/simbody_library.h"
+#include "env/simbody/stepper.h"
 
 namespace walkopt {
 namespace {
 
 using SimTK::Vec3;
 
-class SimbodyEngine : public NaoEngine {
+class SimbodyEngine : public RobotEngine {
  public:
   SimbodyEngine(const EnvConfig& config, const UrdfModel& urdf)
-      : NaoEngine(urdf, config), stepper_(config, nao()) {}
+      : RobotEngine(urdf, config), nao_(model(), terrain(), config), stepper_(config, nao_) {}
 
-  double total_mass() const override { return nao().total_mass(); }
+  double total_mass() const override { return model().total_mass(); }
   double zero_pose_torso_height() const override { return nao().zero_pose_torso_height(); }
   int degrees_of_freedom() const override { return nao().system().getDefaultState().getNU(); }
 
@@ -78,20 +79,21 @@ class SimbodyEngine : public NaoEngine {
   std::array<double, 7> BodyPose(int b) const override {
     const SimTK::State& s = State();
     nao().system().realize(s, SimTK::Stage::Position);
-    // Mobilized bodies follow Ground in body_names order.
-    const SimTK::Transform& X =
-        nao().matter().getMobilizedBody(SimTK::MobilizedBodyIndex(b + 1)).getBodyTransform(s);
+    const SimTK::Transform& X = nao().matter().getMobilizedBody(nao().body(b)).getBodyTransform(s);
     const SimTK::Quaternion q = X.R().convertRotationToQuaternion();
     return {X.p()[0], X.p()[1], X.p()[2], q[0], q[1], q[2], q[3]};
   }
   const std::vector<double>& LastTorques() const override { return nao().servos().last_torques(); }
 
  private:
+  NaoSystem& nao() { return nao_; }
+  const NaoSystem& nao() const { return nao_; }
   const SimTK::State& State() const { return stepper_.state(); }
   const SimTK::MobilizedBody& Joint(int i) const {
     return nao().matter().getMobilizedBody(nao().actuated_body(i));
   }
 
+  NaoSystem nao_;
   Stepper stepper_;
 };
 
@@ -114,11 +116,6 @@ void CheckSimbodyMatchesHeaders() {
 std::unique_ptr<PhysicsEngine> MakeSimbodyEngine(const EnvConfig& config, const UrdfModel& urdf) {
   CheckSimbodyMatchesHeaders();
   return std::make_unique<SimbodyEngine>(config, urdf);
-}
-
-std::unique_ptr<PhysicsEngine> MakePhysicsEngine(const EnvConfig& config, const UrdfModel& urdf) {
-  if (config.engine == "mujoco") return MakeMujocoEngine(config, urdf);
-  return MakeSimbodyEngine(config, urdf);
 }
 
 }  // namespace walkopt

@@ -1,9 +1,9 @@
-#ifndef WALKOPT_ENV_SIMBODY_LIBRARY_H_
-#define WALKOPT_ENV_SIMBODY_LIBRARY_H_
+#ifndef WALKOPT_ENV_SIMBODY_SIMBODY_LIBRARY_H_
+#define WALKOPT_ENV_SIMBODY_SIMBODY_LIBRARY_H_
 
-// Internal to env/: which Simbody the program loaded. Simbody's headers change class layouts
-// with NDEBUG, so env/ must be compiled with the setting of the library it runs with
-// (env/simbody.cmake, docs/simbody-build.md).
+// The Simbody engine: which Simbody the program loaded. Simbody's headers change class layouts
+// with NDEBUG, so env/simbody/ must be compiled with the setting of the library it runs with
+// (env/simbody/simbody.cmake, docs/simbody-build.md).
 
 #include <string>
 
@@ -21,4 +21,4 @@ SimbodyLibrary LoadedSimbodyLibrary();
 
 }  // namespace walkopt
 
-#endif  // WALKOPT_ENV_SIMBODY_LIBRARY_H_
+#endif  // WALKOPT_ENV_SIMBODY_SIMBODY_LIBRARY_H_

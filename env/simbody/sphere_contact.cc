@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "env/nao_system.h"
+#include "env/simbody/nao_system.h"
 
 namespace walkopt {
 

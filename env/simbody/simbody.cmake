@@ -1,7 +1,7 @@
-# Which Simbody env/ builds against. Debian's libsimbody-dev is built with Simbody's debug checks
-# on (NDEBUG undefined); scripts/build-simbody builds the same source with NDEBUG into a cache
-# outside the clone, and WALKOPT_SIMBODY_PREFIX (set by scripts/build when that cache exists)
-# selects it. Simbody's headers change class layouts with NDEBUG, so every translation unit that
+# Which Simbody env/simbody/ builds against. Debian's libsimbody-dev is built with Simbody's
+# debug checks on (NDEBUG undefined); scripts/build-simbody builds the same source with NDEBUG
+# into a cache outside the clone, and WALKOPT_SIMBODY_PREFIX (set by scripts/build when that
+# cache exists) selects it. Simbody's headers change class layouts with NDEBUG, so every translation unit that
 # includes them must see the library's setting: WALKOPT_SIMBODY_DEFINITIONS carries it, and the
 # configure step below refuses a library whose debug symbols contradict it.
 set(WALKOPT_SIMBODY_PREFIX "" CACHE PATH

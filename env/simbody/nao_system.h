@@ -1,19 +1,17 @@
-#ifndef WALKOPT_ENV_NAO_SYSTEM_H_
-#define WALKOPT_ENV_NAO_SYSTEM_H_
+#ifndef WALKOPT_ENV_SIMBODY_NAO_SYSTEM_H_
+#define WALKOPT_ENV_SIMBODY_NAO_SYSTEM_H_
 
-// Internal to env/: includes Simbody (C++17 only). The public API is env/walking_env.h.
+// The Simbody engine's robot: includes Simbody (C++17 only).
 
 #include <array>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "SimTKsimbody.h"
 #include "env/env_config.h"
+#include "env/robot_model.h"
 #include "env/terrain.h"
-#include "env/urdf_model.h"
-#include "env/walking_env.h"
 
 namespace walkopt {
 
@@ -131,30 +129,17 @@ class PushForce : public SimTK::Force::Custom::Implementation {
   double until_ = -1;
 };
 
-// One body of the merged tree, in plain numbers for another engine (env/mujoco_engine.cc).
-struct MergedBody {
-  std::string name;                  // its first URDF link
-  int parent = -1;                   // index in the tree; -1: the free torso
-  std::string joint;                 // the pin joining it to the parent
-  std::array<double, 3> axis;        // the pin's axis in this body's frame
-  std::array<double, 3> position;    // this body's frame in the parent's at joint angle 0
-  std::array<double, 4> quaternion;  // w, x, y, z
-  double mass = 0;
-  std::array<double, 3> com;          // in this body's frame
-  std::array<double, 6> inertia_com;  // about the com, body axes: xx yy zz xy xz yz
-};
-
-// The NAO as a Simbody MultibodySystem, built once from the URDF and the configuration:
-// free torso, one Pin per actuated joint (coupled HipYawPitch if actuated), every other joint
-// locked at its initial angle and its link merged into the parent body.
+// The robot model (env/robot_model.h) as a Simbody MultibodySystem: free torso, one Pin per
+// merged body, the coupled HipYawPitch as a constraint, the sphere contact, servo and push
+// forces.
 class NaoSystem {
  public:
-  NaoSystem(const UrdfModel& urdf, const EnvConfig& config);
+  // `terrain` must outlive the system.
+  NaoSystem(const RobotModel& model, const Terrain& terrain, const EnvConfig& config);
 
   SimTK::MultibodySystem& system() { return system_; }
   const SimTK::MultibodySystem& system() const { return system_; }
   const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
-  const Terrain& terrain() const { return terrain_; }
   SphereContactForce& contact() { return *contact_; }
   const SphereContactForce& contact() const { return *contact_; }
   ServoForce& servos() { return *servos_; }
@@ -162,55 +147,33 @@ class NaoSystem {
   PushForce& push() { return *push_; }
   const SimTK::MobilizedBody& torso() const;
 
-  const std::vector<std::string>& actuated() const { return actuated_; }
-  const std::vector<double>& lower() const { return lower_; }
-  const std::vector<double>& upper() const { return upper_; }
-  const std::vector<double>& initial_angles() const { return initial_; }
+  int actuated_count() const { return static_cast<int>(actuated_bodies_.size()); }
   SimTK::MobilizedBodyIndex actuated_body(int i) const { return actuated_bodies_[i]; }
-  const std::vector<std::string>& body_names() const { return body_names_; }
-  int body_count() const { return static_cast<int>(body_names_.size()); }
-  double total_mass() const { return total_mass_; }
+  // Body b of RobotModel::merged_bodies().
+  SimTK::MobilizedBodyIndex body(int b) const { return bodies_[b]; }
   double zero_pose_torso_height() const { return zero_pose_height_; }
-  const ModelGeometry& Geometry() const { return geometry_; }
-  const std::vector<MergedBody>& merged_bodies() const { return merged_; }
 
   // Sets the actuated joints to `angles`, zero velocities, and places the torso upright at
   // x = y = 0 so that the lowest sole point touches the ground.
   void Pose(SimTK::State& state, const std::vector<double>& angles) const;
 
  private:
-  struct BodyBuild;
-  static void CheckActuated(const UrdfModel& urdf, const EnvConfig& config);
-  std::map<std::string, SimTK::MobilizedBodyIndex> AddBodies(const std::vector<BodyBuild>& bodies,
-                                                             std::vector<ContactSphere>& spheres);
-  std::vector<ServoForce::Joint> AddActuatedJoints(
-      const UrdfModel& urdf, const std::map<std::string, SimTK::MobilizedBodyIndex>& joint_body);
-  double ZeroPoseHeight(const std::vector<ContactSphere>& spheres) const;
-  void AddGeometry(const std::vector<BodyBuild>& bodies);
-  static MergedBody Describe(const BodyBuild& bb, const SimTK::Vec3& com);
-  void AddSubtree(const UrdfModel& urdf, const std::string& link, int body,
-                  const SimTK::Transform& X_body_link, std::vector<BodyBuild>& bodies) const;
+  void AddBodies(const RobotModel& model);
+  void AddHipYawPitchCoupler(const RobotModel& model);
+  double ZeroPoseHeight() const;
 
   SimTK::MultibodySystem system_;
   SimTK::SimbodyMatterSubsystem matter_;
   SimTK::GeneralForceSubsystem forces_;
-  Terrain terrain_;
+  const Terrain& terrain_;
   SphereContactForce* contact_ = nullptr;
   ServoForce* servos_ = nullptr;
   PushForce* push_ = nullptr;
-  SimTK::MobilizedBodyIndex torso_index_;
-  std::vector<std::string> actuated_;
+  std::vector<SimTK::MobilizedBodyIndex> bodies_;  // merged_bodies() order
   std::vector<SimTK::MobilizedBodyIndex> actuated_bodies_;
-  std::vector<double> lower_, upper_, initial_;
-  std::vector<std::string> body_names_;
-  std::vector<SimTK::MobilizedBodyIndex> sole_bodies_;
-  double total_mass_ = 0;
   double zero_pose_height_ = 0;
-  ModelGeometry geometry_;
-  std::vector<MergedBody> merged_;
-  const EnvConfig& config_;
 };
 
 }  // namespace walkopt
 
-#endif  // WALKOPT_ENV_NAO_SYSTEM_H_
+#endif  // WALKOPT_ENV_SIMBODY_NAO_SYSTEM_H_

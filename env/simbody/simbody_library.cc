@@ -1,4 +1,4 @@
-#include "env/simbody_library.h"
+#include "env/simbody/simbody_library.h"
 
 #include <dlfcn.h>
 

@@ -1,4 +1,4 @@
-#include "env/mujoco_model.h"
+#include "env/mujoco/mujoco_model.h"
 
 #include <cmath>
 #include <cstdio>
@@ -23,8 +23,8 @@ std::string Nums(const List& v) {
   return s;
 }
 
-void WriteBody(const NaoSystem& nao, int b, int depth, std::ostringstream& xml) {
-  const MergedBody& m = nao.merged_bodies()[b];
+void WriteBody(const RobotModel& model, int b, int depth, std::ostringstream& xml) {
+  const MergedBody& m = model.merged_bodies()[b];
   const std::string pad(2 * depth, ' ');
   xml << pad << "<body name=\"" << m.name << "\" pos=\"" << Nums(m.position) << "\" quat=\""
       << Nums(m.quaternion) << "\">\n";
@@ -36,21 +36,21 @@ void WriteBody(const NaoSystem& nao, int b, int depth, std::ostringstream& xml) 
   }
   xml << pad << "  <inertial pos=\"" << Nums(m.com) << "\" mass=\"" << Num(m.mass)
       << "\" fullinertia=\"" << Nums(m.inertia_com) << "\"/>\n";
-  const std::vector<ModelGeometry::Sphere>& spheres = nao.Geometry().spheres;
+  const std::vector<ModelGeometry::Sphere>& spheres = model.Geometry().spheres;
   for (size_t i = 0; i < spheres.size(); ++i) {
     if (spheres[i].body != b) continue;
     xml << pad << "  <geom name=\"sphere" << i << "\" type=\"sphere\" size=\""
         << Num(spheres[i].radius) << "\" pos=\"" << Nums(spheres[i].center) << "\"/>\n";
   }
-  for (size_t c = 0; c < nao.merged_bodies().size(); ++c) {
-    if (nao.merged_bodies()[c].parent == b) WriteBody(nao, static_cast<int>(c), depth + 1, xml);
+  for (size_t c = 0; c < model.merged_bodies().size(); ++c) {
+    if (model.merged_bodies()[c].parent == b) WriteBody(model, static_cast<int>(c), depth + 1, xml);
   }
   xml << pad << "</body>\n";
 }
 
 }  // namespace
 
-std::string MujocoModelXml(const NaoSystem& nao, const EnvConfig& config) {
+std::string MujocoModelXml(const RobotModel& model, const EnvConfig& config) {
   std::ostringstream xml;
   const double mu = config.contact.mu_static;
   const MujocoSettings& m = config.mujoco;
@@ -76,10 +76,10 @@ std::string MujocoModelXml(const NaoSystem& nao, const EnvConfig& config) {
            "pos=\""
         << Num(config.terrain.ramp_start_x) << " 0 0\" euler=\"0 " << Num(-angle) << " 0\"/>\n";
   }
-  WriteBody(nao, 0, 2, xml);
+  WriteBody(model, 0, 2, xml);
   xml << "  </worldbody>\n";
   bool coupled = false;
-  for (const MergedBody& m : nao.merged_bodies()) coupled |= m.joint == "RHipYawPitch";
+  for (const MergedBody& m : model.merged_bodies()) coupled |= m.joint == "RHipYawPitch";
   if (coupled) {  // one motor drives both HipYawPitch joints: q_R = q_L
     xml << "  <equality><joint joint1=\"RHipYawPitch\" joint2=\"LHipYawPitch\"/></equality>\n";
   }

@@ -1,10 +1,10 @@
 #include <gtest/gtest.h>
 
 #include "SimTKsimbody.h"
-#include "env/simbody_library.h"
+#include "env/simbody/simbody_library.h"
 
 // Simbody's headers change class layouts with NDEBUG, so env/ must include them with the
-// setting its Simbody library was built with (env/simbody.cmake): Debian's libsimbody-dev
+// setting its Simbody library was built with (env/simbody/simbody.cmake): Debian's libsimbody-dev
 // without NDEBUG, scripts/build-simbody's cache with it. A mismatch crashes while realizing
 // the topology, or fails to link; these tests name it instead.
 namespace {

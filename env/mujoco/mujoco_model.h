@@ -1,14 +1,14 @@
-#ifndef WALKOPT_ENV_MUJOCO_MODEL_H_
-#define WALKOPT_ENV_MUJOCO_MODEL_H_
+#ifndef WALKOPT_ENV_MUJOCO_MUJOCO_MODEL_H_
+#define WALKOPT_ENV_MUJOCO_MUJOCO_MODEL_H_
 
-// Internal to env/: the MuJoCo model of the NAO, written as MJCF from the same merged body tree
-// the Simbody engine simulates (NaoSystem::merged_bodies), so both engines see one robot.
+// The MuJoCo engine's model of the NAO, written as MJCF from the robot model every engine
+// builds its world from (RobotModel::merged_bodies), so all engines see one robot.
 
 #include <string>
 #include <vector>
 
 #include "env/env_config.h"
-#include "env/nao_system.h"
+#include "env/robot_model.h"
 
 namespace walkopt {
 
@@ -18,8 +18,8 @@ namespace walkopt {
 // the terrain only, and the terrain as MuJoCo planes: z = 0 and, on a ramp, the uphill plane
 // from ramp_start_x (their union is the Terrain's solid). Contacts use env.mujoco's soft
 // constraint (solref, solimp) and friction cones with the config's mu_static.
-std::string MujocoModelXml(const NaoSystem& nao, const EnvConfig& config);
+std::string MujocoModelXml(const RobotModel& model, const EnvConfig& config);
 
 }  // namespace walkopt
 
-#endif  // WALKOPT_ENV_MUJOCO_MODEL_H_
+#endif  // WALKOPT_ENV_MUJOCO_MUJOCO_MODEL_H_

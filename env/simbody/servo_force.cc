@@ -1,8 +1,8 @@
-// The servo, joint-stop and push forces of the Simbody engine (env/nao_system.h).
+// The servo, joint-stop and push forces of the Simbody engine (env/simbody/nao_system.h).
 #include <algorithm>
 #include <cmath>
 
-#include "env/nao_system.h"
+#include "env/simbody/nao_system.h"
 #include "env/servo_solver.h"
 
 namespace walkopt {

@@ -1,4 +1,4 @@
-#include "env/stepper.h"
+#include "env/simbody/stepper.h"
 
 #include <algorithm>
 #include <cmath>
@@ -38,7 +38,7 @@ Stepper::Stepper(const EnvConfig& config, NaoSystem& nao) : config_(config), nao
   own_stepper_ = config_.integrator.method == "semi_implicit_euler";
   if (!own_stepper_) integ_ = MakeIntegrator(config_.integrator, nao_.system());
   has_constraints_ = nao_.matter().getNumConstraints() > 0;
-  n_ = static_cast<int>(nao_.actuated().size());
+  n_ = nao_.actuated_count();
   coupled_ = own_stepper_ && config_.servo_solve == ServoSolve::kCoupled;
   servo_guess_ = Eigen::VectorXd::Zero(n_);
   zero_torques_.assign(n_, 0.0);
