@@ -75,8 +75,10 @@ set(WALKOPT_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_compile_definitions(WALKOPT_VERSION="${PROJECT_VERSION}"
                         WALKOPT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-# Dependency direction: study, python -> optimizers, problems -> env. Never back. Inside study/:
-# run <- walking, benchmark <- cli (study/CMakeLists.txt).
+# Dependency direction: study, python -> optimizers, problems -> env -> base. Never back. Inside
+# env/: the engines' libraries over a shared core (env/CMakeLists.txt); inside study/: run <-
+# walking, benchmark <- cli (study/CMakeLists.txt).
+add_subdirectory(base)
 add_subdirectory(env)
 add_subdirectory(problems)
 add_subdirectory(optimizers)

@@ -9,8 +9,8 @@ set(WALKOPT_INSTALL_INCLUDE_DIR ${CMAKE_INSTALL_INCLUDEDIR}/walkopt)
 set(WALKOPT_INSTALL_DATA_DIR ${CMAKE_INSTALL_DATADIR}/walkopt)
 
 # Each library exported as walkopt::<name without walkopt_>; walkopt::study is all of study/.
-set(WALKOPT_PACKAGE_LIBRARIES walkopt_env_core walkopt_env_simbody walkopt_env_mujoco walkopt_env
-    walkopt_problems walkopt_optimizers walkopt_tasks walkopt_study_run
+set(WALKOPT_PACKAGE_LIBRARIES walkopt_base walkopt_env_core walkopt_env_simbody walkopt_env_mujoco
+    walkopt_env walkopt_problems walkopt_optimizers walkopt_tasks walkopt_study_run
     walkopt_study_walking walkopt_study_benchmark walkopt_study_cli walkopt_study)
 foreach(target ${WALKOPT_PACKAGE_LIBRARIES})
   string(REPLACE "walkopt_" "" name ${target})
@@ -20,15 +20,15 @@ foreach(target ${WALKOPT_PACKAGE_LIBRARIES})
   # either "env/walking_env.h" or <walkopt/env/walking_env.h>.
   target_include_directories(${target} INTERFACE $<INSTALL_INTERFACE:${WALKOPT_INSTALL_INCLUDE_DIR}>
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  if(target MATCHES "^walkopt_env")
+  if(target MATCHES "^walkopt_(base|env)")
     target_compile_features(${target} INTERFACE cxx_std_17)  # itself C++17: Simbody
   else()
     target_compile_features(${target} INTERFACE cxx_std_20)
   endif()
 endforeach()
 
-# env/data_dir.cc's last resort: this build's configured install folder.
-set_property(SOURCE ${WALKOPT_SOURCE_DIR}/env/data_dir.cc DIRECTORY ${WALKOPT_SOURCE_DIR}/env APPEND
+# base/data_dir.cc's last resort: this build's configured install folder.
+set_property(SOURCE ${WALKOPT_SOURCE_DIR}/base/data_dir.cc DIRECTORY ${WALKOPT_SOURCE_DIR}/base APPEND
              PROPERTY COMPILE_DEFINITIONS
              WALKOPT_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/walkopt")
 
@@ -40,13 +40,13 @@ install(TARGETS study RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # (env/simbody/, env/mujoco/) are their libraries' implementation and the only headers that
 # include Simbody's or MuJoCo's, so no installed header needs Simbody's (C++17-only,
 # NDEBUG-sensitive) headers.
-foreach(folder env problems optimizers study/run study/walking study/benchmark study/cli)
+foreach(folder base env problems optimizers study/run study/walking study/benchmark study/cli)
   file(GLOB headers RELATIVE ${WALKOPT_SOURCE_DIR} CONFIGURE_DEPENDS
        ${WALKOPT_SOURCE_DIR}/${folder}/*.h)
   install(FILES ${headers} DESTINATION ${WALKOPT_INSTALL_INCLUDE_DIR}/${folder})
 endforeach()
 
-# Data under share/walkopt/, laid out as in the tree (env/data_dir.h finds it at run time):
+# Data under share/walkopt/, laid out as in the tree (base/data_dir.h finds it at run time):
 # the URDFs, the individuals, the entry-point and benchmark configs (configs/experiments/ cite
 # results/reference/ of a clone).
 install(DIRECTORY env/models DESTINATION ${WALKOPT_INSTALL_DATA_DIR}/env)

@@ -9,7 +9,7 @@ set(WALKOPT_ENV_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/walking_env.cc
 list(REMOVE_ITEM WALKOPT_ENV_CORE_SOURCES ${WALKOPT_ENV_SOURCES})
 add_library(walkopt_env_core STATIC ${WALKOPT_ENV_CORE_SOURCES})
 target_include_directories(walkopt_env_core PUBLIC $<BUILD_INTERFACE:${WALKOPT_SOURCE_DIR}>)
-target_link_libraries(walkopt_env_core PUBLIC Eigen3::Eigen yaml-cpp tinyxml2::tinyxml2
+target_link_libraries(walkopt_env_core PUBLIC walkopt_base Eigen3::Eigen yaml-cpp tinyxml2::tinyxml2
                                               nlohmann_json::nlohmann_json)
 
 add_subdirectory(simbody)

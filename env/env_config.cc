@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "env/data_dir.h"
+#include "base/data_dir.h"
 
 namespace walkopt {
 namespace {

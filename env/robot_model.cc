@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 
 namespace walkopt {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <sstream>
 
-#include "env/config_reader.h"
-#include "env/data_dir.h"
+#include "base/config_reader.h"
+#include "base/data_dir.h"
 #include "env/env_config.h"
 
 namespace walkopt {

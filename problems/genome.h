@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 
 namespace walkopt {
 

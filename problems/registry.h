@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "problems/problem.h"
 
 namespace walkopt {

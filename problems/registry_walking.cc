@@ -1,4 +1,4 @@
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "problems/walking_problem.h"
 
 namespace walkopt {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "env/env_config.h"
 #include "problems/genome.h"
 #include "problems/problem.h"

@@ -15,7 +15,7 @@ endif()
 walkopt_require(pybind11 pybind11-dev CONFIG)
 
 # The static libraries end up inside a shared object.
-set_target_properties(walkopt_env_core walkopt_env_simbody walkopt_env_mujoco walkopt_env
+set_target_properties(walkopt_base walkopt_env_core walkopt_env_simbody walkopt_env_mujoco walkopt_env
                       walkopt_problems walkopt_optimizers walkopt_tasks
                       PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

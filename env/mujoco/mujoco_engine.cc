@@ -11,7 +11,7 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "env/mujoco/mujoco_model.h"
 #include "env/physics_engine.h"
 #include "env/robot_engine.h"

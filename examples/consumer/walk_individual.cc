@@ -1,8 +1,8 @@
 // Walks an individual file as `study replay FILE --seed SEED` does (its own problem settings,
 // run r seeded WalkingProblem::RunSeed(SEED, r)) and prints each run and the mean score.
 //   walk_individual [INDIVIDUAL.yaml] [SEED]    default: the paper's Table 4 gait, seed 0
-#include <walkopt/env/config_reader.h>
-#include <walkopt/env/data_dir.h>
+#include <walkopt/base/config_reader.h>
+#include <walkopt/base/data_dir.h>
 #include <walkopt/env/walking_env.h>
 #include <walkopt/problems/individual.h>
 #include <walkopt/problems/walking_problem.h>

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "python/src/bindings.h"
 
 namespace walkopt::python {

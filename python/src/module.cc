@@ -1,7 +1,7 @@
 // The _walkopt extension: the C++ libraries under the pure-Python package walkopt.
 #include <pybind11/pybind11.h>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "python/src/bindings.h"
 
 PYBIND11_MODULE(_walkopt, m) {

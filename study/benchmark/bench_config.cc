@@ -3,7 +3,7 @@
 #include <cctype>
 #include <set>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "optimizers/registry.h"
 #include "problems/registry.h"
 #include "study/benchmark/bench.h"

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "optimizers/registry.h"
 #include "problems/registry.h"
 #include "study/run/config.h"

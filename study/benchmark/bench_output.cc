@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "study/benchmark/bench.h"
 #include "study/run/csv_table.h"
 #include "study/run/gnuplot.h"

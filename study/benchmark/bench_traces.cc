@@ -8,7 +8,7 @@
 #include <tuple>
 #include <utility>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "study/benchmark/bench.h"
 #include "study/run/csv_table.h"
 #include "study/run/gnuplot.h"

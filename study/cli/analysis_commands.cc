@@ -12,7 +12,7 @@
 #include <string>
 #include <tuple>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "study/benchmark/bench.h"
 #include "study/cli/commands.h"
 #include "study/run/gnuplot.h"

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "study/cli/commands.h"
 #include "study/walking/replay.h"
 

@@ -5,8 +5,8 @@
 #include <random>
 #include <string>
 
-#include "env/config_reader.h"
-#include "env/data_dir.h"
+#include "base/config_reader.h"
+#include "base/data_dir.h"
 #include "env/walking_env.h"
 #include "problems/individual.h"
 #include "problems/walking_problem.h"

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "study/benchmark/bench_jobs.h"
 #include "study/cli/commands.h"
 #include "study/run/cluster.h"

@@ -10,7 +10,7 @@
 #include <optional>
 #include <string>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "optimizers/registry.h"
 #include "problems/registry.h"
 #include "study/benchmark/bench.h"

@@ -4,7 +4,7 @@
 #include <memory>
 #include <optional>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "study/cli/commands.h"
 #include "study/run/config.h"
 #include "study/run/results_writer.h"

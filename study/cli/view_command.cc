@@ -5,7 +5,7 @@
 #include <iostream>
 #include <memory>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "study/cli/commands.h"
 #include "study/run/results_writer.h"
 #include "study/walking/view.h"

@@ -15,7 +15,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "study/run/cluster.h"
 #include "study/run/task_server.h"
 #include "study/run/worker_pool.h"

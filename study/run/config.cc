@@ -11,7 +11,7 @@
 #include <sstream>
 #include <thread>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "env/env_config.h"
 #include "optimizers/registry.h"
 #include "problems/registry.h"

@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "optimizers/optimizer.h"
 #include "optimizers/types.h"
 #include "problems/problem.h"

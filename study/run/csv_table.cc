@@ -5,7 +5,7 @@
 #include <fstream>
 #include <utility>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 
 namespace walkopt {
 namespace {

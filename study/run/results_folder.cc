@@ -4,7 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 
 namespace walkopt {
 

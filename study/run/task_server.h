@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "optimizers/types.h"
 #include "problems/problem.h"
 

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "optimizers/rng.h"
 #include "problems/individual.h"
 #include "study/run/csv_table.h"

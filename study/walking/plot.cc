@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "study/run/gnuplot.h"
 #include "study/run/results_writer.h"
 #include "study/walking/check.h"

@@ -7,7 +7,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "study/run/csv_table.h"
 #include "study/run/results_writer.h"
 

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "env/walking_env.h"
 #include "problems/registry.h"
 #include "study/run/config.h"

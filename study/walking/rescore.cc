@@ -7,7 +7,7 @@
 #include <fstream>
 #include <set>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "optimizers/rng.h"
 #include "study/run/csv_table.h"
 #include "study/run/results_writer.h"

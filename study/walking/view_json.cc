@@ -3,7 +3,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "study/walking/view.h"
 
 namespace walkopt {

@@ -6,7 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "env/terrain.h"
 #include "problems/walking_problem.h"
 #include "study/run/config.h"

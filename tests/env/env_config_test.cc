@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 
 namespace walkopt {
 namespace {

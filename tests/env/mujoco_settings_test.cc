@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "env/env_config.h"
 #include "env/walking_env.h"
 

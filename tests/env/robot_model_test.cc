@@ -9,7 +9,7 @@
 #include <cmath>
 #include <string>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "env/env_config.h"
 #include "env/urdf_model.h"
 

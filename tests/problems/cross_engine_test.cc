@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <string>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "problems/individual.h"
 #include "problems/walking_problem.h"
 

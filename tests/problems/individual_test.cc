@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "problems/genome.h"
 #include "problems/sinusoid_gait.h"
 

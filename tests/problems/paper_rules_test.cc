@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "env/walking_env.h"
 #include "problems/individual.h"
 #include "problems/walking_problem.h"

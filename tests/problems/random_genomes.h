@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "problems/walking_problem.h"
 
 namespace walkopt::random_genomes {

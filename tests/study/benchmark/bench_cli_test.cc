@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "study/benchmark/bench.h"
 #include "study/run/csv_table.h"
 #include "tests/study/benchmark/bench_test_util.h"

@@ -8,7 +8,7 @@
 #include <tuple>
 #include <vector>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "problems/problem.h"
 #include "study/benchmark/bench.h"
 #include "study/run/csv_table.h"

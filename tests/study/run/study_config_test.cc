@@ -1,7 +1,7 @@
 // LoadStudyConfig in process: defaults, overrides, the YAML -> JSON parameter conversion.
 #include <gtest/gtest.h>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "problems/problem.h"
 #include "study/run/config.h"
 #include "tests/study/study_test_util.h"

@@ -6,7 +6,7 @@
 
 #include <cstring>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "problems/registry.h"
 #include "study/run/task_server.h"
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "study/walking/replay.h"
 #include "tests/study/study_test_util.h"
 

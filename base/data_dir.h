@@ -1,5 +1,5 @@
-#ifndef WALKOPT_ENV_DATA_DIR_H_
-#define WALKOPT_ENV_DATA_DIR_H_
+#ifndef WALKOPT_BASE_DATA_DIR_H_
+#define WALKOPT_BASE_DATA_DIR_H_
 
 #include <string>
 
@@ -24,4 +24,4 @@ bool RegisterPackageDataDir(const char* dir);
 
 }  // namespace walkopt
 
-#endif  // WALKOPT_ENV_DATA_DIR_H_
+#endif  // WALKOPT_BASE_DATA_DIR_H_

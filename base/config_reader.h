@@ -1,5 +1,7 @@
-#ifndef WALKOPT_ENV_CONFIG_READER_H_
-#define WALKOPT_ENV_CONFIG_READER_H_
+#ifndef WALKOPT_BASE_CONFIG_READER_H_
+#define WALKOPT_BASE_CONFIG_READER_H_
+
+#include <yaml-cpp/yaml.h>
 
 #include <map>
 #include <memory>
@@ -7,8 +9,6 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 namespace walkopt {
 
@@ -69,4 +69,4 @@ std::string SuggestKey(const std::string& key, const std::vector<std::string>& c
 
 }  // namespace walkopt
 
-#endif  // WALKOPT_ENV_CONFIG_READER_H_
+#endif  // WALKOPT_BASE_CONFIG_READER_H_
