@@ -15,22 +15,20 @@ void Add(BoxSpace& space, std::string name, double low, double high) {
 
 }  // namespace
 
-// The layout documented above StepResult in walking_env.h; WalkingEnv's observation writes it.
-BoxSpace MakeObservationSpace(const std::vector<std::string>& joints) {
+BoxSpace MakeObservationSpace(const ObservationLayout& layout) {
   BoxSpace space;
-  for (const char* axis : {"x", "y", "z"}) Add(space, std::string("torso_") + axis, -kInf, kInf);
-  for (const char* part : {"qw", "qx", "qy", "qz"}) {
-    Add(space, std::string("torso_") + part, -1.0, 1.0);
+  for (const ObservationLayout::Block& b : layout.blocks()) {
+    // The quaternion is bounded and contact forces are >= 0. Joint angles may pass their
+    // limits by a little (the stops are springs), so they are not bounded by them; the limits
+    // are the action space's.
+    double low = -kInf, high = kInf;
+    if (b.name == "torso_quaternion") {
+      low = -1.0;
+      high = 1.0;
+    }
+    if (b.name == "foot_forces") low = 0.0;
+    for (int i = 0; i < b.size; ++i) Add(space, layout.names()[b.offset + i], low, high);
   }
-  for (const char* axis : {"vx", "vy", "vz", "wx", "wy", "wz"}) {
-    Add(space, std::string("torso_") + axis, -kInf, kInf);
-  }
-  // Joint angles may pass their limits by a little (the stops are springs), so they are not
-  // bounded by them; the limits are the action space's.
-  for (const std::string& joint : joints) Add(space, "q_" + joint, -kInf, kInf);
-  for (const std::string& joint : joints) Add(space, "u_" + joint, -kInf, kInf);
-  Add(space, "contact_left_n", 0.0, kInf);
-  Add(space, "contact_right_n", 0.0, kInf);
   return space;
 }
 

@@ -68,7 +68,8 @@ class WalkingEnv::Impl {
         nao_(*engine_),
         n_(static_cast<int>(nao_.actuated().size())),
         clamp_targets_(!config_.profile.is_vrep() || config_.profile.vrep.clamp_targets),
-        observation_space_(MakeObservationSpace(nao_.actuated())),
+        layout_(nao_.actuated()),
+        observation_space_(MakeObservationSpace(layout_)),
         action_space_(MakeActionSpace(nao_.actuated(), nao_.lower(), nao_.upper())) {}
 
   std::vector<double> Reset(uint64_t seed, const std::vector<double>& start_pose) {
@@ -234,18 +235,22 @@ class WalkingEnv::Impl {
   double Now() const { return nao_.Now(); }
 
   std::vector<double> Observation() const {
-    if (info_.blew_up) return std::vector<double>(13 + 2 * n_ + 2, 0.0);
-    std::vector<double> o;
-    o.reserve(13 + 2 * n_ + 2);
+    std::vector<double> o(layout_.size(), 0.0);
+    if (info_.blew_up) return o;
     const TorsoState t = nao_.Torso();
-    o.insert(o.end(), t.position.begin(), t.position.end());
-    o.insert(o.end(), t.quaternion.begin(), t.quaternion.end());
-    o.insert(o.end(), t.velocity.begin(), t.velocity.end());
-    o.insert(o.end(), t.angular.begin(), t.angular.end());
-    for (int i = 0; i < n_; ++i) o.push_back(nao_.JointQ(i));
-    for (int i = 0; i < n_; ++i) o.push_back(nao_.JointU(i));
-    o.push_back(nao_.FootForce(0));
-    o.push_back(nao_.FootForce(1));
+    auto put = [&o](int offset, const auto& values) {
+      std::copy(values.begin(), values.end(), o.begin() + offset);
+    };
+    put(ObservationLayout::kTorsoPosition, t.position);
+    put(ObservationLayout::kTorsoQuaternion, t.quaternion);
+    put(ObservationLayout::kTorsoVelocity, t.velocity);
+    put(ObservationLayout::kTorsoAngularVelocity, t.angular);
+    for (int i = 0; i < n_; ++i) {
+      o[layout_.joint_angle(i)] = nao_.JointQ(i);
+      o[layout_.joint_speed(i)] = nao_.JointU(i);
+    }
+    o[layout_.foot_force(0)] = nao_.FootForce(0);
+    o[layout_.foot_force(1)] = nao_.FootForce(1);
     return o;
   }
 
@@ -273,7 +278,7 @@ class WalkingEnv::Impl {
   std::vector<double> BlowUp() {
     info_.blew_up = true;
     End(true, "blow_up");
-    return std::vector<double>(13 + 2 * n_ + 2, 0.0);
+    return std::vector<double>(layout_.size(), 0.0);
   }
 
   void End(bool fell, const char* reason) {
@@ -309,6 +314,7 @@ class WalkingEnv::Impl {
   int n_ = 0;
   bool clamp_targets_ = true;  // false: V-REP hands targets past a limit to its controller
   StepResult::Info info_;
+  ObservationLayout layout_;
   BoxSpace observation_space_;
   BoxSpace action_space_;
   bool done_ = true;
@@ -329,6 +335,7 @@ const std::vector<double>& WalkingEnv::LowerLimits() const { return impl_->nao_.
 const std::vector<double>& WalkingEnv::UpperLimits() const { return impl_->nao_.upper(); }
 int WalkingEnv::ObservationSize() const { return impl_->observation_space_.size(); }
 const BoxSpace& WalkingEnv::ObservationSpace() const { return impl_->observation_space_; }
+const ObservationLayout& WalkingEnv::Layout() const { return impl_->layout_; }
 const BoxSpace& WalkingEnv::ActionSpace() const { return impl_->action_space_; }
 ResetResult WalkingEnv::Reset(uint64_t seed, const std::vector<double>& pose) {
   ResetResult result{impl_->Reset(seed, pose), {}};

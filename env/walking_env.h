@@ -8,17 +8,13 @@
 #include <vector>
 
 #include "env/env_config.h"
+#include "env/observation_layout.h"
 
 namespace walkopt {
 
-// Observation layout (all in the ground frame, x forward, y left, z up):
-//   [0..2]   torso position (m)
-//   [3..6]   torso orientation quaternion (w, x, y, z)
-//   [7..9]   torso linear velocity (m/s)
-//   [10..12] torso angular velocity (rad/s)
-//   [13 .. 13+n)     actuated joint angles (rad), in EnvConfig::actuated order
-//   [13+n .. 13+2n)  actuated joint speeds (rad/s)
-//   [13+2n, 13+2n+1] left and right foot vertical contact force (N)
+// The observation is laid out by ObservationLayout (env/observation_layout.h, WalkingEnv::Layout):
+// the torso's position, quaternion, velocity and angular velocity, the actuated joints' angles
+// and speeds, the soles' contact forces.
 struct StepResult {
   std::vector<double> observation;
   double reward = 0;  // increase of the equation-5 score over this tick
@@ -119,6 +115,8 @@ class WalkingEnv {
   // "q_LKneePitch", "contact_left_n"; bounded where the layout is: the quaternion in [-1, 1],
   // contact forces >= 0) and the action (a target per actuated joint within its limits).
   const BoxSpace& ObservationSpace() const;
+  // Where each block of the observation is (ObservationSpace() is built from it).
+  const ObservationLayout& Layout() const;
   const BoxSpace& ActionSpace() const;
 
   // Starts an episode: initial pose (with seeded noise), settled for settle_time. A non-empty

@@ -168,12 +168,12 @@ WalkingEnv& WalkingProblem::EngineEnv(const std::string& engine) {
 
 namespace {
 
-// Where the library's senses are in the observation (env/walking_env.h's layout).
+// Where the library's senses are in the observation (env/observation_layout.h).
 struct SenseIndex {
   int leg[2][3] = {{-1, -1, -1}, {-1, -1, -1}};  // hip, knee, ankle pitch; left, right
   int force[2] = {0, 0};
   explicit SenseIndex(const std::vector<std::string>& actuated) {
-    const int n = static_cast<int>(actuated.size());
+    const ObservationLayout layout(actuated);
     const char* joints[2][3] = {{"LHipPitch", "LKneePitch", "LAnklePitch"},
                                 {"RHipPitch", "RKneePitch", "RAnklePitch"}};
     for (int side = 0; side < 2; ++side) {
@@ -183,9 +183,9 @@ struct SenseIndex {
           throw std::invalid_argument(std::string("gait library: needs joint ") + joints[side][j] +
                                       " actuated");
         }
-        leg[side][j] = 13 + static_cast<int>(it - actuated.begin());
+        leg[side][j] = layout.joint_angle(static_cast<int>(it - actuated.begin()));
       }
-      force[side] = 13 + 2 * n + side;
+      force[side] = layout.foot_force(side);
     }
   }
 };

@@ -131,6 +131,15 @@ void BindEnv(py::module_& m) {
       .def_property_readonly("upper_limits",
                              [](PyEnv& e) { return ToArray(e.env().UpperLimits()); })
       .def_property_readonly("observation_size", [](PyEnv& e) { return e.env().ObservationSize(); })
+      .def_property_readonly("observation_layout",
+                             [](PyEnv& e) {
+                               // {block: (offset, size)}, in the observation's order.
+                               py::dict layout;
+                               for (const ObservationLayout::Block& b : e.env().Layout().blocks()) {
+                                 layout[py::str(b.name)] = py::make_tuple(b.offset, b.size);
+                               }
+                               return layout;
+                             })
       .def_property_readonly("observation_names",
                              [](PyEnv& e) { return e.env().ObservationSpace().names; })
       .def_property_readonly("observation_low",

@@ -128,12 +128,15 @@ void BindGait(py::module_& m) {
   m.def(
       "torso_attitude",
       [](const std::vector<double>& observation) {
-        if (observation.size() < 7) throw py::value_error("torso_attitude: needs obs[3:7]");
+        const int end = ObservationLayout::kTorsoQuaternion + 4;
+        if (static_cast<int>(observation.size()) < end) {
+          throw py::value_error("torso_attitude: needs the observation's torso_quaternion");
+        }
         const TorsoAttitude a = TorsoAttitudeOf(observation);
         return py::make_tuple(a.yaw, a.pitch, a.roll);
       },
       py::arg("obs"),
-      "(yaw, pitch, roll) of the torso quaternion obs[3:7], as the gaits' loops read them");
+      "(yaw, pitch, roll) of the observation's torso quaternion, as the gaits' loops read them");
 }
 
 // A problem's clones on worker threads (each owns its Simbody system, built once), evaluating

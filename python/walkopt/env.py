@@ -92,6 +92,12 @@ class WalkingEnv(_EnvBase):
         return list(self._core.observation_names)
 
     @property
+    def observation_layout(self):
+        """{block: (offset, size)} in the observation's order: obs[offset:offset + size] of
+        "torso_quaternion", "joint_angles", "foot_forces", ..."""
+        return dict(self._core.observation_layout)
+
+    @property
     def actuated_joints(self):
         """Joint names in action order."""
         return list(self._core.actuated_joints)

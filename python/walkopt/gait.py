@@ -36,8 +36,8 @@ class GaitController:
 
     def start(self, obs):
         self.gait.reset()
-        n = len(self.env.actuated_joints)
-        self.action = np.array(obs[13:13 + n], dtype=np.float64)
+        offset, size = self.env.observation_layout["joint_angles"]
+        self.action = np.array(obs[offset:offset + size], dtype=np.float64)
 
     def __call__(self, obs, info):
         if self.gait.uses_feedback:

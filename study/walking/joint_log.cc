@@ -52,7 +52,7 @@ void JointLog::Record(const WalkingEnv& env, const std::vector<double>& action,
   for (size_t j = 0; j < n; ++j) {
     row.push_back(std::clamp(action[j], limits_[j].lower, limits_[j].upper));
     row.push_back(angles[j]);
-    row.push_back(observation[13 + n + j]);  // joint speeds follow the angles
+    row.push_back(observation[env.Layout().joint_speed(static_cast<int>(j))]);
     row.push_back(j < torques.size() ? torques[j] : 0.0);
   }
   rows_.push_back(std::move(row));
