@@ -1,5 +1,5 @@
 # The paper's 5-degree ramp experiment (Villela & Colombini, Section 5.2), with the settings the
-# authors' code used (shared/paper/implementation-facts.md), under walkopt's default physics:
+# authors' code used (docs/facts/implementation-facts.md), under walkopt's default physics:
 # the coupled servo solve at 1 ms steps, where replays agree with 0.25 ms steps
 # (docs/environment.md, Actuation). The same study under the diagonal 2 ms physics:
 # configs/experiments/paper/paper_ramp_diagonal.yaml. Run: bin/study run configs/paper_ramp.yaml

@@ -14,7 +14,7 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
 }
 
 // Joint-side stall torque and no-load speed of the NAO's motors, derived from the NAO6
-// datasheet (motor figure x gear ratio, shared/nao facts sheet section 4.1), and servo gains
+// datasheet (motor figure x gear ratio, docs/facts/nao_h25.md section 4.1), and servo gains
 // chosen so the stall torque is reached at ~0.1 rad of error (documented in
 // docs/environment.md).
 ServoSettings DefaultServo(const std::string& joint) {

@@ -65,7 +65,8 @@ struct ContactSettings {
   // Soft enough for stable 2 ms steps: the robot sinks ~1.3 mm standing on its 8 spheres.
   double stiffness = 5.0e3;  // N/m per contact sphere (linear spring)
   double damping = 10.0;     // N s/m per contact sphere
-  // Coulomb friction: Gazebo's NAO value (naoGazebo.xacro mu1 = mu2 = 0.5, facts sheet S3).
+  // Coulomb friction: Gazebo's NAO value (naoGazebo.xacro mu1 = mu2 = 0.5, source S3 of
+  // docs/facts/nao_h25.md).
   // No friction figure of the real sole is published, and the walking results depend on it
   // strongly (docs/environment.md, "Friction").
   double mu_static = 0.5;

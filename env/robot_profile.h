@@ -14,13 +14,14 @@ struct ServoSettings;
 //   datasheet (default): the NAO H25 of its published facts (env/models/nao_h25.urdf), position
 //     servos bounded by the motors' torque-speed lines, 4 sphere contacts per sole, mu 0.5.
 //   vrep_nao: the robot the paper's authors simulated, from their V-REP scenes
-//     (shared/paper/implementation-facts.md): V-REP's body, joint ranges and sole contact boxes
+//     (docs/facts/implementation-facts.md): V-REP's body, joint ranges and sole contact boxes
 //     (env/models/nao_h25_vrep.urdf), every leg and arm joint a speed-capped velocity servo of
 //     V-REP's joint controller (ServoLaw::kVelocity), sole friction 1.0, near-rigid contact, and
 //     the authors' reset (0.75 s of settling).
-// The vrep_nao parameters below default to the facts sheet's values (contact stiffness and
-// damping, which the facts leave open, to walkopt's choice); `env.profile` may be a mapping
-// {name: vrep_nao, <parameter>: value} to vary one of them, and the value is then recorded.
+// The vrep_nao parameters below default to the values of docs/facts/implementation-facts.md
+// (contact stiffness and damping, which the facts leave open, to walkopt's choice);
+// `env.profile` may be a mapping {name: vrep_nao, <parameter>: value} to vary one of them, and the
+// value is then recorded.
 struct VrepNaoProfile {
   double servo_gain = 20.0;        // 1/s: V-REP's P = 0.1 over its 5 ms dynamics step
   double servo_max_speed = 3.0;    // rad/s: the joints' upper velocity limit

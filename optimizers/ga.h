@@ -13,7 +13,7 @@
 
 namespace walkopt {
 
-// Defaults are the paper's GAlib 2.4.7 settings (shared/paper/implementation-facts.md).
+// Defaults are the paper's GAlib 2.4.7 settings (docs/facts/implementation-facts.md).
 struct GaOptions {
   enum class BoundHandling { kNone, kClip, kReflect };  // for crossover children
   enum class Selection { kRoulette, kTournament };

@@ -82,7 +82,8 @@ void ApplyEntry(const ConfigReader& entry, std::vector<GeneSpec>& genes,
 GenomeSpec GenomeSpec::PaperDefault() {
   GenomeSpec spec;
   // The 10 free genes in the authors' order, with the bounds of their code
-  // (implementation-facts.md; the paper's Table 1 has A's upper bound as +0.2, a sign typo).
+  // (docs/facts/implementation-facts.md; the paper's Table 1 has A's upper bound as +0.2, a sign
+  // typo).
   spec.genes_ = {
       Free("T", 200, 600, "gait period (ms)"),
       Free("A", -1.0, -0.2, "hip pitch amplitude, first half-cycle (rad)"),

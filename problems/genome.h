@@ -19,8 +19,8 @@ struct GeneSpec {
   std::string description;
 };
 
-// The genome layout: the paper's 10 free genes with the authors' bounds (implementation-facts
-// table) plus the fixed genes, all overridable from YAML:
+// The genome layout: the paper's 10 free genes with the authors' bounds (the genome table
+// of docs/facts/implementation-facts.md) plus the fixed genes, all overridable from YAML:
 //   genome:
 //     - {name: T, lower: 200, upper: 600}
 //     - {name: E, fixed: 0}

@@ -7,10 +7,10 @@
 
 namespace walkopt {
 
-// The paper's open-loop gait (implementation-facts.md, "Joint trajectories"): each joint keeps
-// a phase in cycles that starts at its tau, grows by tick/T per control tick and wraps from 1
-// to 0; angle = Theta0 + f * amp * sin(2 pi phase), amp = alpha in the first half-cycle and
-// beta in the second; f = 0 during the joint's first cycle, +0.25 at each wrap, up to 1.
+// The paper's open-loop gait (docs/facts/implementation-facts.md, "Joint trajectories"): each joint
+// keeps a phase in cycles that starts at its tau, grows by tick/T per control tick and wraps from 1
+// to 0; angle = Theta0 + f * amp * sin(2 pi phase), amp = alpha in the first half-cycle and beta in
+// the second; f = 0 during the joint's first cycle, +0.25 at each wrap, up to 1.
 // Right joints are half a cycle behind; hip roll is +E left, -E right; ankle pitch =
 // -(hip pitch + knee pitch) and ankle roll = -(hip roll) from the commanded angles.
 // Beyond the paper, genes Oa, F, Fb, ta (default 0, absent = 0) add a fifth sinusoid to the

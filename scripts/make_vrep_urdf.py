@@ -3,7 +3,7 @@
 
 Starts from the datasheet URDF (env/models/nao_h25.urdf: same joints, axes and leg geometry, which
 the V-REP robot shares) and replaces what the V-REP scenes (NAO.ttt, NAO_rampa.ttt) set
-differently, as decoded in shared/paper/implementation-facts.md ("The simulated robot the
+differently, as decoded in docs/facts/implementation-facts.md ("The simulated robot the
 authors had"):
   - link masses, centres of mass and inertias (V-REP's dynamic values, hand-set and much larger
     than the real links'); principal moments are taken about the link axes, in x, y, z order
@@ -12,13 +12,17 @@ authors had"):
   - the joint ranges V-REP gives (the others stay the datasheet's);
   - the soles: four 15 mm contact boxes per foot, each modelled by spheres at its four bottom
     corners (walkopt's contact model is spheres), instead of the datasheet sole's 4 corners.
-Run once with /usr/bin/python3; the output is committed.
+The output is committed; tests/lint/urdf_regen_test.sh checks that this script still writes it
+byte for byte. Usage: scripts/make_vrep_urdf.py [SOURCE_URDF [OUT_URDF]] (defaults inside the
+repository).
 """
+import os
 import sys
 import xml.etree.ElementTree as ET
 
-SRC = sys.argv[1] if len(sys.argv) > 1 else "env/models/nao_h25.urdf"
-OUT = sys.argv[2] if len(sys.argv) > 2 else "env/models/nao_h25_vrep.urdf"
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SRC = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "env/models/nao_h25.urdf")
+OUT = sys.argv[2] if len(sys.argv) > 2 else os.path.join(ROOT, "env/models/nao_h25_vrep.urdf")
 
 # Right side (mass kg, CoM in the link frame m, principal moments kg m^2); left = mirror in y.
 BODY = {

@@ -101,3 +101,8 @@ add_test(NAME CMakePackage
                  --build ${CMAKE_BINARY_DIR} --source ${WALKOPT_SOURCE_DIR}
                  --cmake ${CMAKE_COMMAND} --cxx ${CMAKE_CXX_COMPILER})
 set_tests_properties(CMakePackage PROPERTIES LABELS "slow;package" TIMEOUT 1800)
+# The committed URDFs are their generators' output from the facts in docs/facts/, regenerated
+# from a copy of the generators and their one input alone (no folder beside the repository).
+add_test(NAME UrdfRegen
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/urdf_regen_test.sh ${WALKOPT_SOURCE_DIR})
+set_tests_properties(UrdfRegen PROPERTIES LABELS "fast;lint" TIMEOUT 120)

@@ -1,12 +1,12 @@
 # Cold starts on the 13-gene flat problem (configs/bench/walking_free.yaml) with the amplitude
-# bounds cut to what the NAO's motors can follow. A sinusoid of amplitude a and period T peaks
-# at a 2 pi / T rad/s; at the slowest period the genome allows (T = 600 ms) the leg pitch motors
-# (no-load 6.963 rad/s at the joint, facts sheet) follow at most a = 0.665 rad, the hip roll
-# (4.526 rad/s) 0.432 rad, the shoulder pitch (7.944 rad/s) 0.759 rad. The paper's bounds allow
-# knee amplitudes up to 3.1 rad (its own Table 4 gait asks for ~70 rad/s). The cut comes from the
-# published motor figures only, not from any optimization result. The target "paper's fitness in
-# < 300 evaluations": the GA, CMA-ES and CRS2 and random search, 300 evaluations, 3 seeds,
-# default physics as in the other walking benches.
+# bounds cut to what the NAO's motors can follow. A sinusoid of amplitude a and period T peaks at a
+# 2 pi / T rad/s; at the slowest period the genome allows (T = 600 ms) the leg pitch motors (no-load
+# 6.963 rad/s at the joint, docs/facts/nao_h25.md) follow at most a = 0.665 rad, the hip roll (4.526
+# rad/s) 0.432 rad, the shoulder pitch (7.944 rad/s) 0.759 rad. The paper's bounds allow knee
+# amplitudes up to 3.1 rad (its own Table 4 gait asks for ~70 rad/s). The cut comes from the
+# published motor figures only, not from any optimization result. The target "paper's fitness in <
+# 300 evaluations": the GA, CMA-ES and CRS2 and random search, 300 evaluations, 3 seeds, default
+# physics as in the other walking benches.
 #   bin/study bench configs/bench/walking_envelope.yaml
 bench: walking_envelope
 seeds: 3

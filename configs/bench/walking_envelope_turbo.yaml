@@ -1,6 +1,6 @@
 # the paper's 10 genes with the amplitude bounds cut to what the NAO's motors can
 # follow (as configs/bench/walking_envelope.yaml did for 13 genes under the old physics; the cut
-# comes from the facts sheet's no-load speeds at the slowest period the genome allows, T = 600
+# comes from the NAO facts' no-load speeds at the slowest period the genome allows, T = 600
 # ms: a sinusoid of amplitude a peaks at a 2 pi / T rad/s, so leg pitch a <= 0.665 rad, shoulder
 # pitch 0.759, hip roll 0.432), default physics, 300 evaluations, target 260: turbo (ARD and
 # isotropic kernels), CRS2 and CMA-ES, the same 3 seeds.

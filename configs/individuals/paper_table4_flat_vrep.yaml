@@ -4,7 +4,7 @@
 # shoulder Theta0 as 0. Shoulder phase ts = 0 is the authors' code value; Table 4 prints 0.5,
 # which in the URDF/V-REP sign convention (A < 0, Dp, Dn >= 0) would swing each arm with its
 # same-side leg instead of against it. Knee C = 3.29 and hip roll E = -0.0128 lie outside the
-# search bounds: the authors' blend crossover did not clip (implementation-facts.md).
+# search bounds: the authors' blend crossover did not clip (docs/facts/implementation-facts.md).
 name: paper_table4_flat_vrep
 source: "Villela & Colombini, Table 4 (flat), paper score 260, 0.54 m/s"
 genes:

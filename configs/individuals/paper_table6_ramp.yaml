@@ -1,7 +1,7 @@
 # Best 5-degree ramp individual of Villela & Colombini (paper Table 6, T = 235 ms).
 # Os = 1.57 and ts = 0 as in paper_table4_flat.yaml (the authors' code values; the table
 # prints 0 and 0.5). Hip roll E = -0.136 lies outside the search bounds [0, 0.5]: the authors'
-# blend crossover did not clip (implementation-facts.md).
+# blend crossover did not clip (docs/facts/implementation-facts.md).
 name: paper_table6_ramp
 source: "Villela & Colombini, Table 6 (ramp 5 deg), 0.326 m/s"
 genes:
