@@ -29,7 +29,7 @@ struct VrepNaoProfile {
   double head_servo_gain = 200.0;  // 1/s: the head joints' P = 1.0 (only if actuated)
   double friction = 1.0;           // sole and floor Bullet friction, static = dynamic
   // Bullet's contacts are close to rigid; a sphere spring this stiff sinks 0.1 mm standing on
-  // 32 sole spheres and stays stable at 1 ms steps (docs/physics-fidelity.md measures the
+  // 32 sole spheres and stays stable at 1 ms steps (docs/results/physics-fidelity.md measures the
   // results' dependence on it).
   double contact_stiffness = 2.0e4;  // N/m per sphere
   double contact_damping = 20.0;     // N s/m per sphere

@@ -106,3 +106,12 @@ set_tests_properties(CMakePackage PROPERTIES LABELS "slow;package" TIMEOUT 1800)
 add_test(NAME UrdfRegen
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/urdf_regen_test.sh ${WALKOPT_SOURCE_DIR})
 set_tests_properties(UrdfRegen PROPERTIES LABELS "fast;lint" TIMEOUT 120)
+# Every repository path named in docs, comments and configs exists (and every Markdown link and
+# its #anchor); exemptions are rules, listed in path_lint.py. The self-test plants bad cases.
+add_test(NAME PathLint COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lint/path_lint.py
+                               ${WALKOPT_SOURCE_DIR})
+set_tests_properties(PathLint PROPERTIES LABELS "fast;lint" TIMEOUT 120)
+add_test(NAME PathLintSelfTest
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/path_lint_selftest.sh
+                 ${CMAKE_CURRENT_SOURCE_DIR}/lint/path_lint.py)
+set_tests_properties(PathLintSelfTest PROPERTIES LABELS "fast;lint" TIMEOUT 120)

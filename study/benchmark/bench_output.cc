@@ -1,5 +1,5 @@
 // `study bench` output: runs.csv (written and read back), the results tables and the ECDF
-// figures. traces.csv and the convergence figures are in study/bench_traces.cc.
+// figures. traces.csv and the convergence figures are in study/benchmark/bench_traces.cc.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>

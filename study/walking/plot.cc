@@ -1,5 +1,5 @@
 // `study plot`: the gnuplot scripts of the paper's Figures 11-14. The data they draw is read
-// by study/plot_data.cc.
+// by study/walking/plot_data.cc.
 #include "study/walking/plot.h"
 
 #include <algorithm>

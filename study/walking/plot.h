@@ -6,8 +6,8 @@
 
 namespace walkopt {
 
-// `study plot`. The CSV reader is in study/csv_table.h, the gnuplot helpers in
-// study/gnuplot.h.
+// `study plot`. The CSV reader is in study/run/csv_table.h, the gnuplot helpers in
+// study/run/gnuplot.h.
 
 struct PlotOptions {
   std::string results_dir;

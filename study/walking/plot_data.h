@@ -1,5 +1,5 @@
 // What `study plot` reads from a results folder, kept apart from the gnuplot scripts that
-// draw it (study/plot.cc). Internal to study plot.
+// draw it (study/walking/plot.cc). Internal to study plot.
 #ifndef WALKOPT_STUDY_WALKING_PLOT_DATA_H_
 #define WALKOPT_STUDY_WALKING_PLOT_DATA_H_
 
