@@ -221,8 +221,8 @@ void ConfigReader::CheckNoUnknownKeys() const {
   for (const auto& key : Keys()) {
     if (used_->count(key)) continue;
     const std::string suggestion = SuggestKey(key, known);
-    Fail(key, "unknown key" + (suggestion.empty() ? std::string() : " (did you mean '" +
-                                                                         suggestion + "'?)"));
+    Fail(key, "unknown key" +
+                  (suggestion.empty() ? std::string() : " (did you mean '" + suggestion + "'?)"));
   }
 }
 

@@ -1,14 +1,14 @@
 #ifndef WALKOPT_ENV_CONFIG_READER_H_
 #define WALKOPT_ENV_CONFIG_READER_H_
 
+#include <yaml-cpp/yaml.h>
+
 #include <map>
 #include <memory>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 namespace walkopt {
 

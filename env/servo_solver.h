@@ -45,8 +45,8 @@ struct ServoStepResult {
 // contact, pushes) and tau includes the stops (JointStop): a stop is as stiff as a servo and
 // as coupled. g is piecewise linear and non-increasing, so u minimises a strictly convex
 // function; Newton on the pieces with an exact line search finds it in 1-2 passes a step in
-// the crouch test (3 on random stiff problems). `guess` (last step's torques) starts it. Taking the line at the
-// end-of-step speed is what keeps a saturated light joint from chattering.
+// the crouch test (3 on random stiff problems). `guess` (last step's torques) starts it. Taking the
+// line at the end-of-step speed is what keeps a saturated light joint from chattering.
 ServoStepResult SolveServoStep(const Eigen::MatrixXd& A, double h, const Eigen::VectorXd& u_free,
                                const std::vector<ServoStepJoint>& joints,
                                const Eigen::VectorXd& guess);

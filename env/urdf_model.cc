@@ -1,5 +1,7 @@
 #include "env/urdf_model.h"
 
+#include <tinyxml2.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -7,8 +9,6 @@
 #include <set>
 #include <sstream>
 #include <vector>
-
-#include <tinyxml2.h>
 
 #include "env/config_reader.h"
 
@@ -135,8 +135,7 @@ class UrdfParser {
     if (const auto* axis = e->FirstChildElement("axis")) {
       j.axis = ParseVec3(axis->Attribute("xyz"), where + ".axis.xyz", {1, 0, 0});
     }
-    const double norm =
-        j.axis[0] * j.axis[0] + j.axis[1] * j.axis[1] + j.axis[2] * j.axis[2];
+    const double norm = j.axis[0] * j.axis[0] + j.axis[1] * j.axis[1] + j.axis[2] * j.axis[2];
     if (j.type != "fixed" && norm < 1e-12) Fail(where + ".axis", "zero axis");
     if (const auto* limit = e->FirstChildElement("limit")) {
       j.lower = ParseDouble(limit, "lower", where + ".limit", 0);
@@ -253,8 +252,7 @@ UrdfModel LoadUrdf(const std::string& file) {
   for (const auto* e = robot->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
     model.links.push_back(parser.ParseLink(e));
   }
-  for (const auto* e = robot->FirstChildElement("joint"); e;
-       e = e->NextSiblingElement("joint")) {
+  for (const auto* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
     model.joints.push_back(parser.ParseJoint(e));
   }
   CheckTree(model, parser);

@@ -81,9 +81,12 @@ void NloptOptions::Fields(O& o, V& v) {
   v.Integer("observer_interval", o.observer_interval, 0, int64_t{1} << 50);
   if (mlsl) {
     const std::vector<std::pair<std::string, std::string>> locals = {
-        {"LN_BOBYQA", "LN_BOBYQA"},     {"LN_COBYLA", "LN_COBYLA"},
-        {"LN_NELDERMEAD", "LN_NELDERMEAD"}, {"LN_SBPLX", "LN_SBPLX"},
-        {"LN_NEWUOA_BOUND", "LN_NEWUOA_BOUND"}, {"LN_PRAXIS", "LN_PRAXIS"}};
+        {"LN_BOBYQA", "LN_BOBYQA"},
+        {"LN_COBYLA", "LN_COBYLA"},
+        {"LN_NELDERMEAD", "LN_NELDERMEAD"},
+        {"LN_SBPLX", "LN_SBPLX"},
+        {"LN_NEWUOA_BOUND", "LN_NEWUOA_BOUND"},
+        {"LN_PRAXIS", "LN_PRAXIS"}};
     v.OneOf("local_algorithm", o.local_algorithm, locals);
     v.Number("local_xtol_rel", o.local_xtol_rel, 0.0, 1.0);
     v.Number("local_ftol_rel", o.local_ftol_rel, 0.0, 1.0);

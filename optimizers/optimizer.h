@@ -110,8 +110,8 @@ class AskTellOptimizer : public Optimizer {
 // The single run loop over ask/tell: ask, evaluate, tell, check budget/target/observer/
 // convergence. Assumes Initialize() (or LoadState()) was called. `evaluations_done` and
 // `generations_done` let a resumed run continue its counters.
-OptimizeResult RunAskTell(AskTellOptimizer& optimizer, BatchObjective& objective, const Budget& budget,
-                          Observer* observer, int64_t evaluations_done = 0,
+OptimizeResult RunAskTell(AskTellOptimizer& optimizer, BatchObjective& objective,
+                          const Budget& budget, Observer* observer, int64_t evaluations_done = 0,
                           int64_t generations_done = 0, double elapsed_before = 0);
 
 }  // namespace walkopt

@@ -2,10 +2,9 @@
 #define WALKOPT_OPTIMIZERS_REGISTRY_H_
 
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "optimizers/optimizer.h"
 

@@ -14,10 +14,10 @@ class Rng {
   explicit Rng(uint64_t seed = 0) : engine_(seed) {}
 
   uint64_t NextU64() { return engine_(); }
-  double Uniform();                          // [0, 1)
-  double Uniform(double lo, double hi);      // [lo, hi)
+  double Uniform();                            // [0, 1)
+  double Uniform(double lo, double hi);        // [lo, hi)
   int64_t UniformInt(int64_t lo, int64_t hi);  // [lo, hi]
-  double Normal();                           // standard normal, Box-Muller, no cached value
+  double Normal();                             // standard normal, Box-Muller, no cached value
   double Normal(double mean, double stddev) { return mean + stddev * Normal(); }
 
   std::string Save() const;

@@ -31,7 +31,7 @@ struct Individual {
 //   library: {flat: FILE, up: FILE, down: FILE, switch: {Su: 0.044, Sd: 0.044, Sf: 0.026, Sb:
 //   0.25}}
 // each FILE one gait's individual file (up or down may be left out, switch too).
-Individual LoadIndividual(const std::string& file);                          // throws ConfigError
+Individual LoadIndividual(const std::string& file);  // throws ConfigError
 // The genes of a `library:` mapping (above), as GaitLibrary names them. Throws ConfigError.
 std::map<std::string, double> ReadGaitLibrary(const ConfigReader& library);
 void SaveIndividual(const Individual& individual, const std::string& file);  // atomic write

@@ -1,5 +1,7 @@
 #include "study/run/results_writer.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -7,7 +9,6 @@
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
-#include <unistd.h>
 
 #include "problems/individual.h"
 #include "study/run/statistics.h"
@@ -222,15 +223,15 @@ std::vector<Vector> ReadResidualsCsv(const std::filesystem::path& path, int64_t 
 }
 
 std::vector<std::string> GenerationsCsvHeader() {
-  return {"generation", "evaluations", "best", "mean", "median", "q1",
+  return {"generation", "evaluations", "best", "mean",        "median",   "q1",
           "q3",         "min",         "max",  "best_so_far", "elapsed_s"};
 }
 
 std::string GenerationsCsvRow(const GenerationStats& s) {
   return Join({std::to_string(s.generation), std::to_string(s.evaluations), FormatDouble(s.best),
-               FormatDouble(s.mean), FormatDouble(s.median), FormatDouble(s.q1),
-               FormatDouble(s.q3), FormatDouble(s.min), FormatDouble(s.max),
-               FormatDouble(s.best_so_far), FormatDouble(s.elapsed_s)}) +
+               FormatDouble(s.mean), FormatDouble(s.median), FormatDouble(s.q1), FormatDouble(s.q3),
+               FormatDouble(s.min), FormatDouble(s.max), FormatDouble(s.best_so_far),
+               FormatDouble(s.elapsed_s)}) +
          "\n";
 }
 
@@ -245,8 +246,12 @@ std::map<std::string, double> GeneMap(const Problem& problem, const Vector& x) {
 }
 
 nlohmann::json RunJson(const RunRecord& run) {
-  return {{"duration_s", run.duration_s}, {"dx", run.dx},   {"dy", run.dy},
-          {"vx", run.vx},                 {"fell", run.fell}, {"score", run.score}};
+  return {{"duration_s", run.duration_s},
+          {"dx", run.dx},
+          {"dy", run.dy},
+          {"vx", run.vx},
+          {"fell", run.fell},
+          {"score", run.score}};
 }
 
 nlohmann::json SummaryJson(const std::string& study, const OptimizeResult& result, uint64_t seed,

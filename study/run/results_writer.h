@@ -4,11 +4,10 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "optimizers/types.h"
 #include "problems/problem.h"
@@ -83,8 +82,8 @@ std::vector<std::string> GenerationsCsvHeader();
 std::map<std::string, double> GeneMap(const Problem& problem, const Vector& x);
 
 nlohmann::json RunJson(const RunRecord& run);
-nlohmann::json SummaryJson(const std::string& study, const OptimizeResult& result,
-                           uint64_t seed, int threads, const Problem& problem,
+nlohmann::json SummaryJson(const std::string& study, const OptimizeResult& result, uint64_t seed,
+                           int threads, const Problem& problem,
                            const std::optional<BestRecord>& best);
 // best.yaml via SaveIndividual (with the problem's Settings(), when it has them).
 void WriteBestIndividual(const std::filesystem::path& path, const std::string& study,

@@ -7,7 +7,7 @@ namespace walkopt {
 extern const char* const kViewPageTemplate;  // study/viewer/page.html
 extern const char* const kViewScript;        // study/viewer/*.js, in study/CMakeLists.txt's order
 extern const char* const kThreeJs;           // libjs-three: three.min.js
-extern const char* const kOrbitControlsJs;   // libjs-three's OrbitControls.js (study/CMakeLists.txt)
+extern const char* const kOrbitControlsJs;  // libjs-three's OrbitControls.js (study/CMakeLists.txt)
 
 }  // namespace walkopt
 

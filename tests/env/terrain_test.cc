@@ -1,8 +1,8 @@
 #include "env/terrain.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace walkopt {
 namespace {

@@ -29,7 +29,8 @@ void CheckResume(const ResumeCase& c, const Budget& first_leg, int64_t total_eva
   auto straight = MakeOptimizer(c.name, c.params);
   straight->Initialize(bounds, 42);
   testing::RecordingObjective straight_objective(testing::Rosenbrock);
-  const OptimizeResult expected = RunAskTell(*straight->AsAskTell(), straight_objective, full, nullptr);
+  const OptimizeResult expected =
+      RunAskTell(*straight->AsAskTell(), straight_objective, full, nullptr);
 
   auto first = MakeOptimizer(c.name, c.params);
   first->Initialize(bounds, 42);
@@ -41,8 +42,8 @@ void CheckResume(const ResumeCase& c, const Budget& first_leg, int64_t total_eva
 
   auto second = MakeOptimizer(c.name, c.params);
   second->LoadState(nlohmann::json::parse(saved));
-  const OptimizeResult tail =
-      RunAskTell(*second->AsAskTell(), objective, full, nullptr, head.evaluations, head.generations);
+  const OptimizeResult tail = RunAskTell(*second->AsAskTell(), objective, full, nullptr,
+                                         head.evaluations, head.generations);
 
   EXPECT_EQ(objective.points, straight_objective.points);
   EXPECT_EQ(tail.best_x, expected.best_x);

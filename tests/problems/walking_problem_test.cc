@@ -150,9 +150,8 @@ TEST(WalkingProblemTest, ConfigErrorsNameTheKey) {
 // change what a saved individual means.
 // What the study's files need, through the Problem interface: no caller casts.
 TEST(WalkingProblemTest, ProvidesGenesEpisodesAndSettingsThroughProblem) {
-  const std::unique_ptr<Problem> p =
-      WalkingProblem::FromConfig(ConfigReader(YAML::Load("{type: walking, runs: 2}"), "t.yaml",
-                                              "problem"));
+  const std::unique_ptr<Problem> p = WalkingProblem::FromConfig(
+      ConfigReader(YAML::Load("{type: walking, runs: 2}"), "t.yaml", "problem"));
   EXPECT_TRUE(p->HasGenome());
   EXPECT_EQ(p->EpisodesPerEvaluation(), 2);
   EXPECT_TRUE(p->Settings().IsMap());
@@ -167,7 +166,8 @@ TEST(WalkingProblemTest, ProvidesGenesEpisodesAndSettingsThroughProblem) {
   EXPECT_FALSE(sphere->HasGenome());
   EXPECT_EQ(sphere->EpisodesPerEvaluation(), 0);
   EXPECT_TRUE(sphere->Settings().IsNull());
-  EXPECT_EQ(sphere->NamedGenes({1.5, 2.5}), (std::map<std::string, double>{{"x0", 1.5}, {"x1", 2.5}}));
+  EXPECT_EQ(sphere->NamedGenes({1.5, 2.5}),
+            (std::map<std::string, double>{{"x0", 1.5}, {"x1", 2.5}}));
   EXPECT_THROW(sphere->CompressGenes({}), std::logic_error);
 }
 

@@ -1,5 +1,3 @@
-#include "study/run/statistics.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,6 +5,8 @@
 #include <functional>
 #include <limits>
 #include <vector>
+
+#include "study/run/statistics.h"
 
 namespace walkopt {
 namespace {

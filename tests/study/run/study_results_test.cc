@@ -1,9 +1,9 @@
 // Results files and checkpoints: statistics, CSV round trip, checkpoint round trip, progress.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <sstream>
-
-#include <gtest/gtest.h>
 
 #include "problems/registry.h"
 #include "study/run/checkpoint.h"
@@ -171,8 +171,9 @@ TEST(StudyProgressTest, TerminalRewritesOneLine) {
   p.Heartbeat(1, 3, 1);
   p.Heartbeat(1, 6, 2);
   p.Line("done");
-  EXPECT_EQ(out.str(), "\r\033[Kgen 1 running: 3 evals, 1s elapsed\r\033[Kgen 1 running: 6 "
-                       "evals, 2s elapsed\n\r\033[Kdone\n");
+  EXPECT_EQ(out.str(),
+            "\r\033[Kgen 1 running: 3 evals, 1s elapsed\r\033[Kgen 1 running: 6 "
+            "evals, 2s elapsed\n\r\033[Kdone\n");
 }
 
 }  // namespace

@@ -212,8 +212,8 @@ TEST_F(PlotCliTest, WritesTheBestIndividualsView) {
   const fs::path page = results / "view_best.html";
   EXPECT_NE(o.out.find(page.string() + "\n"), std::string::npos) << o.out;
   EXPECT_NE(ReadFile(page).find("<html"), std::string::npos);
-  const CliResult none = RunStudyCli("plot " + results.string() + " --no-view --out " +
-                                     (dir_ / "plots2").string());
+  const CliResult none =
+      RunStudyCli("plot " + results.string() + " --no-view --out " + (dir_ / "plots2").string());
   ASSERT_EQ(none.code, 0) << none.err;
   EXPECT_EQ(none.out.find("view_best.html"), std::string::npos) << none.out;
 }
