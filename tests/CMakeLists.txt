@@ -115,3 +115,18 @@ add_test(NAME PathLintSelfTest
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/path_lint_selftest.sh
                  ${CMAKE_CURRENT_SOURCE_DIR}/lint/path_lint.py)
 set_tests_properties(PathLintSelfTest PROPERTIES LABELS "fast;lint" TIMEOUT 120)
+# Every tracked C++ file is clang-formatted under the root .clang-format (Debian's clang-format,
+# installed by scripts/install-deps); the self-test shows an unformatted file fails.
+find_program(WALKOPT_CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(NOT WALKOPT_CLANG_FORMAT)
+  set(WALKOPT_CLANG_FORMAT clang-format)  # the check then fails, naming the missing package
+endif()
+add_test(NAME FormatCheck
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/format_check.sh ${WALKOPT_SOURCE_DIR}
+                 ${WALKOPT_CLANG_FORMAT})
+set_tests_properties(FormatCheck PROPERTIES LABELS "fast;lint" TIMEOUT 300)
+add_test(NAME FormatCheckSelfTest
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/format_check_selftest.sh
+                 ${CMAKE_CURRENT_SOURCE_DIR}/lint/format_check.sh ${WALKOPT_CLANG_FORMAT}
+                 ${WALKOPT_SOURCE_DIR}/.clang-format)
+set_tests_properties(FormatCheckSelfTest PROPERTIES LABELS "fast;lint" TIMEOUT 60)
