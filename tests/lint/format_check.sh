@@ -17,13 +17,15 @@ else
                          \( -name '*.cc' -o -name '*.h' -o -name '*.cpp' -o -name '*.hpp' \) \
                          -print | sed 's|^\./||' | sort)
 fi
+[ "${#files[@]}" -gt 0 ] || { echo "format_check: no C++ files under $src" >&2; exit 2; }
+# One clang-format run for all files; it names each unformatted one as FILE:LINE:COL: error.
 failed=0
-for f in "${files[@]}"; do
-  [ -f "$f" ] || continue
-  if ! "$tool" --style=file --dry-run --Werror "$f" >/dev/null 2>&1; then
-    echo "format_check: $f is not clang-formatted (clang-format -i $f)" >&2
-    failed=1
-  fi
-done
+out="$("$tool" --style=file --dry-run --Werror "${files[@]}" 2>&1)" || failed=1
+while IFS= read -r f; do
+  echo "format_check: $f is not clang-formatted (clang-format -i $f)" >&2
+done < <(grep -oE '^[^:[:space:]]+:[0-9]+:[0-9]+: error' <<< "$out" | cut -d: -f1 | sort -u)
+if [ "$failed" -ne 0 ] && ! grep -qE ': error' <<< "$out"; then
+  echo "format_check: $tool failed: ${out%%$'\n'*}" >&2
+fi
 [ "$failed" -eq 0 ] && echo "format_check: ${#files[@]} files formatted"
 exit "$failed"
