@@ -19,7 +19,7 @@ set(CMAKE_CXX_FLAGS_OPTIMIZED "-O2 -g1")
 string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
 string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
 
-add_compile_options(-Wall -Wextra)
+include(cmake/WalkoptWarnings.cmake)
 
 option(WALKOPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(WALKOPT_SANITIZE)

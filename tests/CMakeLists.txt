@@ -130,3 +130,9 @@ add_test(NAME FormatCheckSelfTest
                  ${CMAKE_CURRENT_SOURCE_DIR}/lint/format_check.sh ${WALKOPT_CLANG_FORMAT}
                  ${WALKOPT_SOURCE_DIR}/.clang-format)
 set_tests_properties(FormatCheckSelfTest PROPERTIES LABELS "fast;lint" TIMEOUT 60)
+# Warnings are errors in CI (WALKOPT_WERROR, set by .ci/run): a planted warning fails a build
+# that takes its flags from cmake/WalkoptWarnings.cmake, and builds without the option.
+add_test(NAME WerrorTest
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/werror_test.sh ${WALKOPT_SOURCE_DIR}
+                 ${CMAKE_COMMAND} ${CMAKE_CXX_COMPILER})
+set_tests_properties(WerrorTest PROPERTIES LABELS "fast;lint" TIMEOUT 300)
