@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The committed URDFs are the generators' output: scripts/make_urdf.py (from
-# docs/facts/nao_h25.yaml) and then scripts/make_vrep_urdf.py (from the datasheet URDF), copied
+# The committed URDFs are the generators' output: scripts/make-urdf (from
+# docs/facts/nao_h25.yaml) and then scripts/make-vrep-urdf (from the datasheet URDF), copied
 # with their one input into an otherwise empty folder and run with their defaults from another
 # directory, write env/models/nao_h25.urdf and env/models/nao_h25_vrep.urdf byte for byte.
 # Usage: tests/lint/urdf_regen_test.sh SOURCE_DIR
@@ -10,11 +10,11 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 clone="$tmp/walkopt"
 mkdir -p "$clone/scripts" "$clone/docs/facts" "$clone/env/models" "$tmp/elsewhere"
-cp "$src/scripts/make_urdf.py" "$src/scripts/make_vrep_urdf.py" "$clone/scripts/"
+cp "$src/scripts/make-urdf" "$src/scripts/make-vrep-urdf" "$clone/scripts/"
 cp "$src/docs/facts/nao_h25.yaml" "$clone/docs/facts/"
 cd "$tmp/elsewhere"
-/usr/bin/python3 "$clone/scripts/make_urdf.py" >/dev/null
-/usr/bin/python3 "$clone/scripts/make_vrep_urdf.py" >/dev/null
+/usr/bin/python3 "$clone/scripts/make-urdf" >/dev/null
+/usr/bin/python3 "$clone/scripts/make-vrep-urdf" >/dev/null
 status=0
 for urdf in nao_h25.urdf nao_h25_vrep.urdf; do
   if ! cmp -s "$clone/env/models/$urdf" "$src/env/models/$urdf"; then
