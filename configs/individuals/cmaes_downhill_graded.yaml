@@ -1,7 +1,7 @@
 # A gait that walks flat ground and 5-degree descents: evaluation 253 of
 # configs/experiments/course/cmaes_downhill_graded.yaml (CMA-ES from the flat record on a course
 # whose slope steepens 2, 3.5, 5 degrees down). The first gait here to walk down 5 degrees; the
-# flat and ramp records fall within a metre of any descent (docs/courses.md):
+# flat and ramp records fall within a metre of any descent (docs/results/courses.md):
 #   bin/study replay THIS --runs 20 --seed 7 --set 'terrain={type: course, segments: [{length: 2}, {length: 3, angle_deg: -5}, {length: 2}]}'
 name: cmaes_downhill_graded
 source: "evaluation 253 of configs/experiments/course/cmaes_downhill_graded.yaml (seed 100)"

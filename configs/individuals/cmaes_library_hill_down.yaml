@@ -1,7 +1,8 @@
 # The gait library for courses with slopes: flat, up and down gaits tuned together on the hill
 # course, the rescore pick of configs/experiments/course/cmaes_library_hill_down.yaml
 # (results/reference/cmaes_library_hill_down/best_rescored.yaml; evaluation 417). Completes the
-# hill course in 86 of 100 unseen runs at 0.571 m/s, long_hill in 85 of 100 (docs/courses.md):
+# hill course in 86 of 100 unseen runs at 0.571 m/s, long_hill in 85 of 100
+# (docs/results/courses.md):
 #   bin/study replay THIS --runs 100 --seed 11
 name: cmaes_library_hill_down
 source: "study rescore of results/cmaes_library_hill_down: evaluation 417, validated mean score 153.6731697737169 over 20 runs"

@@ -2,7 +2,7 @@
 # course, the rescore pick of configs/experiments/course/cmaes_library_hill_down40.yaml
 # (results/reference/cmaes_library_hill_down40/best_rescored.yaml; evaluation 41). Completes the
 # hill course in 88 of 100 unseen runs at 0.564 m/s, valley in 85, long_hill in 88
-# (docs/courses.md):
+# (docs/results/courses.md):
 #   bin/study replay THIS --runs 100 --seed 11
 name: cmaes_library_hill_down40
 source: "study rescore of results/cmaes_library_hill_down40: evaluation 41, validated mean score 127.99212226097254 over 40 runs"

@@ -1,7 +1,7 @@
 # The gait library optimised on the hill course, first stage: the rescore pick of
 # configs/experiments/course/cmaes_library_hill_graded.yaml (evaluation 222; the flat gait is
 # cmaes_downhill_graded with its heading loop retuned, the up gait the ramp record retuned so
-# that the two hand over to each other; docs/courses.md):
+# that the two hand over to each other; docs/results/courses.md):
 #   bin/study replay THIS --runs 20 --seed 7
 name: cmaes_library_hill_graded
 source: "study rescore of results/cmaes_library_hill_graded: evaluation 222, validated mean score 149.64307755322096 over 10 runs"

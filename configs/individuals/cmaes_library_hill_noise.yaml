@@ -2,7 +2,7 @@
 # library_hill_pitch_rate, the flat gait's shape, posture and pitch loop and the three gaits'
 # Kd tuned at 1.5 times the servo target noise (0.0075 rad per tick; the rescore pick of
 # results/cmaes_library_hill_noise, evaluation 61). Its problem here carries the usual noise
-# (0.005), under which every course table is measured; docs/courses.md:
+# (0.005), under which every course table is measured; docs/results/courses.md:
 #   bin/study replay THIS --runs 20 --seed 7 --set 'terrain={type: course, course: hill}'
 name: cmaes_library_hill_noise
 source: "the rescore pick of results/cmaes_library_hill_noise (evaluation 61), trained at servo target noise 0.0075 and kept here with the evaluation noise 0.005"

@@ -1,6 +1,6 @@
 # The down gait of the gait library tuned on the hill course (the rescore pick of
 # configs/experiments/course/cmaes_library_hill_down40.yaml): course_flat_gait with its period,
-# amplitudes, posture and loops retuned for 5-degree descents; docs/courses.md.
+# amplitudes, posture and loops retuned for 5-degree descents; docs/results/courses.md.
 #   bin/study replay THIS --runs 20 --seed 7
 name: course_down_gait
 source: "study rescore of results/cmaes_library_hill_down40: evaluation 41, validated mean score 127.99212226097254 over 40 runs, its down gait"

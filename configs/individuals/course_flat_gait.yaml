@@ -1,6 +1,6 @@
 # The flat gait of the gait library tuned on the hill course (the rescore pick of
 # configs/experiments/course/cmaes_library_hill_reliable.yaml): cmaes_downhill_graded with its
-# heading loop retuned. Walks flat ground and 5-degree descents; docs/courses.md.
+# heading loop retuned. Walks flat ground and 5-degree descents; docs/results/courses.md.
 #   bin/study replay THIS --runs 20 --seed 7
 name: course_flat_gait
 source: "study rescore of results/cmaes_library_hill_reliable: evaluation 134, validated mean score 118.38974380712098 over 20 runs, its flat gait"

@@ -1,5 +1,5 @@
 # The flat gait of cmaes_library_hill_noise (the gait library trained at 1.5 times the servo
-# target noise, docs/courses.md), as one gait. Walks flat ground and 5-degree descents.
+# target noise, docs/results/courses.md), as one gait. Walks flat ground and 5-degree descents.
 #   bin/study replay THIS --runs 20 --seed 7
 name: course_flat_gait_noise
 source: "the flat gait of configs/individuals/cmaes_library_hill_noise.yaml (the rescore pick of results/cmaes_library_hill_noise, evaluation 61)"

@@ -1,6 +1,6 @@
 # The up gait of the gait library tuned on the hill course (the rescore pick of
 # configs/experiments/course/cmaes_library_hill_reliable.yaml): the ramp record retuned to take
-# over from and hand back to course_flat_gait.yaml; docs/courses.md.
+# over from and hand back to course_flat_gait.yaml; docs/results/courses.md.
 #   bin/study replay THIS --runs 20 --seed 7
 name: course_up_gait
 source: "study rescore of results/cmaes_library_hill_reliable: evaluation 134, validated mean score 118.38974380712098 over 20 runs, its up gait"

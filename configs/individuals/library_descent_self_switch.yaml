@@ -1,6 +1,6 @@
 # The downhill gait as a gait library with itself as the down gait, on its own descent course
-# (docs/courses.md): every run switches to `down` on the slope and back to `flat` at the bottom,
-# and walks as the gait alone does, which shows the switch itself costs nothing:
+# (docs/results/courses.md): every run switches to `down` on the slope and back to `flat` at the
+# bottom, and walks as the gait alone does, which shows the switch itself costs nothing:
 #   bin/study replay THIS --runs 20 --seed 7
 name: library_descent_self_switch
 source: "configs/individuals/cmaes_downhill_graded.yaml as both gaits of a library"

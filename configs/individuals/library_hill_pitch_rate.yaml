@@ -2,7 +2,7 @@
 # its ankles (gene Kd = 0.01 in the flat, up and down gaits; docs/study.md), which answers the
 # servo noise within a step. Kd chosen on hill, 100 runs, seed 11 (97/100); on runs it was not
 # chosen on it completes hill 269/300 (seeds 13, 17; 266 without it), valley 89/100 and long_hill
-# 92/100 (seed 13; 84 and 84 without it); docs/courses.md:
+# 92/100 (seed 13; 84 and 84 without it); docs/results/courses.md:
 #   bin/study replay THIS --runs 100 --seed 13
 name: library_hill_pitch_rate
 source: "cmaes_library_hill_down40 (the rescore pick of results/cmaes_library_hill_down40, evaluation 41) with the pitch rate gain Kd = 0.01 in its three gaits, chosen by hand on 100 runs of seed 11"

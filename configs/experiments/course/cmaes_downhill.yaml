@@ -1,7 +1,7 @@
-# A downhill gait for the courses (docs/courses.md): the flat and ramp records both fall within
-# a metre of starting down a 5-degree slope. CMA-ES from the ramp record (pitch loop) on a
-# 5-degree downhill ramp, its posture, amplitudes, period and pitch loop free, 4 runs of 15 s
-# per evaluation, 150 evaluations.
+# A downhill gait for the courses (docs/results/courses.md): the flat and ramp records both fall
+# within a metre of starting down a 5-degree slope. CMA-ES from the ramp record (pitch loop) on a
+# 5-degree downhill ramp, its posture, amplitudes, period and pitch loop free, 4 runs of 15 s per
+# evaluation, 150 evaluations.
 # Run: bin/study run configs/experiments/course/cmaes_downhill.yaml
 study: cmaes_downhill
 seed: 100

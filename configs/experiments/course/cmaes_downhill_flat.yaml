@@ -1,4 +1,4 @@
-# A downhill gait for the courses from the flat record (docs/courses.md): as
+# A downhill gait for the courses from the flat record (docs/results/courses.md): as
 # cmaes_downhill.yaml, started from configs/individuals/cmaes_flat_coupled_many.yaml with
 # sigma 0.15 and 300 evaluations.
 # Run: bin/study run configs/experiments/course/cmaes_downhill_flat.yaml

@@ -1,4 +1,4 @@
-# A downhill gait by a graded course (docs/courses.md): the slope steepens along the course,
+# A downhill gait by a graded course (docs/results/courses.md): the slope steepens along the course,
 # 2 then 3.5 then 5 degrees down, so every metre walked further down scores and the search has a
 # slope to climb where a plain 5-degree ramp makes every gait fall at the same place. CMA-ES
 # from the flat record, which walks 1 degree down and mostly 2; 4 runs per evaluation.

@@ -1,8 +1,8 @@
-# The hill course's gait library given a down gait of its own (docs/courses.md): most stops of
-# cmaes_library_hill_reliable's pick are falls on the descent, walked by its flat gait. CMA-ES
+# The hill course's gait library given a down gait of its own (docs/results/courses.md): most stops
+# of cmaes_library_hill_reliable's pick are falls on the descent, walked by its flat gait. CMA-ES
 # from configs/individuals/library_hill_three.yaml (the down gait a copy of the flat one) on the
-# down gait's period, amplitudes, posture and loops and its switching threshold and offset, the
-# flat and up gaits and the other switching genes kept; 8 course runs per evaluation.
+# down gait's period, amplitudes, posture and loops and its switching threshold and offset, the flat
+# and up gaits and the other switching genes kept; 8 course runs per evaluation.
 # Run: bin/study run configs/experiments/course/cmaes_library_hill_down.yaml
 study: cmaes_library_hill_down
 seed: 103

@@ -1,5 +1,5 @@
 # The hill library's down gait and its switching genes tuned on 40 course runs per evaluation
-# instead of 8 (docs/courses.md): at 8 runs the noise between runs exceeds the differences
+# instead of 8 (docs/results/courses.md): at 8 runs the noise between runs exceeds the differences
 # between candidates, and every study's best scored ~30 points lower on unseen runs. CMA-ES
 # from cmaes_library_hill_down's pick, on the same genes, with a smaller step.
 # Run: bin/study run configs/experiments/course/cmaes_library_hill_down40.yaml

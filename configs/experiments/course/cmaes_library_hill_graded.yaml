@@ -1,8 +1,8 @@
-# The gait library optimised on the hill course from the downhill gait (docs/courses.md): the
-# flat gait is cmaes_downhill_graded (it walks flat ground and 5-degree descents), the up gait
+# The gait library optimised on the hill course from the downhill gait (docs/results/courses.md):
+# the flat gait is cmaes_downhill_graded (it walks flat ground and 5-degree descents), the up gait
 # the ramp record. CMA-ES on the switching rule, the flat gait's heading loop and the up gait's
-# posture, amplitudes, period and loops, jointly, so that the two gaits hand over to each other;
-# 4 course runs of up to 40 s per evaluation, scored along the course.
+# posture, amplitudes, period and loops, jointly, so that the two gaits hand over to each other; 4
+# course runs of up to 40 s per evaluation, scored along the course.
 # Run: bin/study run configs/experiments/course/cmaes_library_hill_graded.yaml
 study: cmaes_library_hill_graded
 seed: 100

@@ -1,9 +1,9 @@
 # The hill library's feedback loops and blend time tuned on 40 course runs per evaluation
-# (docs/courses.md): with the servo target noise off, cmaes_library_hill_down40's pick completes
-# 98 of 100 runs, so its stops are the noise's doing, and the same runs fall on the descent
-# whichever down gait walks it. CMA-ES from that pick (split into course_flat_gait,
-# course_up_gait and course_down_gait) on the flat gait's pitch, heading and lateral loops, the
-# down gait's pitch loop and the blend time, the gaits' shapes kept.
+# (docs/results/courses.md): with the servo target noise off, cmaes_library_hill_down40's pick
+# completes 98 of 100 runs, so its stops are the noise's doing, and the same runs fall on the
+# descent whichever down gait walks it. CMA-ES from that pick (split into course_flat_gait,
+# course_up_gait and course_down_gait) on the flat gait's pitch, heading and lateral loops, the down
+# gait's pitch loop and the blend time, the gaits' shapes kept.
 # Run: bin/study run configs/experiments/course/cmaes_library_hill_loops.yaml
 study: cmaes_library_hill_loops
 seed: 105

@@ -1,4 +1,5 @@
-# The hill library's flat gait and rate gains tuned under harder servo noise (docs/courses.md):
+# The hill library's flat gait and rate gains tuned under harder servo noise
+# (docs/results/courses.md):
 # the libraries here complete 86-90% of unseen `hill` runs under the noise they were trained
 # with (servo targets 0.005 rad per tick), and 55-75% at 1.5 times it, so at 40 runs per
 # evaluation four or five stops decide between candidates, too few to rank them. Trained at 1.5

@@ -1,5 +1,5 @@
 # The down gait of cmaes_library_hill_noise trained under the same harder servo noise
-# (docs/courses.md): after the flat gait's turn, most of that library's stops are falls
+# (docs/results/courses.md): after the flat gait's turn, most of that library's stops are falls
 # 1.0-1.4 m after the switch to the down gait, on `hill` and on `valley`'s first descent. Its
 # down gait's shape, posture and loops at 1.5 times the servo target noise (0.0075), on a course
 # with a descent both from the start flat and after a climb, 40 runs per evaluation.

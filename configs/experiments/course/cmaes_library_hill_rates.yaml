@@ -1,8 +1,8 @@
-# The hill library's rate terms tuned on 40 course runs per evaluation (docs/courses.md): the
-# pitch rate gain Kd = 0.01, set by hand in all three gaits of cmaes_library_hill_down40's pick
-# (library_hill_pitch_rate), lifts unseen completion from 86.8% to 90.0%; here CMA-ES tunes Kd
-# and its sideways twin Kr per gait, in the narrow bounds a hand sweep found (Kd past 0.0125 and
-# |Kr| past 0.01 lose runs), the gaits' shapes and switching kept.
+# The hill library's rate terms tuned on 40 course runs per evaluation (docs/results/courses.md):
+# the pitch rate gain Kd = 0.01, set by hand in all three gaits of cmaes_library_hill_down40's pick
+# (library_hill_pitch_rate), lifts unseen completion from 86.8% to 90.0%; here CMA-ES tunes Kd and
+# its sideways twin Kr per gait, in the narrow bounds a hand sweep found (Kd past 0.0125 and |Kr|
+# past 0.01 lose runs), the gaits' shapes and switching kept.
 # Run: bin/study run configs/experiments/course/cmaes_library_hill_rates.yaml
 study: cmaes_library_hill_rates
 seed: 107

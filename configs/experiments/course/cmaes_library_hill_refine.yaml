@@ -1,4 +1,4 @@
-# The gait library on the hill course, second stage (docs/courses.md): CMA-ES from the first
+# The gait library on the hill course, second stage (docs/results/courses.md): CMA-ES from the first
 # stage's pick (configs/individuals/cmaes_library_hill_graded.yaml) with the flat gait's
 # posture and pitch loop freed too, 6 course runs per evaluation for reliability, smaller steps.
 # Run: bin/study run configs/experiments/course/cmaes_library_hill_refine.yaml

@@ -1,7 +1,7 @@
-# The gait library on the hill course, for reliability (docs/courses.md): CMA-ES from the first
-# stage's pick (configs/individuals/cmaes_library_hill_graded.yaml) on the same genes, with 10
-# course runs per evaluation so that a candidate is scored on how often it finishes, not on a
-# lucky few, smaller steps, and a rescore of the 10 best on 20 unseen runs each.
+# The gait library on the hill course, for reliability (docs/results/courses.md): CMA-ES from the
+# first stage's pick (configs/individuals/cmaes_library_hill_graded.yaml) on the same genes, with 10
+# course runs per evaluation so that a candidate is scored on how often it finishes, not on a lucky
+# few, smaller steps, and a rescore of the 10 best on 20 unseen runs each.
 # Run: bin/study run configs/experiments/course/cmaes_library_hill_reliable.yaml
 study: cmaes_library_hill_reliable
 seed: 102

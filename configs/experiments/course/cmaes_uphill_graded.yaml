@@ -1,5 +1,5 @@
-# An uphill gait by a graded course (docs/courses.md), as cmaes_downhill_graded.yaml with the
-# slopes going up: 2 then 3.5 then 5 degrees. CMA-ES from the flat record, so that it and the
+# An uphill gait by a graded course (docs/results/courses.md), as cmaes_downhill_graded.yaml with
+# the slopes going up: 2 then 3.5 then 5 degrees. CMA-ES from the flat record, so that it and the
 # flat record are near each other and hand over smoothly in a gait library.
 # Run: bin/study run configs/experiments/course/cmaes_uphill_graded.yaml
 study: cmaes_uphill_graded

@@ -12,7 +12,7 @@ const char kFlat[] = "configs/individuals/cmaes_flat_coupled_many.yaml";
 
 TEST(CourseCliTest, ReplayOnACourseSaysWhereEachRunEnded) {
   // 2 m of flat ground then 3 m of 5-degree downhill: the flat record reaches the slope and
-  // falls on it (docs/courses.md).
+  // falls on it (docs/results/courses.md).
   const std::string course =
       "terrain={type: course, segments: [{length: 2}, {length: 3, angle_deg: -5}]}";
   const CliResult table =
