@@ -136,3 +136,9 @@ add_test(NAME WerrorTest
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/werror_test.sh ${WALKOPT_SOURCE_DIR}
                  ${CMAKE_COMMAND} ${CMAKE_CXX_COMPILER})
 set_tests_properties(WerrorTest PROPERTIES LABELS "fast;lint" TIMEOUT 300)
+# CMakePresets.json: default, fast-simbody, ci, asan and tsan each configure (fast-simbody only
+# when scripts/build-simbody's cache exists; without it, its configure must fail naming it).
+add_test(NAME PresetsTest
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/presets_test.sh ${WALKOPT_SOURCE_DIR}
+                 ${CMAKE_COMMAND})
+set_tests_properties(PresetsTest PROPERTIES LABELS "fast;lint" TIMEOUT 900)

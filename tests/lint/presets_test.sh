@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # CMakePresets.json offers default, fast-simbody, ci, asan and tsan, and each configures (into a
 # temporary folder). fast-simbody needs the NDEBUG Simbody of scripts/build-simbody: without that
-# cache its configure must fail naming the missing build, as env/simbody.cmake says.
+# cache its configure must fail saying the prefix holds no finished build (env/simbody.cmake).
 # Usage: tests/lint/presets_test.sh SOURCE_DIR CMAKE
 set -uo pipefail
 src="${1:?usage: presets_test.sh SOURCE_DIR CMAKE}"
@@ -24,7 +24,7 @@ if "$src/scripts/build-simbody" --check > /dev/null 2>&1; then
     echo "presets: fast-simbody does not configure:" >&2; tail -5 "$tmp/fast.log" >&2; status=1
   fi
 elif "$cmake" --preset fast-simbody -B "$tmp/fast" > "$tmp/fast.log" 2>&1 ||
-     ! grep -q "walkopt-simbody-ndebug.txt\|holds no" "$tmp/fast.log"; then
+     ! grep -q "no finished build" "$tmp/fast.log"; then
   echo "presets: fast-simbody without the cache did not fail naming it:" >&2
   tail -5 "$tmp/fast.log" >&2; status=1
 fi
