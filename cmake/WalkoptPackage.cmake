@@ -48,10 +48,10 @@ foreach(folder env problems optimizers study/run study/walking study/benchmark s
 endforeach()
 
 # Data under share/walkopt/, laid out as in the tree (env/data_dir.h finds it at run time):
-# the URDFs, the individuals, the entry-point and benchmark configs (configs/experiments/ cite
+# the URDFs, the gaits, the entry-point and benchmark configs (configs/experiments/ cite
 # results/reference/ of a clone).
 install(DIRECTORY env/models DESTINATION ${WALKOPT_INSTALL_DATA_DIR}/env)
-install(DIRECTORY configs/individuals configs/bench DESTINATION ${WALKOPT_INSTALL_DATA_DIR}/configs)
+install(DIRECTORY configs/gaits configs/bench DESTINATION ${WALKOPT_INSTALL_DATA_DIR}/configs)
 file(GLOB WALKOPT_ENTRY_CONFIGS CONFIGURE_DEPENDS ${WALKOPT_SOURCE_DIR}/configs/*.yaml)
 install(FILES ${WALKOPT_ENTRY_CONFIGS} DESTINATION ${WALKOPT_INSTALL_DATA_DIR}/configs)
 

@@ -25,7 +25,7 @@ problem:
     - {name: Ky, lower: 0.0, upper: 0.5}    # the heading loop's gain
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_flat_coupled_robust/best_rescored.yaml
+  start: results/reference/long-runs/cmaes_flat_coupled_robust/best_rescored.yaml
   params: {sigma0: 0.03}
 budget:
   max_evaluations: 300

@@ -27,7 +27,7 @@ problem:
     - {name: Pr, lower: -0.3, upper: 0.3}   # its reference pitch (rad)
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_ramp_pitch2/best_rescored.yaml
+  start: results/reference/ramp/cmaes_ramp_pitch2/best_rescored.yaml
   params: {sigma0: 0.02}
 budget:
   max_evaluations: 400

@@ -6,7 +6,7 @@
 namespace walkopt {
 
 // The folder holding walkopt's data files, laid out as in the source tree (env/models/*.urdf,
-// configs/individuals/*.yaml). The first of these that holds env/models/nao_h25.urdf:
+// configs/gaits/*.yaml). The first of these that holds env/models/nao_h25.urdf:
 //   1. $WALKOPT_DATA_DIR (taken as is when set, so a wrong value names its own path later);
 //   2. the folder an installed package's program registered (RegisterPackageDataDir);
 //   3. <the running executable's folder>/../share/walkopt (an installed `study`);

@@ -50,7 +50,18 @@ bool IsWalking(const std::map<std::string, double>& genes, const YAML::Node& pro
 
 }  // namespace
 
+void RefuseMovedGaitPath(const std::string& file) {
+  const std::string old_folder = "configs/individuals/";
+  const size_t at = file.find(old_folder);
+  if (at == std::string::npos || std::filesystem::exists(file)) return;
+  std::string moved = file;
+  moved.replace(at, old_folder.size(), "configs/gaits/");
+  const std::string why = ": no such file; the gaits moved from configs/individuals/ to ";
+  throw ConfigError(file + why + "configs/gaits/: " + moved);
+}
+
 Individual LoadIndividual(const std::string& file) {
+  RefuseMovedGaitPath(file);
   const ConfigReader root = ConfigReader::FromFile(file);
   for (const char* key : {"fitness", "genes", "problem"}) root.Allow(key);
   Individual ind;
@@ -113,7 +124,7 @@ std::map<std::string, double> ReadGaitLibrary(const ConfigReader& library) {
   }
   for (const char* terrain : {"flat", "up", "down"}) {
     if (!library.Has(terrain)) continue;
-    // Relative to the working directory, else to the data folder (configs/individuals/...).
+    // Relative to the working directory, else to the data folder (configs/gaits/...).
     std::string file = library.GetString(terrain, "");
     if (!std::filesystem::exists(file) && std::filesystem::path(file).is_relative() &&
         std::filesystem::exists(DataPath(file))) {

@@ -11,7 +11,7 @@
 
 namespace walkopt {
 
-// An individual file (configs/individuals/*.yaml, a study's best.yaml):
+// An individual file (configs/gaits/*.yaml, a study's best.yaml):
 //   name: paper_table4_flat
 //   source: "Villela & Colombini, Table 4"
 //   fitness: 260            # optional, as evaluated when written
@@ -32,6 +32,9 @@ struct Individual {
 //   0.25}}
 // each FILE one gait's individual file (up or down may be left out, switch too).
 Individual LoadIndividual(const std::string& file);  // throws ConfigError
+// The gaits lived in configs/individuals/ before configs/gaits/: a missing path there a user may
+// still type throws a ConfigError naming the new one (LoadIndividual calls it first).
+void RefuseMovedGaitPath(const std::string& file);
 // The genes of a `library:` mapping (above), as GaitLibrary names them. Throws ConfigError.
 std::map<std::string, double> ReadGaitLibrary(const ConfigReader& library);
 void SaveIndividual(const Individual& individual, const std::string& file);  // atomic write

@@ -42,5 +42,5 @@ problems:
       - {name: Cb, lower: 0.0, upper: 1.0}
       - {name: Eb, lower: 0.0, upper: 0.5}
       - {name: th, lower: 0.0, upper: 0.5}
-    start: configs/individuals/paper_table4_flat.yaml
+    start: configs/gaits/paper_table4_flat.yaml
     target: 260

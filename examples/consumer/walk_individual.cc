@@ -13,7 +13,7 @@
 
 int main(int argc, char** argv) {
   const std::string file =
-      argc > 1 ? argv[1] : walkopt::DataPath("configs/individuals/paper_table4_flat.yaml");
+      argc > 1 ? argv[1] : walkopt::DataPath("configs/gaits/paper_table4_flat.yaml");
   try {
     const uint64_t seed = argc > 2 ? std::stoull(argv[2]) : 0;
     const walkopt::Individual individual = walkopt::LoadIndividual(file);

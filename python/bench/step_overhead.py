@@ -61,7 +61,7 @@ def per_call_us(fn, calls=20000):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--individual", default=os.path.join(
-        _build_info.SOURCE_DIR, "configs", "individuals", "cmaes_flat_robust.yaml"))
+        _build_info.SOURCE_DIR, "configs", "gaits", "cmaes_flat_robust.yaml"))
     parser.add_argument("--episodes", type=int, default=10)
     parser.add_argument("--physics", choices=sorted(PHYSICS), default="individual")
     args = parser.parse_args()

@@ -160,7 +160,7 @@ void RegisterEnvCommands(CLI::App& app, int& exit_code) {
 
   struct BenchArgs {
     std::string config;
-    std::string individual = DataPath("configs/individuals/paper_table4_flat.yaml");
+    std::string individual = DataPath("configs/gaits/paper_table4_flat.yaml");
     int random_gaits = 0;
     uint64_t seed = 1;
   };

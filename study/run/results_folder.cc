@@ -16,6 +16,7 @@ Individual LoadReplayIndividual(const std::string& path) {
     if (!fs::exists(best)) throw ConfigError(path + ": no best.yaml in this results folder");
     return LoadIndividual(best.string());
   }
+  RefuseMovedGaitPath(path);
   if (!fs::exists(path)) throw ConfigError(path + ": no such file or folder");
   return LoadIndividual(path);
 }

@@ -36,7 +36,7 @@ function check(ok, what) {
 }
 
 fs.mkdirSync(outDir, { recursive: true });
-const individual = path.join(sourceDir, 'configs/individuals/cmaes_flat_coupled_many.yaml');
+const individual = path.join(sourceDir, 'configs/gaits/cmaes_flat_coupled_many.yaml');
 const page = path.join(outDir, 'view_test.html');
 const record = path.join(outDir, 'view_test_record.csv');
 const started = Date.now();

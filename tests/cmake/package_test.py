@@ -63,7 +63,7 @@ def install(args, tmp):
     for required in ["bin/study", "lib/cmake/walkopt/walkopt-config.cmake",
                      "lib/cmake/walkopt/walkopt-config-version.cmake",
                      "include/walkopt/env/walking_env.h", "share/walkopt/env/models/nao_h25.urdf",
-                     "share/walkopt/configs/individuals/paper_table4_flat.yaml"]:
+                     "share/walkopt/configs/gaits/paper_table4_flat.yaml"]:
         if not (prefix / required).is_file():
             fail(f"the install tree has no {required}")
     for config in (prefix / "lib/cmake/walkopt").glob("*.cmake"):
@@ -119,7 +119,7 @@ def compare_walk(build, prefix, tmp, individual, seed, urdf):
 
 
 def check_walks(build, prefix, tmp):
-    individuals = prefix / "share/walkopt/configs/individuals"
+    individuals = prefix / "share/walkopt/configs/gaits"
     compare_walk(build, prefix, tmp, individuals / "paper_table4_flat.yaml", None, "nao_h25.urdf")
     compare_walk(build, prefix, tmp, individuals / "paper_table4_flat.yaml", SEED, "nao_h25.urdf")
     # The authors' V-REP robot: its own URDF, and noise, so the seed matters.

@@ -15,6 +15,7 @@ target (slugged as GitHub does). Exempt by rule, not by name:
     e.g. "cyberbotics/webots docs/reference/motor.md" in docs/facts/;
   - in tests/, lines that are code rather than comments (tests build their own trees in
     temporary folders);
+  - folders that moved, named where the code refuses or maps their old paths: MOVED below;
   - vendored and binary files: VENDORED below.
 Usage: path_lint.py SOURCE_DIR
 """
@@ -31,6 +32,8 @@ VENDORED = [
     "tests/browser/package-lock.json",  # npm's lock file
     "*.png", "*.jpg", "*.ttt", "*.stl", "*.dae",
 ]
+# Old folders a user may still type; the code names the new one (problems/individual.cc).
+MOVED = ["configs/individuals/"]
 COMMENT = re.compile(r"^\s*(//|#|/?\*|<!--)")
 CITED_REPO = re.compile(r"(?<![\w./-])([\w.-]+)/[\w.-]+(?: @[0-9a-f]{6,40})?:? [\w.-]+/")
 LINK = re.compile(r"\]\(([^)#\s]*)(?:#([^)\s]*))?\)")
@@ -133,7 +136,7 @@ def main():
                         missing.append(f"{f}:{number}: {m.group(1)}#{m.group(2)} (no such heading)")
             for start, path in found:
                 path = path.rstrip(TRAIL)
-                if not path or placeholder(path) or run_output(path):
+                if not path or placeholder(path) or run_output(path) or path in MOVED:
                     continue
                 cited = CITED_REPO.search(line[:start + 1] + path)
                 if cited and cited.group(1) not in tops:

@@ -46,14 +46,14 @@ fi
 lines=$(wc -l < README.md)
 [ "$lines" -le 250 ] || fail "README.md: $lines lines (at most 250; results belong in docs/results/)"
 
-# 3. Every study config validates (configs/bench holds bench files, configs/individuals gaits).
+# 3. Every study config validates (configs/bench holds bench files, configs/gaits individual gaits).
 count=0
 while IFS= read -r config; do
   count=$((count + 1))
   if ! out="$("$study" validate "$config" 2>&1)"; then
     fail "$config does not validate: ${out%%$'\n'*}"
   fi
-done < <(find configs -name '*.yaml' -not -path 'configs/bench/*' -not -path 'configs/individuals/*' | sort)
+done < <(find configs -name '*.yaml' -not -path 'configs/bench/*' -not -path 'configs/gaits/*' | sort)
 [ "$count" -gt 0 ] || fail "no study configs found under configs/"
 
 [ "$failed" -eq 0 ] && echo "lint: ${#lint_files[@]} files, README.md $lines lines, $count configs: ok"

@@ -33,8 +33,8 @@ std::string ErrorOf(const std::string& extra) {
 }
 
 std::vector<double> FlatRecord(const WalkingProblem& p) {
-  const Individual ind = LoadIndividual(std::string(WALKOPT_SOURCE_DIR) +
-                                        "/configs/individuals/paper_table4_flat.yaml");
+  const Individual ind =
+      LoadIndividual(std::string(WALKOPT_SOURCE_DIR) + "/configs/gaits/paper_table4_flat.yaml");
   return p.genome().Compress(ind.genes);
 }
 

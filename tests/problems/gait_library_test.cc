@@ -32,10 +32,9 @@ std::string LoadError(const std::string& text) {
 }
 
 TEST(GaitLibraryTest, ALibraryFileHoldsEachGaitsGenesUnderItsPrefix) {
-  const Individual flat =
-      LoadIndividual(Source("configs/individuals/cmaes_flat_coupled_many.yaml"));
-  const Individual ramp = LoadIndividual(Source("configs/individuals/cmaes_ramp_pitch3.yaml"));
-  const Individual lib = LoadIndividual(Source("configs/individuals/library_hill.yaml"));
+  const Individual flat = LoadIndividual(Source("configs/gaits/cmaes_flat_coupled_many.yaml"));
+  const Individual ramp = LoadIndividual(Source("configs/gaits/cmaes_ramp_pitch3.yaml"));
+  const Individual lib = LoadIndividual(Source("configs/gaits/library_hill.yaml"));
   EXPECT_TRUE(GaitLibrary::IsLibrary(lib.genes));
   EXPECT_EQ(lib.genes.at("T"), flat.genes.at("T"));
   EXPECT_EQ(lib.genes.at("up.T"), ramp.genes.at("T"));
@@ -51,7 +50,7 @@ TEST(GaitLibraryTest, ALibraryFileHoldsEachGaitsGenesUnderItsPrefix) {
 }
 
 TEST(GaitLibraryTest, BadLibrariesGetOneLineErrors) {
-  const std::string flat = Source("configs/individuals/cmaes_flat_coupled_many.yaml");
+  const std::string flat = Source("configs/gaits/cmaes_flat_coupled_many.yaml");
   EXPECT_NE(LoadError("library: {up: " + flat + "}")
                 .find("library.flat: a gait library needs its flat gait"),
             std::string::npos);
@@ -70,8 +69,8 @@ TEST(GaitLibraryTest, BadLibrariesGetOneLineErrors) {
 
 TEST(GaitLibraryTest, AProblemsLibraryGenomeFreesTheSwitchingGenes) {
   const YAML::Node node = YAML::Load(
-      "{type: walking, library: {flat: configs/individuals/cmaes_flat_coupled_many.yaml, up: "
-      "configs/individuals/cmaes_ramp_pitch3.yaml}, genome: [{name: Su, lower: 0, upper: 0.1}, "
+      "{type: walking, library: {flat: configs/gaits/cmaes_flat_coupled_many.yaml, up: "
+      "configs/gaits/cmaes_ramp_pitch3.yaml}, genome: [{name: Su, lower: 0, upper: 0.1}, "
       "{name: up.Kp, lower: -1, upper: 0}]}");
   const auto problem = WalkingProblem::FromConfig(ConfigReader(node, "c.yaml", "problem"));
   EXPECT_EQ(problem->VariableNames(), (std::vector<std::string>{"up.Kp", "Su"}));
@@ -85,7 +84,7 @@ TEST(GaitLibraryTest, AProblemsLibraryGenomeFreesTheSwitchingGenes) {
 // 2 m, then 5 degrees up) it takes the up gait within a metre of the slope's foot; on flat
 // ground it never switches.
 TEST(GaitLibraryTest, SensesTheUphillAndNothingOnFlatGround) {
-  const Individual lib = LoadIndividual(Source("configs/individuals/library_hill.yaml"));
+  const Individual lib = LoadIndividual(Source("configs/gaits/library_hill.yaml"));
   const auto hill =
       WalkingProblem::FromConfig(ConfigReader(lib.problem, "library_hill", "problem"));
   const RunRecord climb = hill->RunEpisode(lib.genes, WalkingProblem::RunSeed(7, 0));

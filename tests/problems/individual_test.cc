@@ -173,7 +173,22 @@ TEST_F(IndividualTest, LoadErrorsNameFileAndKey) {
 }
 
 std::string Config(const std::string& name) {
-  return std::string(WALKOPT_SOURCE_DIR) + "/configs/individuals/" + name;
+  return std::string(WALKOPT_SOURCE_DIR) + "/configs/gaits/" + name;
+}
+
+// A gait's path from before configs/gaits/ fails in one line naming where the gait is now.
+TEST(PaperIndividualsTest, OldGaitFolderNamesTheNewPath) {
+  const std::string old_path = std::string(WALKOPT_SOURCE_DIR) + "/configs/individuals/x.yaml";
+  try {
+    LoadIndividual(old_path);
+    FAIL() << "loaded " << old_path;
+  } catch (const ConfigError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find(std::string(WALKOPT_SOURCE_DIR) + "/configs/gaits/x.yaml"),
+              std::string::npos)
+        << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
 }
 
 TEST(PaperIndividualsTest, Table4FlatLoads) {

@@ -54,7 +54,7 @@ TEST(RampRulesTest, PaperRulesLetTheBackwardsWalkerScore) {
 // tolerance allows for floating-point differences between builds, not for a change of physics.
 TEST(VrepProfileTest, Table4IndividualWalksThenFallsForward) {
   constexpr double kTable4VrepDx = 0.850, kTable4VrepT = 2.625;
-  const RunRecord r = FirstRun("configs/individuals/paper_table4_flat_vrep.yaml");
+  const RunRecord r = FirstRun("configs/gaits/paper_table4_flat_vrep.yaml");
   EXPECT_TRUE(r.fell);
   EXPECT_NEAR(r.dx, kTable4VrepDx, 0.05);
   EXPECT_NEAR(r.duration_s, kTable4VrepT, 0.1);

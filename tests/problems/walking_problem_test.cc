@@ -24,8 +24,8 @@ std::unique_ptr<WalkingProblem> ShortProblem(int runs, double time_limit, bool n
 }
 
 std::vector<double> PaperFlatX(const WalkingProblem& p) {
-  const Individual ind = LoadIndividual(std::string(WALKOPT_SOURCE_DIR) +
-                                        "/configs/individuals/paper_table4_flat.yaml");
+  const Individual ind =
+      LoadIndividual(std::string(WALKOPT_SOURCE_DIR) + "/configs/gaits/paper_table4_flat.yaml");
   return p.genome().Compress(ind.genes);
 }
 
@@ -98,8 +98,8 @@ TEST(WalkingProblemTest, BadGenomesAreScoredNotThrown) {
 
 TEST(WalkingProblemTest, TraceGivesTheGaitTargetsBeforeClamping) {
   auto p = ShortProblem(1, 1.0, false);
-  const Individual ind = LoadIndividual(std::string(WALKOPT_SOURCE_DIR) +
-                                        "/configs/individuals/paper_table4_flat.yaml");
+  const Individual ind =
+      LoadIndividual(std::string(WALKOPT_SOURCE_DIR) + "/configs/gaits/paper_table4_flat.yaml");
   std::vector<std::vector<double>> rows;
   std::vector<double> times;
   p->RunEpisode(
@@ -193,8 +193,8 @@ TEST(WalkingProblemTest, SettingsRecordThePhysicsExplicitly) {
 // `episode.start_pose: gait`: the episode begins in the gait's neutral pose (settled), so the
 // first tick does not drop the legs into the crouch; "initial" starts from straight legs.
 TEST(WalkingProblemTest, StartPoseGaitSettlesInTheGaitsNeutralPose) {
-  const Individual ind = LoadIndividual(std::string(WALKOPT_SOURCE_DIR) +
-                                        "/configs/individuals/cmaes_flat_robust.yaml");
+  const Individual ind =
+      LoadIndividual(std::string(WALKOPT_SOURCE_DIR) + "/configs/gaits/cmaes_flat_robust.yaml");
   const double knee_neutral = ind.genes.at("Oj");
   ASSERT_GT(knee_neutral, 1.0);
   for (const std::string pose : {"initial", "gait"}) {
@@ -228,7 +228,7 @@ TEST(WalkingProblemTest, StartPoseGaitSettlesInTheGaitsNeutralPose) {
 }
 
 // The heading loop does what it is for: the robust flat gait, which curves when open loop,
-// walks straighter with Ky = 0.1 (configs/individuals/cmaes_flat_refine_heading.yaml). Each run
+// walks straighter with Ky = 0.1 (configs/gaits/cmaes_flat_refine_heading.yaml). Each run
 // ends 20 m from the start (about 45 s); measured dx over 4 seeds: 16.2-18.9 m open loop,
 // 19.0-20.0 m with the loop.
 TEST(WalkingProblemTest, HeadingLoopStraightensTheRobustFlatGait) {
@@ -243,7 +243,7 @@ TEST(WalkingProblemTest, HeadingLoopStraightensTheRobustFlatGait) {
   WalkingProblem problem(env, GenomeSpec::PaperDefault(), 1, YAML::Node());
   std::map<std::string, double> genes =
       LoadIndividual(std::string(WALKOPT_SOURCE_DIR) +
-                     "/configs/individuals/cmaes_flat_refine_heading.yaml")
+                     "/configs/gaits/cmaes_flat_refine_heading.yaml")
           .genes;
   ASSERT_EQ(genes.at("Ky"), 0.1);
   auto mean_dx = [&](double ky) {
@@ -267,7 +267,7 @@ TEST(WalkingProblemTest, HeadingLoopStraightensTheRobustFlatGait) {
 std::vector<RunRecord> RecordRuns(const std::string& individual, const std::string& terrain,
                                   int runs, double max_distance = 0) {
   const Individual ind =
-      LoadIndividual(std::string(WALKOPT_SOURCE_DIR) + "/configs/individuals/" + individual);
+      LoadIndividual(std::string(WALKOPT_SOURCE_DIR) + "/configs/gaits/" + individual);
   EnvConfig env;
   env.terrain.type = terrain;
   env.noise.initial_joint_stddev = 0.01;

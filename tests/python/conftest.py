@@ -23,6 +23,6 @@ def short_episode():
 @pytest.fixture
 def robust_genes():
     """The robustness-trained flat gait (walks its whole episode; uses the heading loop)."""
-    return walkopt.load_yaml(source_path("configs", "individuals", "cmaes_flat_robust.yaml"))[
+    return walkopt.load_yaml(source_path("configs", "gaits", "cmaes_flat_robust.yaml"))[
         "genes"
     ]

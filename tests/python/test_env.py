@@ -97,7 +97,7 @@ def test_reset_seed_is_deterministic():
 
 def test_python_gait_loop_matches_cpp_episode(robust_genes):
     """The same gait stepped through the binding scores exactly what the C++ problem scores."""
-    individual = source_path("configs", "individuals", "cmaes_flat_robust.yaml")
+    individual = source_path("configs", "gaits", "cmaes_flat_robust.yaml")
     overrides = {"episode": {"time_limit": 3.0}}
     env = walkopt.WalkingEnv(individual, **overrides)
     problem = walkopt.WalkingProblem(individual, **overrides)
@@ -111,7 +111,7 @@ def test_python_gait_loop_matches_cpp_episode(robust_genes):
 
 def test_python_gait_loop_matches_cpp_episode_with_rate_terms(robust_genes):
     """The pitch and roll rate terms read the torso attitude the same way in both loops."""
-    individual = source_path("configs", "individuals", "cmaes_flat_robust.yaml")
+    individual = source_path("configs", "gaits", "cmaes_flat_robust.yaml")
     overrides = {"episode": {"time_limit": 2.0}}
     env = walkopt.WalkingEnv(individual, **overrides)
     problem = walkopt.WalkingProblem(individual, **overrides)

@@ -41,7 +41,7 @@ def test_walking_problem_record():
 
 
 def test_walking_problem_from_an_individual_file():
-    problem = walkopt.WalkingProblem(source_path("configs", "individuals", "cmaes_flat_robust.yaml"))
+    problem = walkopt.WalkingProblem(source_path("configs", "gaits", "cmaes_flat_robust.yaml"))
     assert problem.runs == 3
     assert problem.settings["env"]["servo_solve"] == "diagonal"
 

@@ -31,7 +31,7 @@ problem:
     - {name: Oa, lower: -0.3, upper: 0.3}
 optimizer:
   name: cmaes
-  start: configs/individuals/cmaes_ramp_pitch3.yaml
+  start: configs/gaits/cmaes_ramp_pitch3.yaml
   params: {sigma0: 0.1}
 budget:
   max_evaluations: 150

@@ -1,5 +1,5 @@
 # A downhill gait for the courses from the flat record (docs/results/courses.md): as
-# cmaes_downhill.yaml, started from configs/individuals/cmaes_flat_coupled_many.yaml with
+# cmaes_downhill.yaml, started from configs/gaits/cmaes_flat_coupled_many.yaml with
 # sigma 0.15 and 300 evaluations.
 # Run: bin/study run configs/experiments/course/cmaes_downhill_flat.yaml
 study: cmaes_downhill_flat
@@ -30,7 +30,7 @@ problem:
     - {name: Oa, lower: -0.3, upper: 0.3}
 optimizer:
   name: cmaes
-  start: configs/individuals/cmaes_flat_coupled_many.yaml
+  start: configs/gaits/cmaes_flat_coupled_many.yaml
   params: {sigma0: 0.15}
 budget:
   max_evaluations: 300

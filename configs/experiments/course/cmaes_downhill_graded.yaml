@@ -36,7 +36,7 @@ problem:
     - {name: Oa, lower: -0.3, upper: 0.3}
 optimizer:
   name: cmaes
-  start: configs/individuals/cmaes_flat_coupled_many.yaml
+  start: configs/gaits/cmaes_flat_coupled_many.yaml
   params: {sigma0: 0.03}
 budget:
   max_evaluations: 1200

@@ -1,6 +1,6 @@
 # The hill course's gait library given a down gait of its own (docs/results/courses.md): most stops
 # of cmaes_library_hill_reliable's pick are falls on the descent, walked by its flat gait. CMA-ES
-# from configs/individuals/library_hill_three.yaml (the down gait a copy of the flat one) on the
+# from configs/gaits/library_hill_three.yaml (the down gait a copy of the flat one) on the
 # down gait's period, amplitudes, posture and loops and its switching threshold and offset, the flat
 # and up gaits and the other switching genes kept; 8 course runs per evaluation.
 # Run: bin/study run configs/experiments/course/cmaes_library_hill_down.yaml
@@ -13,9 +13,9 @@ problem:
   runs: 8
   terrain: {type: course, course: hill}
   library:
-    flat: configs/individuals/course_flat_gait.yaml
-    up: configs/individuals/course_up_gait.yaml
-    down: configs/individuals/course_flat_gait.yaml
+    flat: configs/gaits/course_flat_gait.yaml
+    up: configs/gaits/course_up_gait.yaml
+    down: configs/gaits/course_flat_gait.yaml
     switch: {Su: 0.04970175184156001, Sd: 0.044, Sf: 0.03689104868715068, Sb: 1.0221228731416345, Sc: 2.225801031146335, Zf: -0.002476695643189919, Zu: 0, Zd: 0}
   env: {servo_solve: coupled, integrator: {step: 0.001}}
   episode:
@@ -39,7 +39,7 @@ problem:
     - {name: down.Oa, lower: -0.3, upper: 0.3}
 optimizer:
   name: cmaes
-  start: configs/individuals/library_hill_three.yaml
+  start: configs/gaits/library_hill_three.yaml
   params: {sigma0: 0.03}
 budget:
   max_evaluations: 480

@@ -12,9 +12,9 @@ problem:
   runs: 40
   terrain: {type: course, course: hill}
   library:
-    flat: configs/individuals/course_flat_gait.yaml
-    up: configs/individuals/course_up_gait.yaml
-    down: configs/individuals/course_flat_gait.yaml
+    flat: configs/gaits/course_flat_gait.yaml
+    up: configs/gaits/course_up_gait.yaml
+    down: configs/gaits/course_flat_gait.yaml
     switch: {Su: 0.04970175184156001, Sd: 0.044, Sf: 0.03689104868715068, Sb: 1.0221228731416345, Sc: 2.225801031146335, Zf: -0.002476695643189919, Zu: 0, Zd: 0}
   env: {servo_solve: coupled, integrator: {step: 0.001}}
   episode:
@@ -38,7 +38,7 @@ problem:
     - {name: down.Oa, lower: -0.3, upper: 0.3}
 optimizer:
   name: cmaes
-  start: configs/individuals/cmaes_library_hill_down.yaml
+  start: configs/gaits/cmaes_library_hill_down.yaml
   params: {sigma0: 0.02}
 budget:
   max_evaluations: 300

@@ -13,8 +13,8 @@ problem:
   runs: 4
   terrain: {type: course, course: hill}
   library:
-    flat: configs/individuals/cmaes_downhill_graded.yaml
-    up: configs/individuals/cmaes_ramp_pitch3.yaml
+    flat: configs/gaits/cmaes_downhill_graded.yaml
+    up: configs/gaits/cmaes_ramp_pitch3.yaml
   env: {servo_solve: coupled, integrator: {step: 0.001}}
   episode:
     control_tick: 0.025
@@ -41,7 +41,7 @@ problem:
     - {name: up.Pr, lower: -0.3, upper: 0.3}
 optimizer:
   name: cmaes
-  start: configs/individuals/library_hill_graded.yaml
+  start: configs/gaits/library_hill_graded.yaml
   params: {sigma0: 0.05}
 budget:
   max_evaluations: 400

@@ -14,9 +14,9 @@ problem:
   runs: 40
   terrain: {type: course, course: hill}
   library:
-    flat: configs/individuals/course_flat_gait.yaml
-    up: configs/individuals/course_up_gait.yaml
-    down: configs/individuals/course_down_gait.yaml
+    flat: configs/gaits/course_flat_gait.yaml
+    up: configs/gaits/course_up_gait.yaml
+    down: configs/gaits/course_down_gait.yaml
     switch: {Su: 0.04970175184156001, Sd: 0.05489284087353374, Sf: 0.03689104868715068, Sb: 1.0221228731416345, Sc: 2.225801031146335, Zf: -0.002476695643189919, Zu: 0, Zd: 0.0001642617001690258}
   env: {servo_solve: coupled, integrator: {step: 0.001}}
   episode:
@@ -34,7 +34,7 @@ problem:
     - {name: Sb, lower: 0.0, upper: 1.5}        # blend time (s)
 optimizer:
   name: cmaes
-  start: configs/individuals/cmaes_library_hill_down40.yaml
+  start: configs/gaits/cmaes_library_hill_down40.yaml
   params: {sigma0: 0.03}
 budget:
   max_evaluations: 200

@@ -16,9 +16,9 @@ problem:
   runs: 40
   terrain: {type: course, course: hill}
   library:
-    flat: configs/individuals/course_flat_gait.yaml
-    up: configs/individuals/course_up_gait.yaml
-    down: configs/individuals/course_down_gait.yaml
+    flat: configs/gaits/course_flat_gait.yaml
+    up: configs/gaits/course_up_gait.yaml
+    down: configs/gaits/course_down_gait.yaml
     switch: {Su: 0.04970175184156001, Sd: 0.05489284087353374, Sf: 0.03689104868715068, Sb: 1.0221228731416345, Sc: 2.225801031146335, Zf: -0.002476695643189919, Zu: 0, Zd: 0.0001642617001690258}
   env: {servo_solve: coupled, integrator: {step: 0.001}}
   episode:
@@ -44,7 +44,7 @@ problem:
     - {name: down.Kd, lower: 0.0, upper: 0.025}
 optimizer:
   name: cmaes
-  start: configs/individuals/library_hill_pitch_rate.yaml
+  start: configs/gaits/library_hill_pitch_rate.yaml
   params: {sigma0: 0.01}
 budget:
   max_evaluations: 150

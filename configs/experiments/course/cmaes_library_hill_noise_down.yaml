@@ -16,9 +16,9 @@ problem:
     segments: [{length: 2}, {length: 3, angle_deg: -5}, {length: 2}, {length: 3, angle_deg: 5},
                {length: 2}, {length: 3, angle_deg: -5}, {length: 2}]
   library:
-    flat: configs/individuals/course_flat_gait_noise.yaml
-    up: configs/individuals/course_up_gait.yaml
-    down: configs/individuals/course_down_gait.yaml
+    flat: configs/gaits/course_flat_gait_noise.yaml
+    up: configs/gaits/course_up_gait.yaml
+    down: configs/gaits/course_down_gait.yaml
     switch: {Su: 0.04970175184156001, Sd: 0.05489284087353374, Sf: 0.03689104868715068, Sb: 1.0221228731416345, Sc: 2.225801031146335, Zf: -0.002476695643189919, Zu: 0, Zd: 0.0001642617001690258}
   env: {servo_solve: coupled, integrator: {step: 0.001}}
   episode:
@@ -41,7 +41,7 @@ problem:
     - {name: up.Kd, lower: 0.0, upper: 0.025}   # the up gait's (its file has none)
 optimizer:
   name: cmaes
-  start: configs/individuals/cmaes_library_hill_noise.yaml
+  start: configs/gaits/cmaes_library_hill_noise.yaml
   params: {sigma0: 0.01}
 budget:
   max_evaluations: 120

@@ -1,5 +1,5 @@
 # The gait library on the hill course, second stage (docs/results/courses.md): CMA-ES from the first
-# stage's pick (configs/individuals/cmaes_library_hill_graded.yaml) with the flat gait's
+# stage's pick (configs/gaits/cmaes_library_hill_graded.yaml) with the flat gait's
 # posture and pitch loop freed too, 6 course runs per evaluation for reliability, smaller steps.
 # Run: bin/study run configs/experiments/course/cmaes_library_hill_refine.yaml
 study: cmaes_library_hill_refine
@@ -11,8 +11,8 @@ problem:
   runs: 6
   terrain: {type: course, course: hill}
   library:
-    flat: configs/individuals/cmaes_downhill_graded.yaml
-    up: configs/individuals/cmaes_ramp_pitch3.yaml
+    flat: configs/gaits/cmaes_downhill_graded.yaml
+    up: configs/gaits/cmaes_ramp_pitch3.yaml
   env: {servo_solve: coupled, integrator: {step: 0.001}}
   episode:
     control_tick: 0.025
@@ -43,7 +43,7 @@ problem:
     - {name: up.Pr, lower: -0.3, upper: 0.3}
 optimizer:
   name: cmaes
-  start: configs/individuals/cmaes_library_hill_graded.yaml
+  start: configs/gaits/cmaes_library_hill_graded.yaml
   params: {sigma0: 0.03}
 budget:
   max_evaluations: 480

@@ -1,5 +1,5 @@
 # The gait library on the hill course, for reliability (docs/results/courses.md): CMA-ES from the
-# first stage's pick (configs/individuals/cmaes_library_hill_graded.yaml) on the same genes, with 10
+# first stage's pick (configs/gaits/cmaes_library_hill_graded.yaml) on the same genes, with 10
 # course runs per evaluation so that a candidate is scored on how often it finishes, not on a lucky
 # few, smaller steps, and a rescore of the 10 best on 20 unseen runs each.
 # Run: bin/study run configs/experiments/course/cmaes_library_hill_reliable.yaml
@@ -12,8 +12,8 @@ problem:
   runs: 10
   terrain: {type: course, course: hill}
   library:
-    flat: configs/individuals/cmaes_downhill_graded.yaml
-    up: configs/individuals/cmaes_ramp_pitch3.yaml
+    flat: configs/gaits/cmaes_downhill_graded.yaml
+    up: configs/gaits/cmaes_ramp_pitch3.yaml
   env: {servo_solve: coupled, integrator: {step: 0.001}}
   episode:
     control_tick: 0.025
@@ -40,7 +40,7 @@ problem:
     - {name: up.Pr, lower: -0.3, upper: 0.3}
 optimizer:
   name: cmaes
-  start: configs/individuals/cmaes_library_hill_graded.yaml
+  start: configs/gaits/cmaes_library_hill_graded.yaml
   params: {sigma0: 0.02}
 budget:
   max_evaluations: 600

@@ -1,5 +1,5 @@
 # Does a gait optimised in both engines transfer? CMA-ES from the flat record
-# (configs/individuals/cmaes_flat_coupled_many.yaml, which falls on MuJoCo after 4-5 s) with
+# (configs/gaits/cmaes_flat_coupled_many.yaml, which falls on MuJoCo after 4-5 s) with
 # every evaluation walking the same 2 noisy 15 s runs on Simbody and on MuJoCo (MuJoCo's
 # default contact) and scoring the worse engine's mean. Its Simbody-only twin, same seed,
 # start, genes and budget: cmaes_flat_simbody_only.yaml. docs/engines.md, "Cross-engine-robust
@@ -28,7 +28,7 @@ problem:
     - {name: Ky, lower: 0.0, upper: 0.5}    # the heading loop's gain
 optimizer:
   name: cmaes
-  start: configs/individuals/cmaes_flat_coupled_many.yaml
+  start: configs/gaits/cmaes_flat_coupled_many.yaml
   params: {sigma0: 0.05}
 budget:
   max_evaluations: 360

@@ -22,7 +22,7 @@ problem:
     - {name: Ky, lower: 0.0, upper: 0.5}    # the heading loop's gain
 optimizer:
   name: cmaes
-  start: configs/individuals/cmaes_flat_coupled_many.yaml
+  start: configs/gaits/cmaes_flat_coupled_many.yaml
   params: {sigma0: 0.05}
 budget:
   max_evaluations: 360

@@ -29,7 +29,7 @@ problem:
     - {name: ta, lower: 0.0, upper: 0.5}    # ankle pitch phase (cycles; the sign of F covers the rest)
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_flat_coupled/best_rescored.yaml
+  start: results/reference/flat/cmaes_flat_coupled/best_rescored.yaml
   params: {sigma0: 0.05}
 budget:
   max_evaluations: 800

@@ -1,6 +1,6 @@
 # Beyond the paper: the flat problem with three of the gait's fixed genes freed (the knee's and
 # the hip roll's second-half amplitudes Cb and Eb, and the hip pitch phase th), started at the
-# CMA-ES flat best (results/reference/cmaes_flat, 248.8). 13 free genes; physics unchanged.
+# CMA-ES flat best (results/reference/flat/cmaes_flat, 248.8). 13 free genes; physics unchanged.
 # Run: bin/study run configs/experiments/flat/cmaes_flat_free.yaml
 study: cmaes_flat_free
 seed: 100                 # the authors' GAlib seed
@@ -22,7 +22,7 @@ problem:
     - {name: th, lower: 0.0, upper: 0.5}    # hip pitch phase (cycles)
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_flat   # its best.yaml (Cb = Eb = th = 0): the initial mean
+  start: results/reference/flat/cmaes_flat   # its best.yaml (Cb = Eb = th = 0): the initial mean
   params: {sigma0: 0.1}   # a local search (0.3 = the default, global)
 budget:
   max_evaluations: 2000

@@ -22,7 +22,7 @@ problem:
     - {name: th, lower: 0.0, upper: 0.5}    # hip pitch phase (cycles)
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_flat_free/best_rescored.yaml   # the rescore pick of stage 1
+  start: results/reference/flat/cmaes_flat_free/best_rescored.yaml   # the rescore pick of stage 1
   params: {sigma0: 0.05}  # a narrower local search (0.3 = the default, global)
 budget:
   max_evaluations: 1500

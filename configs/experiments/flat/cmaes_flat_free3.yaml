@@ -23,7 +23,7 @@ problem:
     - {name: Ky, lower: -3.0, upper: 3.0}   # the heading loop (off in stages 1-2)
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_flat_free2/best_rescored.yaml   # the rescore pick of stage 2
+  start: results/reference/flat/cmaes_flat_free2/best_rescored.yaml   # the rescore pick of stage 2
   params: {sigma0: 0.05}  # a narrower local search (0.3 = the default, global)
 budget:
   max_evaluations: 1500

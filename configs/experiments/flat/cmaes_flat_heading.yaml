@@ -1,4 +1,4 @@
-# Beyond the paper: the robust flat gait (results/reference/cmaes_flat_refine: no fall in 10
+# Beyond the paper: the robust flat gait (results/reference/flat/cmaes_flat_refine: no fall in 10
 # fresh runs, but its long runs wander in circles, so only 2 of 10 get 200 m from the start)
 # with the heading loop switched on: gene Ky steers by step length from the torso's mean yaw
 # over the last cycle (docs/study.md, "The walking genome"). CMA-ES refines the 10 gait genes
@@ -21,7 +21,7 @@ problem:
     - {name: Ky, lower: -3.0, upper: 3.0}   # either sign: the optimizer finds which steers
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_flat_refine   # its best.yaml (Ky = 0): the initial mean
+  start: results/reference/flat/cmaes_flat_refine   # its best.yaml (Ky = 0): the initial mean
   params: {sigma0: 0.05}  # a local search (0.3 = the default, global)
 budget:
   max_evaluations: 1500

@@ -1,4 +1,4 @@
-# Beyond the paper: CMA-ES refining the CMA-ES flat best (results/reference/cmaes_flat, 248.8,
+# Beyond the paper: CMA-ES refining the CMA-ES flat best (results/reference/flat/cmaes_flat, 248.8,
 # found in 2,550 evaluations) with another 1,000 evaluations of the same flat problem, to
 # push past the paper's 0.54 m/s. Total budget: 3,550 evaluations.
 # Run: bin/study run configs/experiments/flat/cmaes_flat_refine.yaml
@@ -18,7 +18,7 @@ problem:
   noise: {initial_joint_stddev: 0.01, target_stddev: 0.005, friction_rel_stddev: 0.05}
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_flat   # its best.yaml: the initial mean
+  start: results/reference/flat/cmaes_flat   # its best.yaml: the initial mean
   params: {sigma0: 0.05}   # a local search around it (0.3 = the default, global)
 budget:
   max_evaluations: 1000

@@ -1,5 +1,5 @@
 # Beyond the paper, stage 3 on flat ground: CMA-ES refining configs/experiments/flat/cmaes_flat_refine.yaml's best
-# (results/reference/cmaes_flat_refine) with another 1,000 evaluations of the same problem.
+# (results/reference/flat/cmaes_flat_refine) with another 1,000 evaluations of the same problem.
 # Total: 4,550 evaluations over the three stages.
 # Run: bin/study run configs/experiments/flat/cmaes_flat_refine2.yaml
 study: cmaes_flat_refine2
@@ -18,7 +18,7 @@ problem:
   noise: {initial_joint_stddev: 0.01, target_stddev: 0.005, friction_rel_stddev: 0.05}
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_flat_refine   # its best.yaml: the initial mean
+  start: results/reference/flat/cmaes_flat_refine   # its best.yaml: the initial mean
   params: {sigma0: 0.05}   # a local search around it (0.3 = the default, global)
 budget:
   max_evaluations: 1000

@@ -26,7 +26,7 @@ problem:
     - {name: Ky, lower: 0.0, upper: 0.5}    # the heading loop's gain
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_flat_coupled/best_rescored.yaml
+  start: results/reference/flat/cmaes_flat_coupled/best_rescored.yaml
   params: {sigma0: 0.05}
 budget:
   max_evaluations: 300

@@ -1,5 +1,5 @@
 # Beyond the paper: robustness training for the long test (10 runs, no time limit, 200 m).
-# CMA-ES from the robust flat gait with the heading loop (configs/individuals/
+# CMA-ES from the robust flat gait with the heading loop (configs/gaits/
 # cmaes_flat_refine_heading.yaml: 5-6 of 10 long runs reach 200 m), under harsher noise than the
 # paper's so that rare falls show up in the fitness: random horizontal pushes on the torso
 # (1.5 N std per 25 ms tick), 5 runs of 30 s each. The pick is then judged under the usual noise
@@ -27,7 +27,7 @@ problem:
     - {name: Ky, lower: 0.0, upper: 0.5}    # the heading loop's gain
 optimizer:
   name: cmaes
-  start: configs/individuals/cmaes_flat_refine_heading.yaml
+  start: configs/gaits/cmaes_flat_refine_heading.yaml
   params: {sigma0: 0.05}
 budget:
   max_evaluations: 1000

@@ -26,7 +26,7 @@ problem:
     - {name: Ky, lower: 0.0, upper: 0.5}    # the heading loop's gain
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_flat_robust/best_rescored.yaml   # stage 1's pick
+  start: results/reference/long-runs/cmaes_flat_robust/best_rescored.yaml   # stage 1's pick
   params: {sigma0: 0.05}
 budget:
   max_evaluations: 1000

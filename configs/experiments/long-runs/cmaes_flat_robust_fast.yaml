@@ -1,5 +1,5 @@
 # Beyond the paper: configs/experiments/long-runs/cmaes_flat_robust.yaml's recipe from the fastest flat gait
-# (results/reference/cmaes_flat_free2's rescore pick, 0.656 m/s, which falls under the dc servo
+# (results/reference/flat/cmaes_flat_free2's rescore pick, 0.656 m/s, which falls under the dc servo
 # line): random pushes on the torso (1.0 N std per 25 ms tick), 5 runs of 30 s, CMA-ES sigma 0.05.
 # Run: bin/study run configs/experiments/long-runs/cmaes_flat_robust_fast.yaml
 study: cmaes_flat_robust_fast
@@ -24,7 +24,7 @@ problem:
     - {name: Ky, lower: 0.0, upper: 0.5}    # the heading loop's gain
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_flat_free2/best_rescored.yaml   # the fastest flat gait's pick
+  start: results/reference/flat/cmaes_flat_free2/best_rescored.yaml   # the fastest flat gait's pick
   params: {sigma0: 0.05}
 budget:
   max_evaluations: 1000

@@ -1,5 +1,5 @@
 # Beyond the paper: the flat robustness recipe (configs/experiments/long-runs/cmaes_flat_robust.yaml) on the ramp.
-# CMA-ES from the fastest ramp gait's rescore pick (results/reference/cmaes_ramp_free3, 0.517-
+# CMA-ES from the fastest ramp gait's rescore pick (results/reference/ramp/cmaes_ramp_free3, 0.517-
 # 0.528 m/s over 20 unseen runs, 3 falling at the start) under random horizontal pushes on the
 # torso (1.0 N std per 25 ms tick: 5/10 of the start gait's 30 s runs fall), 5 runs of 30 s.
 # The pick is then judged under the paper's noise (docs/results/).
@@ -26,7 +26,7 @@ problem:
     - {name: th, lower: 0.0, upper: 0.5}    # hip pitch phase, cycles (paper: 0)
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_ramp_free3/best_rescored.yaml
+  start: results/reference/ramp/cmaes_ramp_free3/best_rescored.yaml
   params: {sigma0: 0.05}
 budget:
   max_evaluations: 1000

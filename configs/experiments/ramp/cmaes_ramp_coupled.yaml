@@ -1,6 +1,6 @@
 # The 5-degree ramp under the servo fidelity fix (env.servo_solve: coupled, 1 ms steps;
 # configs/paper_flat.yaml): CMA-ES from the flat gait found under the same physics
-# (results/reference/cmaes_flat_coupled/best_rescored.yaml: 0.669 m/s flat; on the ramp it
+# (results/reference/flat/cmaes_flat_coupled/best_rescored.yaml: 0.669 m/s flat; on the ramp it
 # drifts sideways out of the lane within 4 s), the heading loop's gain and the paper's fixed
 # genes free. Run: bin/study run configs/experiments/ramp/cmaes_ramp_coupled.yaml
 study: cmaes_ramp_coupled
@@ -25,7 +25,7 @@ problem:
     - {name: th, lower: 0.0, upper: 0.5}    # hip pitch phase, cycles (paper: 0)
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_flat_coupled/best_rescored.yaml
+  start: results/reference/flat/cmaes_flat_coupled/best_rescored.yaml
   params: {sigma0: 0.1}
 budget:
   max_evaluations: 600

@@ -25,7 +25,7 @@ problem:
     - {name: th, lower: 0.0, upper: 0.5}    # hip pitch phase, cycles (paper: 0)
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_ramp_coupled4/best_rescored.yaml
+  start: results/reference/ramp/cmaes_ramp_coupled4/best_rescored.yaml
   params: {sigma0: 0.03}
 budget:
   max_evaluations: 300

@@ -1,5 +1,5 @@
 # Beyond the paper: the ramp gait picked by the heading stage-2 rescore
-# (results/reference/cmaes_ramp_heading2/best_rescored.yaml: 0.284 m/s on 10 unseen runs) with
+# (results/reference/ramp/cmaes_ramp_heading2/best_rescored.yaml: 0.284 m/s on 10 unseen runs) with
 # the three fixed genes that made the flat gait fast (configs/experiments/flat/cmaes_flat_free.yaml) freed too:
 # the knee's and hip roll's second-half amplitudes Cb, Eb and the hip pitch phase th.
 # Run: bin/study run configs/experiments/ramp/cmaes_ramp_free.yaml
@@ -24,7 +24,7 @@ problem:
     - {name: th, lower: 0.0, upper: 0.5}    # hip pitch phase, cycles (paper: 0)
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_ramp_heading2/best_rescored.yaml   # the initial mean
+  start: results/reference/ramp/cmaes_ramp_heading2/best_rescored.yaml   # the initial mean
   params: {sigma0: 0.1}   # a local search (0.3 = the default, global)
 budget:
   max_evaluations: 2000

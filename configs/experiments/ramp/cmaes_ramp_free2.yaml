@@ -23,7 +23,7 @@ problem:
     - {name: th, lower: 0.0, upper: 0.5}    # hip pitch phase, cycles (paper: 0)
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_ramp_free   # its best.yaml (226.7): the initial mean
+  start: results/reference/ramp/cmaes_ramp_free   # its best.yaml (226.7): the initial mean
   params: {sigma0: 0.05}  # a narrower local search (0.3 = the default, global)
 budget:
   max_evaluations: 1500

@@ -1,5 +1,5 @@
 # Beyond the paper: stage 3 of configs/experiments/ramp/cmaes_ramp_free.yaml: CMA-ES restarted at stage 2's
-# rescore pick (results/reference/cmaes_ramp_free2/best_rescored.yaml) with sigma 0.05,
+# rescore pick (results/reference/ramp/cmaes_ramp_free2/best_rescored.yaml) with sigma 0.05,
 # 1,500 more evaluations. Run: bin/study run configs/experiments/ramp/cmaes_ramp_free3.yaml
 study: cmaes_ramp_free3
 seed: 100                 # the authors' GAlib seed
@@ -22,7 +22,7 @@ problem:
     - {name: th, lower: 0.0, upper: 0.5}    # hip pitch phase, cycles (paper: 0)
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_ramp_free2/best_rescored.yaml   # its rescore pick
+  start: results/reference/ramp/cmaes_ramp_free2/best_rescored.yaml   # its rescore pick
   params: {sigma0: 0.05}  # a narrower local search (0.3 = the default, global)
 budget:
   max_evaluations: 1500

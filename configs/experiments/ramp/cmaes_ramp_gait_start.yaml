@@ -1,4 +1,4 @@
-# Beyond the paper: the fastest ramp gait (results/reference/cmaes_ramp_free3's rescore pick,
+# Beyond the paper: the fastest ramp gait (results/reference/ramp/cmaes_ramp_free3's rescore pick,
 # 3 of 20 unseen runs falling in their first 2 s) re-tuned to start from its own neutral pose:
 # episode.start_pose: gait settles each run in the gait's crouch instead of straight legs, so
 # the run does not begin with the drop into it. CMA-ES, sigma 0.05, 1,500 evaluations.
@@ -25,7 +25,7 @@ problem:
     - {name: th, lower: 0.0, upper: 0.5}    # hip pitch phase, cycles (paper: 0)
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_ramp_free3/best_rescored.yaml   # its rescore pick
+  start: results/reference/ramp/cmaes_ramp_free3/best_rescored.yaml   # its rescore pick
   params: {sigma0: 0.05}  # a narrower local search (0.3 = the default, global)
 budget:
   max_evaluations: 1500

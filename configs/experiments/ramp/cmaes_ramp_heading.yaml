@@ -20,7 +20,7 @@ problem:
     - {name: Ky, lower: -3.0, upper: 3.0}   # either sign: the optimizer finds which steers
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_ramp_refine   # its best.yaml (Ky = 0): the initial mean
+  start: results/reference/ramp/cmaes_ramp_refine   # its best.yaml (Ky = 0): the initial mean
   params: {sigma0: 0.1}   # a local search (0.3 = the default, global)
 budget:
   max_evaluations: 1500

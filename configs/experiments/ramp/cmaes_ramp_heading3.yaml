@@ -19,7 +19,7 @@ problem:
     - {name: Ky, lower: -3.0, upper: 3.0}   # either sign: the optimizer finds which steers
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_ramp_heading2/best_rescored.yaml   # its rescored pick
+  start: results/reference/ramp/cmaes_ramp_heading2/best_rescored.yaml   # its rescored pick
   params: {sigma0: 0.05}  # a narrower local search (0.3 = the default, global)
 budget:
   max_evaluations: 1500

@@ -20,7 +20,7 @@ problem:
     - {name: Kl, lower: -2.0, upper: 2.0}   # rad of heading per m of sideways offset
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_ramp_heading2/best_rescored.yaml   # its rescored pick
+  start: results/reference/ramp/cmaes_ramp_heading2/best_rescored.yaml   # its rescored pick
   params: {sigma0: 0.05}  # a narrower local search (0.3 = the default, global)
 budget:
   max_evaluations: 1500

@@ -29,7 +29,7 @@ problem:
     - {name: Kl, lower: -1.0, upper: 1.0}   # lateral gain of the heading loop (rad per m; 0 in the start)
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_ramp_pitch3/best_rescored.yaml
+  start: results/reference/ramp/cmaes_ramp_pitch3/best_rescored.yaml
   params: {sigma0: 0.02}
 budget:
   max_evaluations: 300

@@ -1,5 +1,5 @@
 # Beyond the paper, stage 2 of the ramp curriculum: CMA-ES refining the ramp gait of
-# configs/experiments/ramp/cmaes_ramp_warm.yaml (results/reference/cmaes_ramp_warm) with a smaller step. The best of a
+# configs/experiments/ramp/cmaes_ramp_warm.yaml (results/reference/ramp/cmaes_ramp_warm) with a smaller step. The best of a
 # noisy search is partly luck; a local stage around it finds gaits that stay up under new seeds.
 # Run: bin/study run configs/experiments/ramp/cmaes_ramp_refine.yaml
 study: cmaes_ramp_refine
@@ -18,7 +18,7 @@ problem:
   noise: {initial_joint_stddev: 0.01, target_stddev: 0.005, friction_rel_stddev: 0.05}
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_ramp_warm   # its best.yaml: the initial mean
+  start: results/reference/ramp/cmaes_ramp_warm   # its best.yaml: the initial mean
   params: {sigma0: 0.05}   # a local search around it
 budget:
   max_evaluations: 1500

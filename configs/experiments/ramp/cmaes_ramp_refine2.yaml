@@ -1,5 +1,5 @@
 # Beyond the paper, stage 3 of the ramp curriculum: CMA-ES refining configs/experiments/ramp/cmaes_ramp_refine.yaml's
-# best (results/reference/cmaes_ramp_refine), each individual judged on 6 runs instead of 3 (half
+# best (results/reference/ramp/cmaes_ramp_refine), each individual judged on 6 runs instead of 3 (half
 # the variance of its fitness, so less luck in the best) for the same 4,500 episodes (750 x 6).
 # Run: bin/study run configs/experiments/ramp/cmaes_ramp_refine2.yaml
 study: cmaes_ramp_refine2
@@ -18,7 +18,7 @@ problem:
   noise: {initial_joint_stddev: 0.01, target_stddev: 0.005, friction_rel_stddev: 0.05}
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_ramp_refine   # its best.yaml: the initial mean
+  start: results/reference/ramp/cmaes_ramp_refine   # its best.yaml: the initial mean
   params: {sigma0: 0.05}   # a local search around it
 budget:
   max_evaluations: 750

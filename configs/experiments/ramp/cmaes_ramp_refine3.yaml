@@ -1,5 +1,5 @@
 # Beyond the paper, stage 3b of the ramp curriculum: CMA-ES refining configs/experiments/ramp/cmaes_ramp_refine.yaml's
-# best (results/reference/cmaes_ramp_refine), on the paper's 3 runs, another 1,500
+# best (results/reference/ramp/cmaes_ramp_refine), on the paper's 3 runs, another 1,500
 # evaluations (stage 3 with 6 runs, configs/experiments/ramp/cmaes_ramp_refine2.yaml, did worse).
 # Run: bin/study run configs/experiments/ramp/cmaes_ramp_refine3.yaml
 study: cmaes_ramp_refine3
@@ -18,7 +18,7 @@ problem:
   noise: {initial_joint_stddev: 0.01, target_stddev: 0.005, friction_rel_stddev: 0.05}
 optimizer:
   name: cmaes
-  start: results/reference/cmaes_ramp_refine   # its best.yaml: the initial mean
+  start: results/reference/ramp/cmaes_ramp_refine   # its best.yaml: the initial mean
   params: {sigma0: 0.05}   # a local search around it
 budget:
   max_evaluations: 1500

@@ -1,5 +1,5 @@
 # Beyond the paper: the 5-degree ramp problem (configs/paper_ramp.yaml) solved by CMA-ES started
-# from the paper-GA flat best (results/reference/paper_flat_diagonal), a curriculum instead of a random
+# from the paper-GA flat best (results/reference/paper/paper_flat_diagonal), a curriculum instead of a random
 # start. Cold starts (GA 34.8, CMA-ES 30.6) never found a gait that survives the slope.
 # Run: bin/study run configs/experiments/ramp/cmaes_ramp_warm.yaml
 study: cmaes_ramp_warm
@@ -18,7 +18,7 @@ problem:
   noise: {initial_joint_stddev: 0.01, target_stddev: 0.005, friction_rel_stddev: 0.05}
 optimizer:
   name: cmaes
-  start: results/reference/paper_flat_diagonal   # its best.yaml: the initial mean
+  start: results/reference/paper/paper_flat_diagonal   # its best.yaml: the initial mean
   params: {sigma0: 0.1}   # a local search around the flat gait (0.3 = the default, global)
 budget:
   max_evaluations: 1500

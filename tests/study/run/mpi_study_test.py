@@ -19,7 +19,7 @@ import time
 HERE = pathlib.Path(__file__).resolve().parent
 WALKING = HERE / "data" / "mpi_walking.yaml"
 SPHERE = HERE.parent.parent / "reliability" / "fault_study.yaml"
-INDIVIDUAL = HERE.parent.parent.parent / "configs" / "individuals" / "paper_table4_flat.yaml"
+INDIVIDUAL = HERE.parent.parent.parent / "configs" / "gaits" / "paper_table4_flat.yaml"
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
            OMPI_MCA_rmaps_base_oversubscribe="1")
 failures = []

@@ -155,9 +155,9 @@ TEST(StudyConfigCliTest, ShippedConfigsValidate) {
   int checked = 0;
   for (const auto& entry : fs::recursive_directory_iterator(SourcePath("configs"))) {
     if (entry.path().extension() != ".yaml") continue;
-    // configs/bench holds bench files and configs/individuals gait files, not studies.
+    // configs/bench holds bench files and configs/gaits gait files, not studies.
     const std::string folder = entry.path().parent_path().filename().string();
-    if (folder == "bench" || folder == "individuals") continue;
+    if (folder == "bench" || folder == "gaits") continue;
     const CliResult r = RunStudyCli("validate " + Quote(entry.path().string()));
     EXPECT_EQ(r.code, 0) << entry.path() << ": " << r.err;
     ++checked;

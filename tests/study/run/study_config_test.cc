@@ -127,7 +127,7 @@ TEST_F(StudyConfigTest, OptimizerStartIsAListOrAnIndividual) {
   const StudyConfig walking = LoadStudyConfig(
       Write("study: w2\nproblem: {type: walking, runs: 1}\n"
             "optimizer: {name: ga, start: " WALKOPT_SOURCE_DIR
-            "/configs/individuals/paper_table4_flat.yaml}\nbudget: {max_evaluations: 10}\n"));
+            "/configs/gaits/paper_table4_flat.yaml}\nbudget: {max_evaluations: 10}\n"));
   ASSERT_TRUE(walking.start_point.has_value());
   ASSERT_EQ(walking.start_point->size(), 10u);
   EXPECT_DOUBLE_EQ(walking.start_point->front(), 295.0);  // T comes first

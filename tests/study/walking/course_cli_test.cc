@@ -8,7 +8,7 @@
 namespace walkopt::study_test {
 namespace {
 
-const char kFlat[] = "configs/individuals/cmaes_flat_coupled_many.yaml";
+const char kFlat[] = "configs/gaits/cmaes_flat_coupled_many.yaml";
 
 TEST(CourseCliTest, ReplayOnACourseSaysWhereEachRunEnded) {
   // 2 m of flat ground then 3 m of 5-degree downhill: the flat record reaches the slope and

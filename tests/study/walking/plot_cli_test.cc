@@ -204,7 +204,7 @@ TEST(PlotHelpersTest, CsvFieldsRoundTripThroughTheReader) {
 // Beside the figures, the best individual's 3-D replay: listed on stdout with the PNGs.
 TEST_F(PlotCliTest, WritesTheBestIndividualsView) {
   WriteResults();
-  fs::copy_file(std::string(WALKOPT_SOURCE_DIR) + "/configs/individuals/paper_table4_flat.yaml",
+  fs::copy_file(std::string(WALKOPT_SOURCE_DIR) + "/configs/gaits/paper_table4_flat.yaml",
                 dir_ / "results/best.yaml");
   const fs::path results = dir_ / "results";
   const CliResult o = RunStudyCli("plot " + results.string());

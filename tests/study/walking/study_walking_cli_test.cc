@@ -14,7 +14,7 @@
 namespace walkopt::study_test {
 namespace {
 
-const char kTable4[] = "configs/individuals/paper_table4_flat.yaml";
+const char kTable4[] = "configs/gaits/paper_table4_flat.yaml";
 
 nlohmann::json Json(const std::string& text) { return nlohmann::json::parse(text); }
 
@@ -132,6 +132,11 @@ TEST(StudyReplayCliTest, TableAndFlagOverrides) {
   const CliResult missing = RunStudyCli("replay /nonexistent/ind.yaml");
   EXPECT_EQ(missing.code, 2);
   EXPECT_EQ(Lines(missing.err).size(), 1u);
+  // A gait's path from before configs/gaits/ names where it is now.
+  const CliResult moved = RunStudyCli("replay " + Quote(SourcePath("configs/individuals/x.yaml")));
+  EXPECT_EQ(moved.code, 2);
+  EXPECT_EQ(Lines(moved.err).size(), 1u);
+  EXPECT_NE(moved.err.find(SourcePath("configs/gaits/x.yaml")), std::string::npos) << moved.err;
 }
 
 // `--set KEY=VALUE` edits the individual's problem: here a 2 s episode, then the same with the

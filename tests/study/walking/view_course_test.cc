@@ -16,7 +16,7 @@ TEST(ViewCourseTest, AnEpisodeOnACourseCarriesItsProfile) {
   options.seed = 7;
   options.settings = {"terrain={type: course, course: hill}", "episode.time_limit=1"};
   const std::vector<ViewEpisode> episodes = RecordEpisodes(
-      ViewJobs(SourcePath("configs/individuals/cmaes_flat_coupled_many.yaml"), options), options);
+      ViewJobs(SourcePath("configs/gaits/cmaes_flat_coupled_many.yaml"), options), options);
   ASSERT_EQ(episodes.size(), 1u);
   const ViewTerrain& t = episodes[0].terrain;
   EXPECT_EQ(t.type, "course");

@@ -14,7 +14,7 @@
 namespace walkopt::study_test {
 namespace {
 
-const char kTable4[] = "configs/individuals/paper_table4_flat.yaml";
+const char kTable4[] = "configs/gaits/paper_table4_flat.yaml";
 
 // Two short runs of the paper's flat gait (2 s each: 81 frames).
 std::vector<ViewEpisode> ShortEpisodes(std::vector<std::string> settings = {}) {
@@ -214,7 +214,7 @@ TEST(ViewCliTest, CompareShowsOneRunOfEachOnItsOwnTerrain) {
   const std::string page = tmp / "c.html", data = tmp / "c.json";
   const CliResult r =
       RunStudyCli("view --compare " + Quote(SourcePath(kTable4)) + " " +
-                  Quote(SourcePath("configs/individuals/paper_table6_ramp.yaml")) +
+                  Quote(SourcePath("configs/gaits/paper_table6_ramp.yaml")) +
                   " --set episode.time_limit=1 --out " + Quote(page) + " --data " + Quote(data));
   ASSERT_EQ(r.code, 0) << r.err;
   const std::vector<ViewEpisode> episodes = LoadViewJson(data);

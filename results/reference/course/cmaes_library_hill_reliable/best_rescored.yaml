@@ -1,0 +1,91 @@
+name: cmaes_library_hill_reliable_best_rescored
+source: "study rescore of results/cmaes_library_hill_reliable: evaluation 134, validated mean score 118.38974380712098 over 20 runs"
+fitness: 118.38974380712098
+genes:
+  T: 240.0007672277837
+  A: -0.33433875872852437
+  B: -0.2519992871653316
+  Oc: -0.4014490934510466
+  C: 0.2118141800218533
+  Oj: 1.6459918487545164
+  tj: 0.09608723852254375
+  Dp: 0.5651101724746934
+  Dn: 0.8687578844189967
+  E: 0.20275613939016884
+  th: 0.017763626090634577
+  Os: 1.57
+  ts: 0
+  Or: 0
+  Cb: 0.31001921779437336
+  Eb: 0.08605435351636712
+  Ky: 0.4041329321416831
+  Kl: 0.07698884330725164
+  Kp: 0.10486225506332048
+  Pr: -0.017081753654023035
+  Oa: 0.05313349688555424
+  F: 0
+  Fb: 0
+  ta: 0
+  up.T: 231.77101421357338
+  up.A: -0.32086575968023023
+  up.B: -0.22995070885687838
+  up.Oc: -0.5701887125950125
+  up.C: 0.2198965340676088
+  up.Oj: 1.7082589198828333
+  up.tj: 0.09941331346316215
+  up.Dp: 0.41476952969444986
+  up.Dn: 0.7740659396707245
+  up.E: 0.16911409571414507
+  up.th: 0.1207747599329117
+  up.Os: 1.57
+  up.ts: 0
+  up.Or: 0
+  up.Cb: 0.23268645725827178
+  up.Eb: 0.0725379275390496
+  up.Ky: 1.0953911654465749
+  up.Kl: 0
+  up.Kp: -0.22250476660737295
+  up.Pr: -0.11451507041771047
+  up.Oa: 0
+  up.F: 0
+  up.Fb: 0
+  up.ta: 0
+  Su: 0.04970175184156001
+  Sd: 0.044
+  Sf: 0.03689104868715068
+  Sb: 1.0221228731416345
+  Sc: 2.225801031146335
+  Zf: -0.002476695643189919
+  Zu: 0
+  Zd: 0
+problem:
+  type: walking
+  runs: 10
+  terrain: {type: course, course: hill}
+  library:
+    flat: configs/gaits/cmaes_downhill_graded.yaml
+    up: configs/gaits/cmaes_ramp_pitch3.yaml
+  env: {servo_solve: coupled, integrator: {step: 0.001}, profile: datasheet}
+  episode:
+    control_tick: 0.025
+    time_limit: 40.0
+    fall_drop: 0.15
+  noise: {initial_joint_stddev: 0.01, target_stddev: 0.005, friction_rel_stddev: 0.05}
+  genome:
+    - {name: Su, lower: 0.0, upper: 0.1}
+    - {name: Sf, lower: 0.0, upper: 0.08}
+    - {name: Sb, lower: 0.0, upper: 1.5}
+    - {name: Sc, lower: 1.0, upper: 3.0}
+    - {name: Zf, lower: -0.06, upper: 0.04}
+    - {name: Ky, lower: -3.0, upper: 3.0}
+    - {name: Kl, lower: -3.0, upper: 3.0}
+    - {name: up.T, lower: 200, upper: 600}
+    - {name: up.A, lower: -1.0, upper: -0.2}
+    - {name: up.B, lower: -0.4, upper: 0.0}
+    - {name: up.Oc, lower: -1.0, upper: 0.0}
+    - {name: up.C, lower: 0.2, upper: 3.1}
+    - {name: up.Oj, lower: 0.0, upper: 2.0}
+    - {name: up.Ky, lower: -3.0, upper: 3.0}
+    - {name: up.Cb, lower: 0.0, upper: 1.0}
+    - {name: up.Kp, lower: -2.0, upper: 2.0}
+    - {name: up.Pr, lower: -0.3, upper: 0.3}
