@@ -14,7 +14,7 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
 }
 
 // Joint-side stall torque and no-load speed of the NAO's motors, derived from the NAO6
-// datasheet (motor figure x gear ratio, shared/nao facts sheet section 4.1), and servo gains
+// datasheet (motor figure x gear ratio, docs/facts/nao_h25.md section 4.1), and servo gains
 // chosen so the stall torque is reached at ~0.1 rad of error (documented in
 // docs/environment.md).
 ServoSettings DefaultServo(const std::string& joint) {
@@ -260,8 +260,8 @@ void ParseTerrain(const ConfigReader& k, TerrainSettings& t) {
   k.CheckNoUnknownKeys();
 }
 
-// MuJoCo's terrain is planes (env/mujoco_model.cc): their union is the uphill ramp's solid, not
-// a downhill or a course's.
+// MuJoCo's terrain is planes (env/mujoco/mujoco_model.cc): their union is the uphill ramp's solid,
+// not a downhill or a course's.
 void CheckTerrainEngine(const ConfigReader& k, const EnvConfig& c) {
   if (c.engine != "mujoco") return;
   if (c.terrain.type == "course") k.Fail("type", "a course needs engine simbody");

@@ -165,3 +165,44 @@ add_test(NAME CMakePackage
                  --build ${CMAKE_BINARY_DIR} --source ${WALKOPT_SOURCE_DIR}
                  --cmake ${CMAKE_COMMAND} --cxx ${CMAKE_CXX_COMPILER})
 set_tests_properties(CMakePackage PROPERTIES LABELS "slow;package" TIMEOUT 1800)
+# The committed URDFs are their generators' output from the facts in docs/facts/, regenerated
+# from a copy of the generators and their one input alone (no folder beside the repository).
+add_test(NAME UrdfRegen
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/urdf_regen_test.sh ${WALKOPT_SOURCE_DIR})
+set_tests_properties(UrdfRegen PROPERTIES LABELS "fast;lint" TIMEOUT 120)
+# Every repository path named in docs, comments and configs exists (and every Markdown link and
+# its #anchor); exemptions are rules, listed in path_lint.py. The self-test plants bad cases.
+add_test(NAME PathLint COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lint/path_lint.py
+                               ${WALKOPT_SOURCE_DIR})
+set_tests_properties(PathLint PROPERTIES LABELS "fast;lint" TIMEOUT 120)
+add_test(NAME PathLintSelfTest
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/path_lint_selftest.sh
+                 ${CMAKE_CURRENT_SOURCE_DIR}/lint/path_lint.py)
+set_tests_properties(PathLintSelfTest PROPERTIES LABELS "fast;lint" TIMEOUT 120)
+# Every tracked C++ file is clang-formatted under the root .clang-format (Debian's clang-format,
+# installed by scripts/install-deps); the self-test shows an unformatted file fails.
+find_program(WALKOPT_CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(NOT WALKOPT_CLANG_FORMAT)
+  set(WALKOPT_CLANG_FORMAT clang-format)  # the check then fails, naming the missing package
+endif()
+add_test(NAME FormatCheck
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/format_check.sh ${WALKOPT_SOURCE_DIR}
+                 ${WALKOPT_CLANG_FORMAT})
+set_tests_properties(FormatCheck PROPERTIES LABELS "fast;lint" TIMEOUT 300)
+add_test(NAME FormatCheckSelfTest
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/format_check_selftest.sh
+                 ${CMAKE_CURRENT_SOURCE_DIR}/lint/format_check.sh ${WALKOPT_CLANG_FORMAT}
+                 ${WALKOPT_SOURCE_DIR}/.clang-format)
+set_tests_properties(FormatCheckSelfTest PROPERTIES LABELS "fast;lint" TIMEOUT 60)
+# Warnings are errors in CI (WALKOPT_WERROR, set by .ci/run): a planted warning fails a build
+# that takes its flags from cmake/WalkoptWarnings.cmake, and builds without the option.
+add_test(NAME WerrorTest
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/werror_test.sh ${WALKOPT_SOURCE_DIR}
+                 ${CMAKE_COMMAND} ${CMAKE_CXX_COMPILER})
+set_tests_properties(WerrorTest PROPERTIES LABELS "fast;lint" TIMEOUT 300)
+# CMakePresets.json: default, fast-simbody, ci, asan and tsan each configure (fast-simbody only
+# when scripts/build-simbody's cache exists; without it, its configure must fail naming it).
+add_test(NAME PresetsTest
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/presets_test.sh ${WALKOPT_SOURCE_DIR}
+                 ${CMAKE_COMMAND})
+set_tests_properties(PresetsTest PROPERTIES LABELS "fast;lint" TIMEOUT 900)

@@ -2,8 +2,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "env/simbody/nao_system.h"
 #include "env/servo_solver.h"
+#include "env/simbody/nao_system.h"
 
 namespace walkopt {
 

@@ -1,4 +1,4 @@
-// The feet's sphere contact (SphereContactForce, declared in env/nao_system.h): normal spring
+// The feet's sphere contact (SphereContactForce, declared in env/simbody/nao_system.h): normal spring
 // and damper against the terrain, Coulomb friction with anchors or regularized.
 #include <algorithm>
 #include <cmath>

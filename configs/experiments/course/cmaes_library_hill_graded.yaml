@@ -1,8 +1,8 @@
-# The gait library optimised on the hill course from the downhill gait (docs/courses.md): the
-# flat gait is cmaes_downhill_graded (it walks flat ground and 5-degree descents), the up gait
+# The gait library optimised on the hill course from the downhill gait (docs/results/courses.md):
+# the flat gait is cmaes_downhill_graded (it walks flat ground and 5-degree descents), the up gait
 # the ramp record. CMA-ES on the switching rule, the flat gait's heading loop and the up gait's
-# posture, amplitudes, period and loops, jointly, so that the two gaits hand over to each other;
-# 4 course runs of up to 40 s per evaluation, scored along the course.
+# posture, amplitudes, period and loops, jointly, so that the two gaits hand over to each other; 4
+# course runs of up to 40 s per evaluation, scored along the course.
 # Run: bin/study run configs/experiments/course/cmaes_library_hill_graded.yaml
 study: cmaes_library_hill_graded
 seed: 100
@@ -13,8 +13,8 @@ problem:
   runs: 4
   terrain: {type: course, course: hill}
   library:
-    flat: configs/individuals/cmaes_downhill_graded.yaml
-    up: configs/individuals/cmaes_ramp_pitch3.yaml
+    flat: configs/gaits/cmaes_downhill_graded.yaml
+    up: configs/gaits/cmaes_ramp_pitch3.yaml
   env: {servo_solve: coupled, integrator: {step: 0.001}}
   episode:
     control_tick: 0.025
@@ -41,7 +41,7 @@ problem:
     - {name: up.Pr, lower: -0.3, upper: 0.3}
 optimizer:
   name: cmaes
-  start: configs/individuals/library_hill_graded.yaml
+  start: configs/gaits/library_hill_graded.yaml
   params: {sigma0: 0.05}
 budget:
   max_evaluations: 400

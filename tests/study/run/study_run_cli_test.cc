@@ -152,8 +152,8 @@ TEST(StudyRunCliTest, EveryOutputFileParses) {
 
 TEST(StudyRunCliTest, ResultsAreIdenticalAtOneAndTwoThreads) {
   TempDir tmp;
-  for (const std::string& optimizer : {std::string(kGa), std::string("{name: random}"),
-                                        std::string("{name: 'pagmo:pso_gen'}")}) {
+  for (const std::string& optimizer :
+       {std::string(kGa), std::string("{name: random}"), std::string("{name: 'pagmo:pso_gen'}")}) {
     const std::string config = tmp / "study.yaml";
     WriteFile(config, SphereStudy(optimizer, 5));
     const std::string one = tmp / ("one" + std::to_string(optimizer.size()));
