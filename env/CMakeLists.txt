@@ -1,4 +1,5 @@
-file(GLOB WALKOPT_ENV_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+file(GLOB WALKOPT_ENV_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/bullet/*.cc)
 add_library(walkopt_env STATIC ${WALKOPT_ENV_SOURCES})
 target_include_directories(walkopt_env PUBLIC $<BUILD_INTERFACE:${WALKOPT_SOURCE_DIR}>)
 target_link_libraries(walkopt_env PUBLIC Eigen3::Eigen yaml-cpp tinyxml2::tinyxml2
@@ -13,3 +14,7 @@ target_include_directories(walkopt_env SYSTEM PRIVATE ${WALKOPT_MUJOCO_INCLUDE_D
 # comparisons ambiguous), so env/ is C++17 and keeps Simbody out of its public headers (pimpl):
 # the C++20 layers above never see a Simbody header.
 set_target_properties(walkopt_env PROPERTIES CXX_STANDARD 17)
+# Bullet (Debian's libbullet-dev 3.24, single precision like V-REP's 2.83): env/bullet only.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(WALKOPT_BULLET REQUIRED IMPORTED_TARGET bullet)
+target_link_libraries(walkopt_env PRIVATE PkgConfig::WALKOPT_BULLET)

@@ -168,8 +168,8 @@ void ParseEnvKeys(const ConfigReader& r, EnvConfig& c) {
   c.profile = ParseRobotProfile(r);
   RejectProfileOverrides(r, c.profile);
   c.engine = r.GetString("engine", c.engine);
-  if (c.engine != "simbody" && c.engine != "mujoco") {
-    r.Fail("engine", "must be simbody or mujoco, got '" + c.engine + "'");
+  if (c.engine != "simbody" && c.engine != "mujoco" && c.engine != "bullet") {
+    r.Fail("engine", "must be simbody, mujoco or bullet, got '" + c.engine + "'");
   }
   c.urdf = r.GetString("urdf", c.urdf);
   c.actuated = r.GetStringList("actuated", c.actuated);
@@ -183,6 +183,7 @@ void ParseEnvKeys(const ConfigReader& r, EnvConfig& c) {
   if (r.Has("contact")) ParseContact(r.Child("contact"), c.contact);
   if (r.Has("integrator")) ParseIntegrator(r.Child("integrator"), c.integrator);
   if (r.Has("mujoco")) c.mujoco = ParseMujocoSettings(r.Child("mujoco"), c.integrator.step);
+  if (r.Has("bullet")) c.bullet = ParseBulletSettings(r.Child("bullet"));
   CheckSolverCombination(r, c);
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "env/bullet/bullet_settings.h"
 #include "env/config_reader.h"
 #include "env/robot_profile.h"
 
@@ -164,8 +165,9 @@ struct EnvConfig {
   // The robot: body, servos and contact (env/robot_profile.h). Settings the profile fixes are
   // filled in by ParseEnvConfig*; the config may not set them itself.
   RobotProfile profile;
-  // Physics engine: simbody (the reference) or mujoco (MuJoCo's rigid-body dynamics and
-  // contact solver, walkopt's servo model; docs/engines.md).
+  // Physics engine: simbody (the reference), mujoco (MuJoCo's rigid-body dynamics and
+  // contact solver, walkopt's servo model) or bullet (Bullet driven as V-REP drove it, V-REP's
+  // joint controller as the hinge motors; docs/engines.md).
   std::string engine = "simbody";
   std::string urdf;  // empty -> env/models/nao_h25.urdf
   // Joints driven by servos, in action order. Every other joint is locked at its initial
@@ -186,6 +188,7 @@ struct EnvConfig {
   NoiseSettings noise;
   IntegratorSettings integrator;
   MujocoSettings mujoco;
+  BulletSettings bullet;  // engine bullet only
 
   std::string ResolvedUrdf() const;
   // Servo settings of a joint: configured, else the default for its motor type.

@@ -64,10 +64,11 @@ class PhysicsEngine {
   virtual const std::vector<double>& LastTorques() const = 0;
 };
 
-// `config.engine`: "simbody" or "mujoco".
+// `config.engine`: "simbody", "mujoco" or "bullet".
 std::unique_ptr<PhysicsEngine> MakePhysicsEngine(const EnvConfig& config, const UrdfModel& urdf);
 std::unique_ptr<PhysicsEngine> MakeSimbodyEngine(const EnvConfig& config, const UrdfModel& urdf);
 std::unique_ptr<PhysicsEngine> MakeMujocoEngine(const EnvConfig& config, const UrdfModel& urdf);
+std::unique_ptr<PhysicsEngine> MakeBulletEngine(const EnvConfig& config, const UrdfModel& urdf);
 
 }  // namespace walkopt
 

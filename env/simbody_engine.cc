@@ -118,6 +118,7 @@ std::unique_ptr<PhysicsEngine> MakeSimbodyEngine(const EnvConfig& config, const 
 
 std::unique_ptr<PhysicsEngine> MakePhysicsEngine(const EnvConfig& config, const UrdfModel& urdf) {
   if (config.engine == "mujoco") return MakeMujocoEngine(config, urdf);
+  if (config.engine == "bullet") return MakeBulletEngine(config, urdf);
   return MakeSimbodyEngine(config, urdf);
 }
 

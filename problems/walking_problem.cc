@@ -39,8 +39,8 @@ void ReadEngines(const ConfigReader& problem, std::vector<std::string>& engines,
   }
   for (size_t i = 0; i < engines.size(); ++i) {
     const std::string key = "engines[" + std::to_string(i) + "]";
-    if (engines[i] != "simbody" && engines[i] != "mujoco") {
-      problem.Fail(key, "must be simbody or mujoco, got '" + engines[i] + "'");
+    if (engines[i] != "simbody" && engines[i] != "mujoco" && engines[i] != "bullet") {
+      problem.Fail(key, "must be simbody, mujoco or bullet, got '" + engines[i] + "'");
     }
     if (std::find(engines.begin(), engines.begin() + i, engines[i]) != engines.begin() + i) {
       problem.Fail(key, "'" + engines[i] + "' is listed twice");

@@ -17,7 +17,7 @@ namespace {
 
 struct EnginesFlags {
   std::vector<std::string> gaits;
-  std::string engines = "simbody,mujoco";
+  std::string engines = "simbody,mujoco,bullet";
   std::optional<int> runs;
   uint64_t seed = 0;
   int threads = 1;
@@ -42,8 +42,8 @@ std::vector<std::string> SplitEngines(const std::string& list) {
   std::vector<std::string> engines;
   std::stringstream in(list);
   for (std::string e; std::getline(in, e, ',');) {
-    if (e != "simbody" && e != "mujoco") {
-      throw ConfigError("--engines: unknown engine '" + e + "' (simbody, mujoco)");
+    if (e != "simbody" && e != "mujoco" && e != "bullet") {
+      throw ConfigError("--engines: unknown engine '" + e + "' (simbody, mujoco, bullet)");
     }
     engines.push_back(e);
   }

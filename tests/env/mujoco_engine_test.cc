@@ -106,8 +106,8 @@ INSTANTIATE_TEST_SUITE_P(Profiles, MujocoEngineTest, testing::Values("datasheet"
 TEST(MujocoEngineConfigTest, EngineKeyIsChecked) {
   EXPECT_EQ(Parse("{}").engine, "simbody");
   EXPECT_EQ(Parse("{engine: mujoco}").engine, "mujoco");
-  EXPECT_EQ(ErrorOf("{engine: bullet}"),
-            "e.yaml: env.engine: must be simbody or mujoco, got 'bullet'");
+  EXPECT_EQ(ErrorOf("{engine: ode}"),
+            "e.yaml: env.engine: must be simbody, mujoco or bullet, got 'ode'");
   EXPECT_NE(ErrorOf("{engine: mujoco, servo_solve: diagonal}").find("env.servo_solve"),
             std::string::npos);
   EXPECT_NE(ErrorOf("{engine: mujoco, integrator: {method: rk3}}").find("env.integrator.method"),

@@ -85,8 +85,8 @@ TEST(CrossEngineTest, ClonesAndSettingsRebuildTheSameEvaluation) {
 }
 
 TEST(CrossEngineTest, BadEnginesNameTheKey) {
-  EXPECT_EQ(ErrorOf("engines: [simbody, bullet]\n"),
-            "p.yaml: problem.engines[1]: must be simbody or mujoco, got 'bullet'");
+  EXPECT_EQ(ErrorOf("engines: [simbody, ode]\n"),
+            "p.yaml: problem.engines[1]: must be simbody, mujoco or bullet, got 'ode'");
   EXPECT_EQ(ErrorOf("engines: [mujoco, mujoco]\n"),
             "p.yaml: problem.engines[1]: 'mujoco' is listed twice");
   EXPECT_EQ(ErrorOf("engines: []\n"), "p.yaml: problem.engines: must list an engine");
