@@ -45,22 +45,38 @@ nlohmann::json ServoJson(const EnvConfig& c, const std::string& joint) {
 }
 
 nlohmann::json Settings(const EnvConfig& c) {
-  return {{"profile", DescribeProfile(c.profile)},
-          {"servo", ServoJson(c, "LKneePitch")},
-          {"integrator", c.integrator.method},
-          {"step_s", c.integrator.step},
-          {"control_tick_s", c.episode.control_tick},
-          {"contact_stiffness_n_per_m", c.contact.stiffness},
-          {"contact_damping", c.contact.damping},
-          {"friction_model", c.contact.friction_model},
-          {"mu_static", c.contact.mu_static},
-          {"mu_dynamic", c.contact.mu_dynamic},
-          {"terrain", c.terrain.type},
-          {"servo_line", c.servo_line == ServoLine::kDc ? "dc" : "cutoff"},
-          {"servo_solve", c.servo_solve == ServoSolve::kCoupled ? "coupled" : "diagonal"},
-          {"start_pose", c.episode.start_pose},
-          {"settle_time_s", c.episode.settle_time},
-          {"actuated_joints", c.actuated.size()}};
+  nlohmann::json j = {
+      {"engine", c.engine},
+      {"profile", DescribeProfile(c.profile)},
+      {"servo", ServoJson(c, "LKneePitch")},
+      {"integrator", c.integrator.method},
+      {"step_s", c.integrator.step},
+      {"control_tick_s", c.episode.control_tick},
+      {"contact_stiffness_n_per_m", c.contact.stiffness},
+      {"contact_damping", c.contact.damping},
+      {"friction_model", c.contact.friction_model},
+      {"mu_static", c.contact.mu_static},
+      {"mu_dynamic", c.contact.mu_dynamic},
+      {"terrain", c.terrain.type},
+      {"servo_line", c.servo_line == ServoLine::kDc ? "dc" : "cutoff"},
+      {"servo_solve", c.servo_solve == ServoSolve::kCoupled ? "coupled" : "diagonal"},
+      {"start_pose", c.episode.start_pose},
+      {"settle_time_s", c.episode.settle_time},
+      {"actuated_joints", c.actuated.size()}};
+  if (c.engine == "bullet") {
+    const BulletSettings& b = c.bullet;
+    j["bullet"] = {{"step_s", b.step},  // 0: by servo law (docs/engines.md)
+                   {"iterations", b.iterations},
+                   {"split_impulse", b.split_impulse},
+                   {"split_impulse_threshold_m", b.split_impulse_threshold},
+                   {"contact_erp", b.contact_erp},
+                   {"deep_contact_erp", b.deep_contact_erp},
+                   {"margin_m", b.margin},
+                   {"joint_stop_erp", b.joint_stop_erp},
+                   {"floor_restitution", b.floor_restitution},
+                   {"self_collision", b.self_collision}};
+  }
+  return j;
 }
 
 double WallSince(std::chrono::steady_clock::time_point t0) {

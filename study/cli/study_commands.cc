@@ -26,6 +26,7 @@ struct RunFlags {
   std::optional<uint64_t> seed;
   bool resume = false;
   int eval_delay_ms = 0;
+  std::vector<std::string> settings;
 };
 
 StudyOverrides Overrides(const RunFlags& f) {
@@ -33,6 +34,7 @@ StudyOverrides Overrides(const RunFlags& f) {
   if (f.threads >= 0) o.threads = f.threads;
   if (!f.out.empty()) o.output = f.out;
   o.seed = f.seed;
+  o.settings = f.settings;
   return o;
 }
 
@@ -64,6 +66,10 @@ void RegisterRun(CLI::App& app, int& exit_code) {
   run->add_option("--seed", flags->seed, "Seed (replaces the file's)")
       ->check(CLI::NonNegativeNumber);
   run->add_flag("--resume", flags->resume, "Continue from the folder's last checkpoint");
+  run->add_option("--set", flags->settings,
+                  "KEY=VALUE inside the study's problem, e.g. env.engine=bullet (repeatable; "
+                  "recorded in config.yaml)")
+      ->allow_extra_args(false);
   run->add_option("--debug-eval-delay-ms", flags->eval_delay_ms,
                   "Debug: sleep this long in every evaluation (kill/resume tests)")
       ->group("");  // hidden: a test aid, not a study setting
@@ -146,6 +152,7 @@ void RegisterReplay(CLI::App& app, int& exit_code) {
     } else {
       std::cout
           << result.individual << " on " << result.terrain << ", "
+          << (result.engine != "simbody" ? "engine " + result.engine + ", " : "")
           << (result.time_limit > 0 ? FormatDouble(result.time_limit) + " s" : "no time limit")
           << (result.max_distance > 0 ? ", up to " + FormatDouble(result.max_distance) + " m" : "")
           << "\n\n"

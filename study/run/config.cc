@@ -274,6 +274,42 @@ int ResolveThreads(int configured) {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
+// One `--set KEY=VALUE` on a problem node: creates the maps on KEY's path as needed.
+void ApplyProblemSetting(YAML::Node& problem, const std::string& setting) {
+  const size_t eq = setting.find('=');
+  const std::string key = setting.substr(0, eq);
+  if (eq == std::string::npos || key.empty() || key.front() == '.' || key.back() == '.' ||
+      key.find("..") != std::string::npos) {
+    throw ConfigError(
+        "--set: expected KEY=VALUE with KEY a dotted path inside `problem` (e.g. "
+        "env.servo_line=dc), got '" +
+        setting + "'");
+  }
+  YAML::Node value;
+  try {
+    value = YAML::Load(setting.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("--set " + key + ": cannot read the value: " + e.msg);
+  }
+  std::vector<YAML::Node> path = {problem};
+  size_t begin = 0;
+  while (true) {
+    const size_t dot = key.find('.', begin);
+    const std::string part = key.substr(begin, dot == std::string::npos ? dot : dot - begin);
+    YAML::Node& parent = path.back();
+    if (parent.IsDefined() && !parent.IsMap() && !parent.IsNull()) {
+      throw ConfigError("--set " + key + ": '" + part +
+                        "' is inside a value that is not a mapping");
+    }
+    if (dot == std::string::npos) {
+      parent[part] = value;
+      return;
+    }
+    path.push_back(parent[part]);
+    begin = dot + 1;
+  }
+}
+
 StudyConfig LoadStudyConfig(const std::string& file, const StudyOverrides& overrides) {
   const ConfigReader root = ConfigReader::FromFile(file);
   // Unknown keys first, so a misspelt section is reported as such, not as a missing one.
@@ -298,6 +334,13 @@ StudyConfig LoadStudyConfig(const std::string& file, const StudyOverrides& overr
   if (config.output.empty()) root.Fail("output", "must not be empty");
   config.checkpoint_every = root.GetInt("checkpoint_every", 1);
   if (config.checkpoint_every < 1) root.Fail("checkpoint_every", "must be >= 1");
+  if (!overrides.settings.empty()) {
+    // `--set`: applied to the file's problem before anything reads it, so the problem is
+    // checked, built and recorded in config.yaml with them.
+    if (!root.Has("problem")) root.Fail("problem", "required mapping is missing");
+    YAML::Node problem = root.node()["problem"];
+    for (const std::string& setting : overrides.settings) ApplyProblemSetting(problem, setting);
+  }
   ReadProblem(root, config);
   ReadOptimizer(root, config);
   ReadBudget(root.Child("budget"), config);

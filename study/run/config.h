@@ -21,6 +21,7 @@ struct StudyOverrides {
   std::optional<int> threads;
   std::optional<std::string> output;
   std::optional<uint64_t> seed;
+  std::vector<std::string> settings;  // `--set KEY=VALUE` inside `problem` (ApplyProblemSetting)
 };
 
 // One study YAML file, fully validated: the problem and optimizer have been built once, so a
@@ -68,6 +69,10 @@ struct StudyConfig {
 // Reads and validates a study file. Throws ConfigError ("<file>: <key.path>: <what>") for any
 // bad input; writes nothing.
 StudyConfig LoadStudyConfig(const std::string& file, const StudyOverrides& overrides = {});
+
+// One `--set KEY=VALUE` on a problem node (KEY a dotted path inside `problem`, VALUE a YAML
+// scalar): creates the maps on KEY's path as needed; throws ConfigError naming --set.
+void ApplyProblemSetting(YAML::Node& problem, const std::string& setting);
 
 // The `start` key of `parent` (a study's `optimizer`, a bench's problem entry): the free-variable
 // vector as a list, or (walking problems) an individual file or results folder whose genes are

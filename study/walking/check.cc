@@ -248,6 +248,7 @@ std::string CheckMarkdown(const CheckReport& r) {
   if (r.course) return CourseCheckMarkdown(r);
   std::string md = "# Reproducibility check: " + r.individual + "\n\n";
   md += "Results folder: `" + r.results_dir + "`; robot: " + r.main.robot +
+        (r.main.engine != "simbody" ? "; engine: " + r.main.engine : "") +
         "; terrain: " + r.terrain +
         ". Verdicts: *matches* = within 5% of the paper, else *beats* or *short*.\n\n";
   for (const auto& [label, runs] :
@@ -289,6 +290,7 @@ nlohmann::json CheckJson(const CheckReport& r) {
   j["results_dir"] = r.results_dir;
   j["individual"] = r.individual;
   j["robot"] = r.main.robot;
+  if (r.main.engine != "simbody") j["engine"] = r.main.engine;
   j["terrain"] = r.terrain;
   j["walks_backwards"] = Mean(r.main.runs, &RunRecord::dx) < 0;
   j["settings"] = r.settings;

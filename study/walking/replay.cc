@@ -87,42 +87,6 @@ RunRecord RunFirst(WalkingProblem& problem, const std::map<std::string, double>&
   return run;
 }
 
-// One `--set KEY=VALUE` on a problem node: creates the maps on KEY's path as needed.
-void ApplySetting(YAML::Node& problem, const std::string& setting) {
-  const size_t eq = setting.find('=');
-  const std::string key = setting.substr(0, eq);
-  if (eq == std::string::npos || key.empty() || key.front() == '.' || key.back() == '.' ||
-      key.find("..") != std::string::npos) {
-    throw ConfigError(
-        "--set: expected KEY=VALUE with KEY a dotted path inside `problem` (e.g. "
-        "env.servo_line=dc), got '" +
-        setting + "'");
-  }
-  YAML::Node value;
-  try {
-    value = YAML::Load(setting.substr(eq + 1));
-  } catch (const YAML::Exception& e) {
-    throw ConfigError("--set " + key + ": cannot read the value: " + e.msg);
-  }
-  std::vector<YAML::Node> path = {problem};
-  size_t begin = 0;
-  while (true) {
-    const size_t dot = key.find('.', begin);
-    const std::string part = key.substr(begin, dot == std::string::npos ? dot : dot - begin);
-    YAML::Node& parent = path.back();
-    if (parent.IsDefined() && !parent.IsMap() && !parent.IsNull()) {
-      throw ConfigError("--set " + key + ": '" + part +
-                        "' is inside a value that is not a mapping");
-    }
-    if (dot == std::string::npos) {
-      parent[part] = value;
-      return;
-    }
-    path.push_back(parent[part]);
-    begin = dot + 1;
-  }
-}
-
 }  // namespace
 
 std::unique_ptr<WalkingProblem> ReplayProblem(const Individual& individual,
@@ -131,7 +95,7 @@ std::unique_ptr<WalkingProblem> ReplayProblem(const Individual& individual,
                         ? YAML::Clone(individual.problem)
                         : YAML::Node(YAML::NodeType::Map);
   if (!node["type"]) node["type"] = "walking";
-  for (const std::string& setting : options.settings) ApplySetting(node, setting);
+  for (const std::string& setting : options.settings) ApplyProblemSetting(node, setting);
   const std::string where = individual.name.empty() ? "individual" : individual.name;
   const ConfigReader reader(node, where, "problem");
   if (reader.RequireString("type") != "walking") {
@@ -163,6 +127,7 @@ ReplayResult Replay(const Individual& individual, const ReplayOptions& options) 
   ReplayResult result;
   result.individual = individual.name;
   result.robot = DescribeProfile(prototype->env_config().profile);
+  result.engine = prototype->env_config().engine;
   result.terrain = prototype->env_config().terrain.type;
   result.terrain_settings = prototype->env_config().terrain;
   result.time_limit = prototype->env_config().episode.time_limit;
@@ -245,6 +210,8 @@ nlohmann::json ReplayJson(const ReplayResult& result) {
   nlohmann::json j;
   j["individual"] = result.individual;
   j["robot"] = result.robot;
+  // Simbody, the reference engine, goes unnamed, so its replays read as they always did.
+  if (result.engine != "simbody") j["engine"] = result.engine;
   j["terrain"] = result.terrain;
   j["time_limit"] = result.time_limit;
   j["max_distance"] = result.max_distance;

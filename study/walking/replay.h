@@ -35,6 +35,7 @@ struct ReplayOptions {
 struct ReplayResult {
   std::string individual;  // name
   std::string robot;       // the robot profile (DescribeProfile)
+  std::string engine;      // env.engine
   std::string terrain;
   TerrainSettings terrain_settings;  // a course's segments
   double time_limit = 0;
