@@ -94,6 +94,25 @@ TEST_F(StudyConfigTest, OverridesReplaceTheFileAndOnlySeedChangesTheFingerprint)
   EXPECT_EQ(again.optimizer_params, plain.optimizer_params);
 }
 
+TEST_F(StudyConfigTest, SetChangesTheProblemAndIsRecorded) {
+  const std::string file = Write(
+      "study: s4\nproblem: {type: sphere, dimension: 2}\n"
+      "optimizer: {name: random}\nbudget: {max_evaluations: 5}\n");
+  StudyOverrides o;
+  o.settings = {"dimension=3"};
+  const StudyConfig set = LoadStudyConfig(file, o);
+  EXPECT_EQ(set.problem->Dimension(), 3);
+  EXPECT_EQ(set.Resolved()["problem"]["dimension"].as<int>(), 3);
+  EXPECT_NE(set.Fingerprint(), LoadStudyConfig(file).Fingerprint());
+  o.settings = {"dimension"};
+  try {
+    LoadStudyConfig(file, o);
+    FAIL() << "a --set without a value loaded";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("--set"), std::string::npos);
+  }
+}
+
 TEST_F(StudyConfigTest, BadValuesThrowConfigErrorWithThePath) {
   const std::string base =
       "study: s3\nproblem: {type: sphere, dimension: 2}\n"
