@@ -139,6 +139,20 @@ BulletWorld::BulletWorld(const BulletWorldSpec& spec, const std::vector<double>&
   BuildTerrain(*spec.terrain);
   BuildBodies(spec, pose, mu);
   BuildHinges(spec);
+  if (spec.terrain->vertices().empty() && !spec.terrain->is_ramp()) BuildFarFloor();
+}
+
+// Flat ground beyond the central 120 m slab, for long runs: eight slabs around it, added after
+// the robot so the episodes that stay on the central slab are the same to the bit.
+void BulletWorld::BuildFarFloor() {
+  constexpr double kNear = 60.0, kFar = 420.0;
+  const double edges[4] = {-kFar, -kNear, kNear, kFar};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      if (i == 1 && j == 1) continue;
+      AddTerrainSlab(edges[i], 0, edges[i + 1], 0, edges[j], edges[j + 1]);
+    }
+  }
 }
 
 BulletWorld::~BulletWorld() {
@@ -178,16 +192,15 @@ void BulletWorld::BuildTerrain(const Terrain& terrain) {
   AddTerrainSlab(x0, 0, x0 + kFar * std::cos(a), kFar * std::sin(a));
 }
 
-void BulletWorld::AddTerrainSlab(double x0, double z0, double x1, double z1) {
+void BulletWorld::AddTerrainSlab(double x0, double z0, double x1, double z1, double y0, double y1) {
   constexpr double kThick = 0.5;  // half thickness
-  constexpr double kWide = 60.0;  // half width along y
   const double length = std::hypot(x1 - x0, z1 - z0);
   const double angle = std::atan2(z1 - z0, x1 - x0);
-  auto box = std::make_unique<btBoxShape>(btVector3(length / 2, kWide, kThick));
+  auto box = std::make_unique<btBoxShape>(btVector3(length / 2, (y1 - y0) / 2, kThick));
   box->setMargin(std::min(box->getMargin(), 0.004f));
   // Top face through (x0, z0)-(x1, z1): the centre is half a thickness below its middle.
   const btVector3 normal(-std::sin(angle), 0, std::cos(angle));
-  const btVector3 middle((x0 + x1) / 2, 0, (z0 + z1) / 2);
+  const btVector3 middle((x0 + x1) / 2, (y0 + y1) / 2, (z0 + z1) / 2);
   btTransform x(btQuaternion(btVector3(0, 1, 0), -angle), middle - kThick * normal);
   btRigidBody::btRigidBodyConstructionInfo ci(0, nullptr, box.get());
   ci.m_startWorldTransform = x;

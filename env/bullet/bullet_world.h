@@ -90,7 +90,8 @@ class BulletWorld {
 
  private:
   void BuildTerrain(const Terrain& terrain);
-  void AddTerrainSlab(double x0, double z0, double x1, double z1);
+  void AddTerrainSlab(double x0, double z0, double x1, double z1, double y0 = -60, double y1 = 60);
+  void BuildFarFloor();
   void BuildBodies(const BulletWorldSpec& spec, const std::vector<double>& pose, double mu);
   void BuildHinges(const BulletWorldSpec& spec);
 
