@@ -10,7 +10,7 @@ set(WALKOPT_INSTALL_DATA_DIR ${CMAKE_INSTALL_DATADIR}/walkopt)
 
 # Each library exported as walkopt::<name without walkopt_>; walkopt::study is all of study/.
 set(WALKOPT_PACKAGE_LIBRARIES walkopt_base walkopt_env_core walkopt_env_simbody walkopt_env_mujoco
-    walkopt_env walkopt_problems walkopt_optimizers walkopt_tasks walkopt_study_run
+    walkopt_env_bullet walkopt_env walkopt_problems walkopt_optimizers walkopt_tasks walkopt_study_run
     walkopt_study_walking walkopt_study_benchmark walkopt_study_cli walkopt_study)
 foreach(target ${WALKOPT_PACKAGE_LIBRARIES})
   string(REPLACE "walkopt_" "" name ${target})

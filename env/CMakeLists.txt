@@ -1,8 +1,8 @@
 # env/ by engine. walkopt_env_core is what every engine shares and includes no engine: the robot
 # model (env/robot_model.h), the configuration, the terrain, the servo solve. Each engine is a
-# library of its own folder on top of the core (env/simbody/, env/mujoco/), and walkopt_env
-# (WalkingEnv and the engine factory, MakePhysicsEngine) links them all: a new engine is a
-# folder, its library, and one line in the factory.
+# library of its own folder on top of the core (env/simbody/, env/mujoco/, env/bullet/), and
+# walkopt_env (WalkingEnv and the engine factory, MakePhysicsEngine) links them all: a new engine
+# is a folder, its library, and one line in the factory.
 file(GLOB WALKOPT_ENV_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 set(WALKOPT_ENV_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/walking_env.cc
                         ${CMAKE_CURRENT_SOURCE_DIR}/physics_engine.cc)
@@ -14,19 +14,21 @@ target_link_libraries(walkopt_env_core PUBLIC walkopt_base Eigen3::Eigen yaml-cp
 
 add_subdirectory(simbody)
 add_subdirectory(mujoco)
+add_subdirectory(bullet)
 
 add_library(walkopt_env STATIC ${WALKOPT_ENV_SOURCES})
-target_link_libraries(walkopt_env PUBLIC walkopt_env_core walkopt_env_simbody walkopt_env_mujoco)
+target_link_libraries(walkopt_env PUBLIC walkopt_env_core walkopt_env_simbody walkopt_env_mujoco
+                                         walkopt_env_bullet)
 
 # Simbody 3.7's headers do not compile as C++20 (C++20's reversed operator== makes its index
 # comparisons ambiguous), so env/ is C++17 and keeps Simbody out of every header outside
 # env/simbody/: the C++20 layers above never see a Simbody header.
-set_target_properties(walkopt_env_core walkopt_env_simbody walkopt_env_mujoco walkopt_env
-                      PROPERTIES CXX_STANDARD 17)
+set_target_properties(walkopt_env_core walkopt_env_simbody walkopt_env_mujoco walkopt_env_bullet
+                      walkopt_env PROPERTIES CXX_STANDARD 17)
 
-# The MuJoCo engine and the core stand without Simbody: neither links a Simbody library
+# The MuJoCo and Bullet engines and the core stand without Simbody: none links a Simbody library
 # (tests/env/engine_boundaries.sh also checks their archives for Simbody symbols).
-foreach(target walkopt_env_core walkopt_env_mujoco)
+foreach(target walkopt_env_core walkopt_env_mujoco walkopt_env_bullet)
   get_target_property(_walkopt_links ${target} LINK_LIBRARIES)
   foreach(lib ${_walkopt_links})
     if(lib IN_LIST Simbody_LIBRARIES OR lib STREQUAL "walkopt_env_simbody")

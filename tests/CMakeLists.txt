@@ -100,7 +100,8 @@ endif()
 # neither the shared core nor the MuJoCo engine holds a Simbody symbol.
 add_test(NAME EngineBoundaries
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/env/engine_boundaries.sh ${WALKOPT_SOURCE_DIR}
-                 $<TARGET_FILE:walkopt_env_core> $<TARGET_FILE:walkopt_env_mujoco>)
+                 $<TARGET_FILE:walkopt_env_core> $<TARGET_FILE:walkopt_env_mujoco>
+                 $<TARGET_FILE:walkopt_env_bullet>)
 set_tests_properties(EngineBoundaries PROPERTIES LABELS "fast;env;lint" TIMEOUT 120)
 # The project's lint: no words of the development process in any tracked file, README.md at
 # most 250 lines, every study config under configs/ validates.

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # env/ by engine: no file outside env/simbody/ (and its tests, tests/env/simbody/) includes a
-# Simbody header, none outside env/mujoco/ includes MuJoCo's, and the archives of the shared
-# core and of the MuJoCo engine hold no Simbody symbol, defined or referenced.
-# Usage: engine_boundaries.sh SOURCE_DIR CORE_ARCHIVE MUJOCO_ARCHIVE
+# Simbody header, none outside env/mujoco/ includes MuJoCo's, none outside env/bullet/ includes
+# Bullet's, and the archives of the shared core and of the MuJoCo and Bullet engines hold no
+# Simbody symbol, defined or referenced.
+# Usage: engine_boundaries.sh SOURCE_DIR ARCHIVE...
 set -u
 src="$1"
 status=0
@@ -25,7 +26,15 @@ while IFS= read -r file; do
     status=1
   fi
 done < <(sources)
-for archive in "$2" "$3"; do
+while IFS= read -r file; do
+  case "$file" in "$src"/env/bullet/*) continue ;; esac
+  if grep -qE '^\s*#\s*include\s*[<"](btBulletDynamicsCommon|btBulletCollisionCommon|BulletDynamics/|BulletCollision/|LinearMath/)' "$file"; then
+    echo "${file#"$src"/}: includes a Bullet header outside env/bullet/"
+    status=1
+  fi
+done < <(sources)
+shift
+for archive in "$@"; do
   symbols="$(nm -A "$archive" | grep -m 3 'SimTK')"
   if [ -n "$symbols" ]; then
     echo "$(basename "$archive") holds Simbody symbols:"
