@@ -25,6 +25,12 @@ std::vector<std::string> Problem::VariableNames() const {
   return names;
 }
 
+std::vector<std::string> Problem::ObjectiveNames() const {
+  std::vector<std::string> names;
+  for (int i = 1; i <= NumObjectives(); ++i) names.push_back("f" + std::to_string(i));
+  return names;
+}
+
 double Problem::WorstFitness() const {
   // The walking score is >= 1 for any episode, so 0 is below every real result.
   return sense() == Sense::kMaximize ? 0.0 : std::numeric_limits<double>::max();
@@ -36,6 +42,7 @@ EvaluationRecord Problem::Evaluate(const std::vector<double>& x, uint64_t seed) 
     r.fitness = WorstFitness();
     r.error = "genome has " + std::to_string(x.size()) + " values, problem needs " +
               std::to_string(Dimension());
+    CompleteObjectives(r);
     return r;
   }
   for (double v : x) {
@@ -43,6 +50,7 @@ EvaluationRecord Problem::Evaluate(const std::vector<double>& x, uint64_t seed) 
       EvaluationRecord r;
       r.fitness = WorstFitness();
       r.error = "genome contains a non-finite value";
+      CompleteObjectives(r);
       return r;
     }
   }
@@ -64,7 +72,22 @@ EvaluationRecord Problem::Evaluate(const std::vector<double>& x, uint64_t seed) 
     r.fitness = WorstFitness();
     if (r.error.empty()) r.error = "objective was not finite";
   }
+  CompleteObjectives(r);
   return r;
+}
+
+void Problem::CompleteObjectives(EvaluationRecord& r) const {
+  const int m = NumObjectives();
+  if (m < 2) return;
+  // A failed evaluation is the worst in every objective; a non-finite one in that objective.
+  if (!r.error.empty() || static_cast<int>(r.objectives.size()) != m) {
+    r.objectives.assign(static_cast<size_t>(m), WorstFitness());
+    if (r.error.empty()) r.error = "evaluation gave the wrong number of objectives";
+  }
+  for (double& v : r.objectives) {
+    if (!std::isfinite(v)) v = WorstFitness();
+  }
+  r.fitness = r.objectives.front();
 }
 
 double MinimizedObjective(Sense sense, double fitness) {

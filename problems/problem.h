@@ -42,7 +42,10 @@ struct EvaluationRecord {
   double fitness = 0;
   std::vector<RunRecord> runs;    // walking problem: one per episode; empty for test functions
   std::vector<double> residuals;  // optional least-squares residuals (Ceres path)
-  std::string error;              // non-empty when the genome could not be evaluated
+  // A multi-objective problem's every objective in its sense (fitness is the first); empty for
+  // a problem with one objective, so its files and wire messages stay as they were.
+  std::vector<double> objectives;
+  std::string error;  // non-empty when the genome could not be evaluated
 };
 
 enum class Sense { kMinimize, kMaximize };
@@ -62,6 +65,16 @@ class Problem {
   virtual std::optional<double> KnownOptimum() const { return std::nullopt; }
   virtual std::vector<double> KnownMinimizer() const { return {}; }
   virtual std::unique_ptr<Problem> Clone() const = 0;
+
+  // Objectives per evaluation, all in sense(); 2 or more make EvaluationRecord::objectives
+  // hold them all (multi-objective optimizers get them all, the others the first).
+  virtual int NumObjectives() const { return 1; }
+  virtual std::vector<std::string> ObjectiveNames() const;  // default f1, f2, ...
+  // The declared point a front's hypervolume is measured against (minimised objectives);
+  // empty when the problem has one objective.
+  virtual std::vector<double> ReferencePoint() const { return {}; }
+  // The hypervolume of the true front against ReferencePoint(), when known (test problems).
+  virtual std::optional<double> KnownFrontHypervolume() const { return std::nullopt; }
 
   // What a study's files record beyond the fitness; the defaults suit a plain function of x.
   // Every gene of x by name, free and fixed (best.yaml, summary.json); default: VariableNames().
@@ -86,6 +99,10 @@ class Problem {
 
  protected:
   virtual EvaluationRecord DoEvaluate(const std::vector<double>& x, uint64_t seed) = 0;
+
+ private:
+  // Multi-objective problems: every objective present and finite, fitness the first.
+  void CompleteObjectives(EvaluationRecord& r) const;
 };
 
 // THE one place where a problem's fitness becomes the optimizer framework's minimised

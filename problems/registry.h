@@ -22,6 +22,8 @@ std::unique_ptr<Problem> MakeTestProblem(const std::string& name, int dimension,
 // The `problem:` mapping of a study config:
 //   problem: {type: walking, ...}            -> WalkingProblem::FromConfig
 //   problem: {type: rosenbrock, dimension: 10, noise_stddev: 0}
+//   problem: {type: zdt1, dimension: 30, reference_point: [1.1, 1.1]}  (zdt1/2/3, dtlz2 with
+//            `objectives: m`; multi-objective, problems/multi_objective_functions.h)
 // Throws ConfigError with file and key path.
 std::unique_ptr<Problem> MakeProblem(const ConfigReader& problem);
 

@@ -70,7 +70,7 @@ TEST(RegistryTest, MakeProblemConfigErrors) {
             "mean 'rosenbrock'?); "
             "known: walking, sphere, ellipsoid, rosenbrock, rastrigin, ackley, "
             "griewank, "
-            "schwefel, styblinski_tang");
+            "schwefel, styblinski_tang, zdt1, zdt2, zdt3, dtlz2");
   EXPECT_EQ(ErrorOf("problem: {type: sphere, dimension: 0}"),
             "s.yaml: problem.dimension: must be between 1 and 1000000, got 0");
   EXPECT_EQ(ErrorOf("problem: {type: sphere, dimension: ten}"),
