@@ -81,6 +81,9 @@ struct BenchRun {
   double wall_seconds = 0;
   std::string message;
   std::vector<TracePoint> trace;
+  // Multi-objective problems: the final non-dominated set's hypervolume against the problem's
+  // reference point (a multi-objective optimizer's front; unset for the others).
+  std::optional<double> hypervolume;
 
   // The run's outcome as an OptimizeResult (for its BriefReport).
   OptimizeResult Result() const {
@@ -151,8 +154,14 @@ std::string PlotEcdf(const std::vector<EcdfSeries>& series, int64_t max_evaluati
 std::string PlotConvergence(const BenchConfig& config, const BenchProblem& problem,
                             const std::vector<BenchRun>& runs, const std::string& dir);
 
-// Writes runs.csv, traces.csv, table.csv, table.md and (with `plot`) the ECDF and convergence
-// figures into `dir`. Returns the paths written.
+// Multi-objective problems: the hypervolume at budget per optimizer and problem, median and
+// quartiles over seeds, beside the true front's (table_hypervolume.csv / .md). Empty strings
+// when no problem has two objectives.
+std::string HypervolumeTableCsv(const BenchConfig& config, const std::vector<BenchRun>& runs);
+std::string HypervolumeTableMarkdown(const BenchConfig& config, const std::vector<BenchRun>& runs);
+
+// Writes runs.csv, traces.csv, table.csv, table.md, the hypervolume tables and (with `plot`) the
+// ECDF and convergence figures into `dir`. Returns the paths written.
 std::vector<std::string> WriteBenchResults(const BenchConfig& config,
                                            const std::vector<BenchRun>& runs,
                                            const std::string& dir, bool plot);

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "env/config_reader.h"
+#include "optimizers/pareto.h"
 #include "optimizers/registry.h"
 #include "problems/registry.h"
 #include "study/run/config.h"
@@ -26,7 +27,8 @@ nlohmann::json ToJson(const BenchRun& r) {
           {"stop_reason", ToString(r.stop_reason)},
           {"wall_seconds", r.wall_seconds},
           {"message", r.message},
-          {"trace", trace}};
+          {"trace", trace},
+          {"hypervolume", r.hypervolume ? nlohmann::json(*r.hypervolume) : nullptr}};
 }
 
 nlohmann::json AnswerJob(const nlohmann::json& request) {
@@ -78,6 +80,11 @@ BenchRun RunBenchJob(const BenchProblem& problem, const BenchOptimizer& spec, ui
     row.wall_seconds = run.result.wall_seconds;
     row.message = run.result.message;
     if (objective_target) row.evals_to_target = EvaluationsToTarget(run.trace, *objective_target);
+    if (problem.problem->NumObjectives() > 1 && !run.result.front.empty()) {
+      std::vector<Vector> front;
+      for (const ParetoPoint& p : run.result.front) front.push_back(p.f);
+      row.hypervolume = Hypervolume(front, problem.problem->ReferencePoint());
+    }
     row.trace = std::move(run.trace);
   } catch (const std::exception& e) {
     row.stop_reason = StopReason::kFailure;
@@ -120,6 +127,9 @@ BenchRun BenchRunFromAnswer(const nlohmann::json& answer) {
   r.message = j.at("message").get<std::string>();
   for (const auto& t : j.at("trace"))
     r.trace.push_back({t.at(0).get<int64_t>(), t.at(1).get<double>()});
+  if (j.contains("hypervolume") && !j.at("hypervolume").is_null()) {
+    r.hypervolume = j.at("hypervolume").get<double>();
+  }
   return r;
 }
 

@@ -32,15 +32,21 @@ std::string ArtText(double art) {
 }  // namespace
 
 std::string RunsCsv(const std::vector<BenchRun>& runs) {
+  // A hypervolume column only when a run has one, so single-objective files stay as they were.
+  bool hypervolume = false;
+  for (const BenchRun& r : runs) hypervolume = hypervolume || r.hypervolume.has_value();
   std::ostringstream csv;
   csv << "optimizer,problem,dim,seed,best_fitness,evaluations,evals_to_target,stop_reason,"
-         "wall_s,message\n";
+         "wall_s,message"
+      << (hypervolume ? ",hypervolume" : "") << "\n";
   for (const BenchRun& r : runs) {
     csv << CsvField(r.optimizer) << "," << CsvField(r.problem) << "," << r.dimension << ","
         << r.seed << "," << FormatDouble(r.best_fitness) << "," << r.evaluations << ","
         << (r.evals_to_target ? std::to_string(*r.evals_to_target) : "") << ","
         << ToString(r.stop_reason) << "," << FormatDouble(r.wall_seconds) << ","
-        << CsvField(r.message) << "\n";
+        << CsvField(r.message);
+    if (hypervolume) csv << "," << (r.hypervolume ? FormatDouble(*r.hypervolume) : "");
+    csv << "\n";
   }
   return csv.str();
 }
@@ -74,6 +80,9 @@ std::vector<BenchRun> ReadRunsCsv(const std::string& file) {
     r.stop_reason = *reason;
     r.wall_seconds = t.Number(i, c[8]);
     r.message = row[c[9]];
+    if (const int hv = t.Column("hypervolume"); hv >= 0 && !row[hv].empty()) {
+      r.hypervolume = t.Number(i, hv);
+    }
     runs.push_back(std::move(r));
   }
   return runs;
@@ -173,6 +182,10 @@ std::vector<std::string> WriteBenchResults(const BenchConfig& config,
   }
   write("table.csv", table.str());
   write("table.md", BenchTableMarkdown(config, cells));
+  if (const std::string hv = HypervolumeTableCsv(config, runs); !hv.empty()) {
+    write("table_hypervolume.csv", hv);
+    write("table_hypervolume.md", HypervolumeTableMarkdown(config, runs));
+  }
 
   if (!plot) return written;
   for (const BenchProblem& p : config.problems) {

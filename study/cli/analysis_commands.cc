@@ -1,4 +1,6 @@
 // `study bench` (optimizer comparison over seeds) and `study plot` (the paper's figures).
+#include <yaml-cpp/yaml.h>
+
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -144,8 +146,14 @@ int RunPlotCommand(PlotArgs args) {
   if (!args.no_view) {
     // Beside the figures, the best individual walking in 3-D.
     const std::string results = args.options.results_dir;
-    if (std::filesystem::exists(std::filesystem::path(results) / "best.yaml")) {
+    const std::filesystem::path best = std::filesystem::path(results) / "best.yaml";
+    // A test function's best (no problem settings) has no robot to show.
+    const bool walking = std::filesystem::exists(best) && YAML::LoadFile(best.string())["problem"];
+    if (walking) {
       std::cout << WriteBestView(results, results, 0) << "\n";
+    } else if (std::filesystem::exists(best)) {
+      std::cerr << "study plot: no view_best.html: " << results
+                << " is not a walking study (its best.yaml has no problem settings)\n";
     } else {
       std::cerr << "study plot: no view_best.html: " << results << " has no best.yaml\n";
     }

@@ -107,13 +107,20 @@ nlohmann::json ToJson(const EvaluatedPoint& p) {
   for (const auto& r : p.record.runs) runs.push_back(RunToJson(r));
   nlohmann::json residuals = nlohmann::json::array();
   for (double v : p.record.residuals) residuals.push_back(Num(v));
-  return {{"index", p.index},
-          {"seed", p.seed},
-          {"x", x},
-          {"fitness", Num(p.record.fitness)},
-          {"runs", runs},
-          {"residuals", residuals},
-          {"error", p.record.error}};
+  nlohmann::json j = {{"index", p.index},
+                      {"seed", p.seed},
+                      {"x", x},
+                      {"fitness", Num(p.record.fitness)},
+                      {"runs", runs},
+                      {"residuals", residuals},
+                      {"error", p.record.error}};
+  // Only a multi-objective point has the key, so single-objective checkpoints stay as they were.
+  if (!p.record.objectives.empty()) {
+    nlohmann::json objectives = nlohmann::json::array();
+    for (double v : p.record.objectives) objectives.push_back(Num(v));
+    j["objectives"] = objectives;
+  }
+  return j;
 }
 
 EvaluatedPoint PointFromJson(const nlohmann::json& j) {
@@ -125,6 +132,9 @@ EvaluatedPoint PointFromJson(const nlohmann::json& j) {
   for (const auto& r : j.at("runs")) p.record.runs.push_back(RunFromJson(r));
   for (const auto& v : j.at("residuals")) p.record.residuals.push_back(NumFrom(v));
   p.record.error = j.at("error").get<std::string>();
+  if (j.contains("objectives")) {
+    for (const auto& v : j.at("objectives")) p.record.objectives.push_back(NumFrom(v));
+  }
   return p;
 }
 

@@ -115,11 +115,12 @@ void ReadOptimizer(const ConfigReader& root, StudyConfig& config) {
     optimizer.Fail("name", WithSuggestion("unknown optimizer '" + config.optimizer_name + "'",
                                           config.optimizer_name, names));
   }
-  // Every study problem has one objective so far; the multi-objective optimizers work on the
-  // C++ BatchObjective with NumObjectives() >= 2 (docs/optimizers.md).
-  if (IsMultiObjectiveOptimizer(config.optimizer_name)) {
+  // A single-objective optimizer works on the first objective of a multi-objective problem;
+  // a multi-objective one needs them all (docs/optimizers.md).
+  if (IsMultiObjectiveOptimizer(config.optimizer_name) && config.problem->NumObjectives() < 2) {
     optimizer.Fail("name", "'" + config.optimizer_name +
-                               "' needs a problem with at least 2 objectives; this problem has 1");
+                               "' needs a problem with at least 2 objectives; this problem has " +
+                               std::to_string(config.problem->NumObjectives()));
   }
   try {
     MakeOptimizer(config.optimizer_name, config.optimizer_params);

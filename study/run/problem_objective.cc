@@ -71,6 +71,18 @@ std::vector<double> ProblemObjective::EvaluateBatch(const std::vector<Vector>& x
   return objectives;
 }
 
+int ProblemObjective::NumObjectives() const { return evaluator_.prototype().NumObjectives(); }
+
+std::vector<Vector> ProblemObjective::EvaluateObjectivesBatch(const std::vector<Vector>& xs) {
+  std::vector<Vector> out;
+  for (const auto& p : EvaluatePoints(xs)) {
+    Vector f = p.record.objectives.empty() ? Vector{p.record.fitness} : p.record.objectives;
+    for (double& v : f) v = MinimizedObjective(sense_, v);
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
 int ProblemObjective::NumResiduals() const {
   if (num_residuals_ < 0) {
     const Problem& problem = evaluator_.prototype();

@@ -44,6 +44,11 @@ class ProblemObjective : public BatchObjective {
   int NumResiduals() const override;
   ResidualBatch EvaluateResidualsBatch(const std::vector<Vector>& xs) override;
 
+  // Multi-objective view: the problem's objectives, minimised (a cached point's come from
+  // evaluations.csv, so a replaying resume serves them all).
+  int NumObjectives() const override;
+  std::vector<Vector> EvaluateObjectivesBatch(const std::vector<Vector>& xs) override;
+
   void set_on_batch(BatchFn fn) { on_batch_ = std::move(fn); }
   // cache[i] must be evaluation i (index == i).
   void set_replay_cache(std::vector<EvaluatedPoint> cache);

@@ -1,5 +1,7 @@
 #include "study/run/results_writer.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -7,7 +9,6 @@
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
-#include <unistd.h>
 
 #include "problems/individual.h"
 #include "study/run/statistics.h"
@@ -92,7 +93,9 @@ void WriteFileAtomic(const std::filesystem::path& path, const std::string& conte
 }
 
 EvaluationsCsv::EvaluationsCsv(const Problem& problem)
-    : genes_(problem.VariableNames()), runs_(problem.EpisodesPerEvaluation()) {}
+    : genes_(problem.VariableNames()), runs_(problem.EpisodesPerEvaluation()) {
+  if (problem.NumObjectives() > 1) objectives_ = problem.ObjectiveNames();
+}
 
 std::vector<std::string> EvaluationsCsv::Header() const {
   std::vector<std::string> h = {"index", "generation", "seed"};
@@ -101,6 +104,7 @@ std::vector<std::string> EvaluationsCsv::Header() const {
     const std::string p = "run" + std::to_string(r) + "_";
     for (const char* c : {"duration", "dx", "dy", "score", "fell"}) h.push_back(p + c);
   }
+  h.insert(h.end(), objectives_.begin(), objectives_.end());
   h.push_back("fitness");
   return h;
 }
@@ -120,6 +124,9 @@ std::string EvaluationsCsv::Row(const EvaluatedPoint& p, int64_t generation) con
       for (int k = 0; k < 4; ++k) cells.push_back("0");
       cells.push_back("1");
     }
+  }
+  for (size_t i = 0; i < objectives_.size(); ++i) {
+    cells.push_back(i < p.record.objectives.size() ? FormatDouble(p.record.objectives[i]) : "nan");
   }
   cells.push_back(FormatDouble(p.record.fitness));
   return Join(cells) + "\n";
@@ -194,6 +201,8 @@ std::vector<EvaluatedPoint> EvaluationsCsv::Read(const std::filesystem::path& pa
       run.vx = run.duration_s > 0 ? run.dx / run.duration_s : 0;
       p.record.runs.push_back(run);
     }
+    for (size_t i = 0; i < objectives_.size(); ++i)
+      p.record.objectives.push_back(ParseDouble(c[k++]));
     p.record.fitness = ParseDouble(c[k]);
     points.push_back(std::move(p));
   }
@@ -222,15 +231,15 @@ std::vector<Vector> ReadResidualsCsv(const std::filesystem::path& path, int64_t 
 }
 
 std::vector<std::string> GenerationsCsvHeader() {
-  return {"generation", "evaluations", "best", "mean", "median", "q1",
+  return {"generation", "evaluations", "best", "mean",        "median",   "q1",
           "q3",         "min",         "max",  "best_so_far", "elapsed_s"};
 }
 
 std::string GenerationsCsvRow(const GenerationStats& s) {
   return Join({std::to_string(s.generation), std::to_string(s.evaluations), FormatDouble(s.best),
-               FormatDouble(s.mean), FormatDouble(s.median), FormatDouble(s.q1),
-               FormatDouble(s.q3), FormatDouble(s.min), FormatDouble(s.max),
-               FormatDouble(s.best_so_far), FormatDouble(s.elapsed_s)}) +
+               FormatDouble(s.mean), FormatDouble(s.median), FormatDouble(s.q1), FormatDouble(s.q3),
+               FormatDouble(s.min), FormatDouble(s.max), FormatDouble(s.best_so_far),
+               FormatDouble(s.elapsed_s)}) +
          "\n";
 }
 
@@ -245,8 +254,12 @@ std::map<std::string, double> GeneMap(const Problem& problem, const Vector& x) {
 }
 
 nlohmann::json RunJson(const RunRecord& run) {
-  return {{"duration_s", run.duration_s}, {"dx", run.dx},   {"dy", run.dy},
-          {"vx", run.vx},                 {"fell", run.fell}, {"score", run.score}};
+  return {{"duration_s", run.duration_s},
+          {"dx", run.dx},
+          {"dy", run.dy},
+          {"vx", run.vx},
+          {"fell", run.fell},
+          {"score", run.score}};
 }
 
 nlohmann::json SummaryJson(const std::string& study, const OptimizeResult& result, uint64_t seed,

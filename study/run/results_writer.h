@@ -4,11 +4,10 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "optimizers/types.h"
 #include "problems/problem.h"
@@ -41,7 +40,8 @@ bool Better(Sense sense, double a, double b);
 void WriteFileAtomic(const std::filesystem::path& path, const std::string& content);
 
 // evaluations.csv: index, generation, seed, genes by name, per-run columns for walking
-// problems (run{r}_duration, _dx, _dy, _score, _fell; r from 1), fitness. Rows are appended
+// problems (run{r}_duration, _dx, _dy, _score, _fell; r from 1), every objective by name for
+// a multi-objective problem (f1, f2, ...; none for one objective), fitness. Rows are appended
 // and flushed per generation; a resume truncates back to the checkpointed size.
 class EvaluationsCsv {
  public:
@@ -63,7 +63,8 @@ class EvaluationsCsv {
 
  private:
   std::vector<std::string> genes_;
-  int runs_ = 0;  // run columns per row (walking problems)
+  std::vector<std::string> objectives_;  // multi-objective problems only
+  int runs_ = 0;                         // run columns per row (walking problems)
   std::ofstream out_;
   uint64_t bytes_ = 0;
 };
@@ -83,8 +84,8 @@ std::vector<std::string> GenerationsCsvHeader();
 std::map<std::string, double> GeneMap(const Problem& problem, const Vector& x);
 
 nlohmann::json RunJson(const RunRecord& run);
-nlohmann::json SummaryJson(const std::string& study, const OptimizeResult& result,
-                           uint64_t seed, int threads, const Problem& problem,
+nlohmann::json SummaryJson(const std::string& study, const OptimizeResult& result, uint64_t seed,
+                           int threads, const Problem& problem,
                            const std::optional<BestRecord>& best);
 // best.yaml via SaveIndividual (with the problem's Settings(), when it has them).
 void WriteBestIndividual(const std::filesystem::path& path, const std::string& study,

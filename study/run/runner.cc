@@ -9,6 +9,7 @@
 #include "study/run/checkpoint.h"
 #include "study/run/folder_recorders.h"
 #include "study/run/parallel_evaluator.h"
+#include "study/run/pareto_recorder.h"
 #include "study/run/problem_objective.h"
 #include "study/run/progress.h"
 #include "study/run/results_writer.h"
@@ -154,7 +155,14 @@ class StudyRunner : public Observer {
     // Checkpoint after every file it points into, progress last.
     recorders_ = {evaluations_.get(), &generations_};
     recorders_.insert(recorders_.end(), options_.recorders.begin(), options_.recorders.end());
-    recorders_.insert(recorders_.end(), {&results_, checkpoint_.get(), &progress_});
+    recorders_.push_back(&results_);
+    // A multi-objective study's front files: after summary.json, which they add to, and before
+    // the checkpoint.
+    if (config_.problem->NumObjectives() > 1) {
+      pareto_ = std::make_unique<ParetoRecorder>(*config_.problem);
+      recorders_.push_back(pareto_.get());
+    }
+    recorders_.insert(recorders_.end(), {checkpoint_.get(), &progress_});
   }
 
   OptimizeResult Optimize(const std::optional<Checkpoint>& checkpoint) {
@@ -252,6 +260,7 @@ class StudyRunner : public Observer {
   ProgressRecorder progress_;
   std::unique_ptr<EvaluationsRecorder> evaluations_;
   std::unique_ptr<CheckpointRecorder> checkpoint_;
+  std::unique_ptr<ParetoRecorder> pareto_;
   std::vector<RunRecorder*> recorders_;
   bool reported_error_ = false;
   std::unique_ptr<Optimizer> optimizer_;

@@ -10,6 +10,7 @@
 #include "study/run/gnuplot.h"
 #include "study/run/results_writer.h"
 #include "study/walking/check.h"
+#include "study/walking/pareto_plot.h"
 #include "study/walking/plot_data.h"
 
 namespace walkopt {
@@ -205,6 +206,7 @@ PlotResult PlotStudyResults(const PlotOptions& options) {
   // Read everything first, so bad input leaves nothing half-written.
   const FigureData data =
       plot_internal::LoadFigureData(options, fs::absolute(out).lexically_normal());
+  const FrontFigureData front = LoadFrontFigureData(dir);
   if (data.boxes.empty() && data.generations.empty() && data.long_runs.empty() &&
       data.long_distances.empty() && data.traces.empty()) {
     throw ConfigError(options.results_dir +
@@ -216,6 +218,7 @@ PlotResult PlotStudyResults(const PlotOptions& options) {
   PlotResult result;
   std::vector<std::string>& written = result.written;
   if (!data.boxes.empty()) written.push_back(PlotBoxes(out, data));
+  for (const std::string& png : PlotFrontFigures(out, front)) written.push_back(png);
   if (!data.generations.empty()) {
     written.push_back(PlotLines(out, "fig12_trajectories",
                                 "Torso trajectory of each generation's best", data.generations,

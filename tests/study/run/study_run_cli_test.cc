@@ -70,6 +70,11 @@ void ExpectSameResults(const fs::path& a, const fs::path& b) {
     EXPECT_EQ(Lines(ReadFile(a / "residuals.csv")).size(),
               Lines(ReadFile(a / "evaluations.csv")).size());
   }
+  EXPECT_EQ(fs::exists(a / "pareto.csv"), fs::exists(b / "pareto.csv"));
+  for (const char* front : {"pareto.csv", "hypervolume.csv"}) {
+    if (fs::exists(a / front)) EXPECT_EQ(ReadFile(a / front), ReadFile(b / front)) << front;
+  }
+  EXPECT_EQ(sa.value("pareto", nlohmann::json()), sb.value("pareto", nlohmann::json()));
 }
 
 // summary.json and best.yaml of the 4-generation GA study: its keys, and the best as the
@@ -152,8 +157,8 @@ TEST(StudyRunCliTest, EveryOutputFileParses) {
 
 TEST(StudyRunCliTest, ResultsAreIdenticalAtOneAndTwoThreads) {
   TempDir tmp;
-  for (const std::string& optimizer : {std::string(kGa), std::string("{name: random}"),
-                                        std::string("{name: 'pagmo:pso_gen'}")}) {
+  for (const std::string& optimizer :
+       {std::string(kGa), std::string("{name: random}"), std::string("{name: 'pagmo:pso_gen'}")}) {
     const std::string config = tmp / "study.yaml";
     WriteFile(config, SphereStudy(optimizer, 5));
     const std::string one = tmp / ("one" + std::to_string(optimizer.size()));
@@ -256,6 +261,64 @@ TEST(StudyRunCliTest, KilledAndResumedPagmoRunEqualsUninterruptedRun) {
 // ceres:lsq asks for residuals: the resumed run gets them from residuals.csv.
 TEST(StudyRunCliTest, KilledAndResumedLeastSquaresRunEqualsUninterruptedRun) {
   KillAndResume(Study("{name: 'ceres:lsq'}", "{max_evaluations: 400}", "rosenbrock", "0"));
+}
+
+std::string Zdt1Study(const std::string& optimizer, int evaluations) {
+  return "study: zdt1_test\nseed: 5\nthreads: 1\n"
+         "problem: {type: zdt1, dimension: 6, reference_point: [1.1, 1.1]}\n"
+         "optimizer: " +
+         optimizer + "\nbudget: {max_evaluations: " + std::to_string(evaluations) + "}\n";
+}
+const char kNsga2[] = "{name: 'pagmo:nsga2', params: {population: 12}}";
+
+// A multi-objective study records every objective, its front per generation and its
+// hypervolume; nsga2 evaluates in batches, so a second thread changes nothing.
+TEST(StudyRunCliTest, MultiObjectiveStudyRecordsTheFront) {
+  TempDir tmp;
+  const std::string config = tmp / "study.yaml";
+  WriteFile(config, Zdt1Study(kNsga2, 240));
+  const std::string one = tmp / "one", two = tmp / "two";
+  const CliResult r = StudyRun(config, one, "--threads 1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(StudyRun(config, two, "--threads 2").code, 0);
+  ExpectSameResults(one, two);
+  const std::vector<std::string> evals = Lines(ReadFile(fs::path(one) / "evaluations.csv"));
+  EXPECT_EQ(evals.front(), "index,generation,seed,x0,x1,x2,x3,x4,x5,f1,f2,fitness");
+  EXPECT_EQ(evals.size(), 241u);
+  const std::vector<std::string> front = Lines(ReadFile(fs::path(one) / "pareto.csv"));
+  EXPECT_EQ(front.front(), "generation,index,f1,f2,x0,x1,x2,x3,x4,x5");
+  const std::vector<std::string> hv = Lines(ReadFile(fs::path(one) / "hypervolume.csv"));
+  EXPECT_EQ(hv.front(), "generation,evaluations,front_size,hypervolume");
+  ASSERT_GE(hv.size(), 3u);
+  // The archive of every evaluation never loses hypervolume.
+  double previous = 0;
+  for (size_t i = 1; i < hv.size(); ++i) {
+    const double v = std::stod(hv[i].substr(hv[i].rfind(',') + 1));
+    EXPECT_GE(v, previous) << hv[i];
+    previous = v;
+  }
+  const auto pareto = Json(fs::path(one) / "summary.json")["pareto"];
+  EXPECT_EQ(pareto["reference_point"], nlohmann::json({1.1, 1.1}));
+  EXPECT_DOUBLE_EQ(pareto["hypervolume"].get<double>(), previous);
+  EXPECT_GT(pareto["front_size"].get<int>(), 1);
+  EXPECT_LT(previous, pareto["known_front_hypervolume"].get<double>());
+}
+
+// The loop-owning resume re-runs nsga2 and serves both objectives from evaluations.csv.
+TEST(StudyRunCliTest, KilledAndResumedMultiObjectiveRunEqualsUninterruptedRun) {
+  KillAndResume(Zdt1Study(kNsga2, 240));
+}
+
+TEST(StudyRunCliTest, MultiObjectiveOptimizerOnOneObjectiveIsRefused) {
+  TempDir tmp;
+  const std::string config = tmp / "study.yaml";
+  WriteFile(config, SphereStudy(kNsga2, 2));
+  const CliResult r = StudyRun(config, tmp / "out");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("optimizer.name: 'pagmo:nsga2' needs a problem with at least 2 "
+                       "objectives; this problem has 1"),
+            std::string::npos)
+      << r.err;
 }
 
 TEST(StudyRunCliTest, ResumeWithAnotherSeedIsRefused) {
