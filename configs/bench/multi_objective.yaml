@@ -10,6 +10,7 @@ budget:
 optimizers:
   - name: pagmo:nsga2
   - name: pagmo:moead
+    params: {population: 45}  # its grid of weights needs C(H + m - 1, m - 1) members: 45 fits 2 and 3
   - name: pagmo:nspso
   - name: pagmo:maco
 problems:

@@ -80,7 +80,9 @@ BenchRun RunBenchJob(const BenchProblem& problem, const BenchOptimizer& spec, ui
     row.wall_seconds = run.result.wall_seconds;
     row.message = run.result.message;
     if (objective_target) row.evals_to_target = EvaluationsToTarget(run.trace, *objective_target);
-    if (problem.problem->NumObjectives() > 1 && !run.result.front.empty()) {
+    // A failed run's front is not a result at budget.
+    if (problem.problem->NumObjectives() > 1 && !run.result.front.empty() &&
+        run.result.stop_reason != StopReason::kFailure) {
       std::vector<Vector> front;
       for (const ParetoPoint& p : run.result.front) front.push_back(p.f);
       row.hypervolume = Hypervolume(front, problem.problem->ReferencePoint());

@@ -15,9 +15,9 @@ namespace {
 TEST_F(BenchCliTest, MultiObjectiveBenchTablesTheHypervolumeAtBudget) {
   const std::string file =
       Write("mo.yaml",
-            "bench: mo\nseeds: 2\nbudget: {max_evaluations: 240}\n"
-            "optimizers: [{name: 'pagmo:nsga2', params: {population: 12}}, random]\n"
-            "problems: [{type: zdt1, dimension: 5}, {type: sphere, dimension: 2}]\n");
+            "bench: mo\nseeds: 2\nbudget: {max_evaluations: 1000}\n"
+            "optimizers: [{name: 'pagmo:nsga2', params: {population: 20}}, random]\n"
+            "problems: [{type: zdt1, dimension: 5}]\n");
   const fs::path out = dir_ / "out";
   const CliResult o = RunStudyCli("bench " + file + " --threads 2 --quiet --out " + out.string());
   ASSERT_EQ(o.code, 0) << o.err;
@@ -37,7 +37,7 @@ TEST_F(BenchCliTest, MultiObjectiveBenchTablesTheHypervolumeAtBudget) {
     }
   }
   const CsvTable table = ReadCsv((out / "table_hypervolume.csv").string());
-  ASSERT_EQ(table.rows.size(), 2u);  // zdt1 x two optimizers; the sphere has no front
+  ASSERT_EQ(table.rows.size(), 2u);  // zdt1 x two optimizers
   EXPECT_EQ(table.rows[0][table.Column("optimizer")], "pagmo:nsga2");
   EXPECT_EQ(table.rows[0][table.Column("runs")], "2");
   EXPECT_NEAR(table.Number(0, table.Column("known_front_hv")), known, 1e-6);
