@@ -212,10 +212,40 @@ TEST_F(PlotCliTest, WritesTheBestIndividualsView) {
   const fs::path page = results / "view_best.html";
   EXPECT_NE(o.out.find(page.string() + "\n"), std::string::npos) << o.out;
   EXPECT_NE(ReadFile(page).find("<html"), std::string::npos);
-  const CliResult none = RunStudyCli("plot " + results.string() + " --no-view --out " +
-                                     (dir_ / "plots2").string());
+  const CliResult none =
+      RunStudyCli("plot " + results.string() + " --no-view --out " + (dir_ / "plots2").string());
   ASSERT_EQ(none.code, 0) << none.err;
   EXPECT_EQ(none.out.find("view_best.html"), std::string::npos) << none.out;
+}
+
+}  // namespace
+}  // namespace walkopt::study_test
+
+namespace walkopt::study_test {
+namespace {
+
+// A multi-objective study's folder: the front of its first and last generation and the
+// hypervolume per generation, from the files `study run` wrote.
+TEST(PlotFrontCliTest, DrawsTheParetoFrontAndItsHypervolume) {
+  TempDir tmp;
+  WriteFile(tmp.path() / "zdt1.yaml",
+            "study: zdt1\nseed: 3\nproblem: {type: zdt1, dimension: 4}\n"
+            "optimizer: {name: 'pagmo:nsga2', params: {population: 12}}\n"
+            "budget: {max_evaluations: 120}\n");
+  const std::string out = tmp / "out";
+  const CliResult run = RunStudyCli("run " + Quote(tmp / "zdt1.yaml") + " --out " + Quote(out));
+  ASSERT_EQ(run.code, 0) << run.err;
+  const CliResult plot = RunStudyCli("plot " + Quote(out));
+  ASSERT_EQ(plot.code, 0) << plot.err;
+  EXPECT_NE(plot.out.find("pareto_front.png"), std::string::npos) << plot.out;
+  EXPECT_TRUE(IsPng(fs::path(out) / "plots/pareto_front.png"));
+  EXPECT_TRUE(IsPng(fs::path(out) / "plots/hypervolume.png"));
+  // The scatter's data: generation 1's front and generation 10's, two objectives a row.
+  const std::string last = ReadFile(fs::path(out) / "plots/pareto_last.dat");
+  EXPECT_FALSE(last.empty());
+  EXPECT_NE(ReadFile(fs::path(out) / "plots/pareto_front.gp").find("generation 10"),
+            std::string::npos);
+  EXPECT_EQ(Lines(ReadFile(fs::path(out) / "plots/hypervolume.dat")).size(), 10u);
 }
 
 }  // namespace
