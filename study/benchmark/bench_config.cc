@@ -156,6 +156,16 @@ BenchConfig LoadBenchConfig(const std::string& file) {
                               "': give each entry a distinct label");
     }
   }
+  // A multi-objective optimizer has nothing to work on in a single-objective problem.
+  for (const BenchOptimizer& o : config.optimizers) {
+    if (!IsMultiObjectiveOptimizer(o.name)) continue;
+    for (const BenchProblem& p : config.problems) {
+      if (p.problem->NumObjectives() < 2) {
+        root.Fail("optimizers", "'" + o.label + "' needs problems with at least 2 objectives; '" +
+                                    p.label + "' has 1");
+      }
+    }
+  }
   root.CheckNoUnknownKeys();
   config.fingerprint = YAML::Dump(root.node()) + "\n";
   return config;

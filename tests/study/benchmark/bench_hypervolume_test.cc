@@ -53,5 +53,18 @@ TEST_F(BenchCliTest, MultiObjectiveBenchTablesTheHypervolumeAtBudget) {
   EXPECT_EQ(with, 2);
 }
 
+TEST_F(BenchCliTest, MultiObjectiveOptimizerOnASingleObjectiveProblemIsRefused) {
+  const std::string file = Write("s.yaml",
+                                 "bench: s\nseeds: 1\nbudget: {max_evaluations: 40}\n"
+                                 "optimizers: ['pagmo:nsga2']\n"
+                                 "problems: [{type: zdt1, dimension: 3}, {type: sphere}]\n");
+  const CliResult o = RunStudyCli("bench " + file + " --quiet --out " + (dir_ / "o").string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.err, "study: " + file +
+                       ": optimizers: 'pagmo:nsga2' needs problems with at least 2 objectives; "
+                       "'sphere' has 1\n");
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
+}
+
 }  // namespace
 }  // namespace walkopt::study_test
