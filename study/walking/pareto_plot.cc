@@ -3,7 +3,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "env/config_reader.h"
+#include "base/config_reader.h"
 #include "study/run/gnuplot.h"
 #include "study/run/results_writer.h"
 
