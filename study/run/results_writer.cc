@@ -93,7 +93,9 @@ void WriteFileAtomic(const std::filesystem::path& path, const std::string& conte
 }
 
 EvaluationsCsv::EvaluationsCsv(const Problem& problem)
-    : genes_(problem.VariableNames()), runs_(problem.EpisodesPerEvaluation()) {}
+    : genes_(problem.VariableNames()), runs_(problem.EpisodesPerEvaluation()) {
+  if (problem.NumObjectives() > 1) objectives_ = problem.ObjectiveNames();
+}
 
 std::vector<std::string> EvaluationsCsv::Header() const {
   std::vector<std::string> h = {"index", "generation", "seed"};
@@ -102,6 +104,7 @@ std::vector<std::string> EvaluationsCsv::Header() const {
     const std::string p = "run" + std::to_string(r) + "_";
     for (const char* c : {"duration", "dx", "dy", "score", "fell"}) h.push_back(p + c);
   }
+  h.insert(h.end(), objectives_.begin(), objectives_.end());
   h.push_back("fitness");
   return h;
 }
@@ -121,6 +124,9 @@ std::string EvaluationsCsv::Row(const EvaluatedPoint& p, int64_t generation) con
       for (int k = 0; k < 4; ++k) cells.push_back("0");
       cells.push_back("1");
     }
+  }
+  for (size_t i = 0; i < objectives_.size(); ++i) {
+    cells.push_back(i < p.record.objectives.size() ? FormatDouble(p.record.objectives[i]) : "nan");
   }
   cells.push_back(FormatDouble(p.record.fitness));
   return Join(cells) + "\n";
@@ -195,6 +201,8 @@ std::vector<EvaluatedPoint> EvaluationsCsv::Read(const std::filesystem::path& pa
       run.vx = run.duration_s > 0 ? run.dx / run.duration_s : 0;
       p.record.runs.push_back(run);
     }
+    for (size_t i = 0; i < objectives_.size(); ++i)
+      p.record.objectives.push_back(ParseDouble(c[k++]));
     p.record.fitness = ParseDouble(c[k]);
     points.push_back(std::move(p));
   }

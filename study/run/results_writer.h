@@ -40,7 +40,8 @@ bool Better(Sense sense, double a, double b);
 void WriteFileAtomic(const std::filesystem::path& path, const std::string& content);
 
 // evaluations.csv: index, generation, seed, genes by name, per-run columns for walking
-// problems (run{r}_duration, _dx, _dy, _score, _fell; r from 1), fitness. Rows are appended
+// problems (run{r}_duration, _dx, _dy, _score, _fell; r from 1), every objective by name for
+// a multi-objective problem (f1, f2, ...; none for one objective), fitness. Rows are appended
 // and flushed per generation; a resume truncates back to the checkpointed size.
 class EvaluationsCsv {
  public:
@@ -62,7 +63,8 @@ class EvaluationsCsv {
 
  private:
   std::vector<std::string> genes_;
-  int runs_ = 0;  // run columns per row (walking problems)
+  std::vector<std::string> objectives_;  // multi-objective problems only
+  int runs_ = 0;                         // run columns per row (walking problems)
   std::ofstream out_;
   uint64_t bytes_ = 0;
 };
