@@ -10,8 +10,8 @@
 #include <memory>
 #include <stdexcept>
 
-#include "env/bullet/bullet_world.h"
 #include "base/config_reader.h"
+#include "env/bullet/bullet_world.h"
 #include "env/physics_engine.h"
 #include "env/robot_engine.h"
 

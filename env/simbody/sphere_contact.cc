@@ -1,5 +1,5 @@
-// The feet's sphere contact (SphereContactForce, declared in env/simbody/nao_system.h): normal spring
-// and damper against the terrain, Coulomb friction with anchors or regularized.
+// The feet's sphere contact (SphereContactForce, declared in env/simbody/nao_system.h): normal
+// spring and damper against the terrain, Coulomb friction with anchors or regularized.
 #include <algorithm>
 #include <cmath>
 
