@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "base/config_reader.h"
-#include "env/bullet/bullet_settings.h"
+#include "env/bullet_settings.h"
 #include "env/robot_profile.h"
 
 namespace walkopt {

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "env/bullet/bullet_settings.h"
+#include "env/bullet_settings.h"
 #include "env/env_config.h"
 #include "env/terrain.h"
 #include "env/walking_env.h"

@@ -72,7 +72,9 @@ void ExpectSameResults(const fs::path& a, const fs::path& b) {
   }
   EXPECT_EQ(fs::exists(a / "pareto.csv"), fs::exists(b / "pareto.csv"));
   for (const char* front : {"pareto.csv", "hypervolume.csv"}) {
-    if (fs::exists(a / front)) EXPECT_EQ(ReadFile(a / front), ReadFile(b / front)) << front;
+    if (fs::exists(a / front)) {
+      EXPECT_EQ(ReadFile(a / front), ReadFile(b / front)) << front;
+    }
   }
   EXPECT_EQ(sa.value("pareto", nlohmann::json()), sb.value("pareto", nlohmann::json()));
 }

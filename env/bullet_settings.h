@@ -1,5 +1,5 @@
-#ifndef WALKOPT_ENV_BULLET_BULLET_SETTINGS_H_
-#define WALKOPT_ENV_BULLET_BULLET_SETTINGS_H_
+#ifndef WALKOPT_ENV_BULLET_SETTINGS_H_
+#define WALKOPT_ENV_BULLET_SETTINGS_H_
 
 // env.bullet: the Bullet engine's world, as V-REP 3.4's "precise" preset set up Bullet 2.83
 // (docs/engines.md, "Bullet, driven as V-REP drove it"). No Bullet header here: EnvConfig holds
@@ -36,4 +36,4 @@ BulletSettings ParseBulletSettings(const ConfigReader& bullet);
 
 }  // namespace walkopt
 
-#endif  // WALKOPT_ENV_BULLET_BULLET_SETTINGS_H_
+#endif  // WALKOPT_ENV_BULLET_SETTINGS_H_

@@ -1,6 +1,6 @@
 // env.bullet: each value checked here, so a bad one is refused naming its key.
 
-#include "env/bullet/bullet_settings.h"
+#include "env/bullet_settings.h"
 
 #include <cstdint>
 
