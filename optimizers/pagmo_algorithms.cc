@@ -159,7 +159,7 @@ std::vector<PagmoAlgorithmInfo> MakeTable() {
         {"start_range", 1, 1e-12, 1}},
        {}},
       {"compass_search",
-       "compass search (Kolda, Lewis & Torczon) from the best start point",
+       "pattern search along the coordinate axes from the best start point",
        1,
        1,
        S::kEvaluations,

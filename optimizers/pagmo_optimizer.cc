@@ -125,7 +125,7 @@ pagmo::algorithm WithBatches(Uda uda) {
   return pagmo::algorithm{std::move(uda)};
 }
 
-// `span`: the generations (or, for annealing and compass search, the evaluations) the budget
+// `span`: the generations (or, for annealing and compass_search, the evaluations) the budget
 // allows.
 pagmo::algorithm MakeAlgorithm(const PagmoOptions& o, unsigned span, int dimension, unsigned seed) {
   auto d = [&](const char* key) { return o.numbers.at(key); };

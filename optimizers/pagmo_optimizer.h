@@ -34,7 +34,7 @@ enum class PagmoSchedule {
   kTwicePerIndividual,  // bee colony: employed and onlooker bees
   kOnePerGeneration,    // steady-state: sea, ihs
   kAnnealing,           // simulated annealing: n_T_adj x n_range_adj x bin_size x dimension
-  kEvaluations,         // compass search: a plain evaluation count
+  kEvaluations,         // compass_search: a plain evaluation count
 };
 
 struct PagmoAlgorithmInfo {

@@ -2,7 +2,7 @@
 # configs/bench/test_functions.yaml (same seeds, budget and targets, so its table compares):
 #   study bench configs/bench/test_functions_pagmo.yaml --threads 2
 # docs/benchmarks.md, "pagmo2's algorithms", has the table. As in test_functions.yaml every run
-# goes to the full budget: pagmo's own convergence tests (ftol, xtol, compass search's
+# goes to the full budget: pagmo's own convergence tests (ftol, xtol, compass_search's
 # stop_range) are turned off, and random search is the baseline of the cost per evaluation.
 bench: test_functions_pagmo
 seeds: 10

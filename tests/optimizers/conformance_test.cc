@@ -47,7 +47,7 @@ Case CaseFor(const std::string& name) {
       {"nlopt:GN_AGS", {{}, 5000, 1e-1}},  // only where libnlopt was built with AGS
       // pagmo's GA, grey wolf, (N+1)-EA, annealing and ant colony have no step-size adaptation
       // fast enough for 1e-6 in 5000 evaluations (seen: 7e-4, 5e-6, 1e-4, 3e-2, 5e-5);
-      // compass search stops at its stop_range (0.01 by default, giving 5e-3).
+      // compass_search stops at its stop_range (0.01 by default, giving 5e-3).
       {"pagmo:sga", {{}, 5000, 1e-2}},
       {"pagmo:gwo", {{}, 5000, 1e-4}},
       {"pagmo:sea", {{}, 5000, 1e-2}},
