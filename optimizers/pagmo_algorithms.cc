@@ -199,7 +199,7 @@ std::vector<PagmoAlgorithmInfo> MakeTable() {
        4},
       {"moead",
        "MOEA/D-DE (Li & Zhang 2009): decomposition into scalar subproblems",
-       40,
+       45,
        2,
        S::kPerIndividual,
        false,

@@ -86,7 +86,7 @@ TEST(ParetoTest, HypervolumeOfKnownSets) {
 }
 
 // The share of the true front's hypervolume each algorithm reaches in 6000 evaluations with its
-// defaults (seed 4, measured: nsga2 0.96 / 0.95, moead 0.99 / 0.99, nspso 1.00 / 1.00, maco
+// defaults (seed 4, measured: nsga2 0.96 / 0.95, moead 0.99 / 0.97, nspso 1.00 / 1.00, maco
 // 0.98 / 0.00). maco collapses onto the f1 = 0 end of ZDT2's concave front (also with
 // population and kernel 40 or 63): on ZDT2 only its budget, bounds and front are checked.
 double ShareOfTheFront(const std::string& name, int zdt) {
