@@ -16,22 +16,13 @@
 #include "env/physics_engine.h"
 #include "env/urdf_model.h"
 #include "env/walking_env.h"
+#include "tests/env/env_yaml.h"
 
 namespace walkopt {
 namespace {
 
-EnvConfig Parse(const std::string& yaml) {
-  return ParseEnvConfig(ConfigReader(YAML::Load(yaml), "e.yaml", "env"));
-}
-
-std::string ErrorOf(const std::string& yaml) {
-  try {
-    Parse(yaml);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using env_test::ErrorOf;
+using env_test::Parse;
 
 EnvConfig Vrep(const std::string& profile_extra = "") {
   return Parse("{engine: bullet, profile: {name: vrep_nao" + profile_extra + "}}");

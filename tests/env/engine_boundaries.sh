@@ -12,27 +12,28 @@ sources() {
     "$src"/examples "$src"/tests -type f \( -name '*.h' -o -name '*.cc' -o -name '*.cpp' \) \
     2>/dev/null
 }
-while IFS= read -r file; do
-  case "$file" in "$src"/env/simbody/* | "$src"/tests/env/simbody/*) continue ;; esac
-  if grep -qE '^\s*#\s*include\s*[<"](SimTK|simbody/|Simbody)' "$file"; then
-    echo "${file#"$src"/}: includes a Simbody header outside env/simbody/"
-    status=1
-  fi
-done < <(sources)
-while IFS= read -r file; do
-  case "$file" in "$src"/env/mujoco/*) continue ;; esac
-  if grep -qE '^\s*#\s*include\s*[<"]mujoco/' "$file"; then
-    echo "${file#"$src"/}: includes a MuJoCo header outside env/mujoco/"
-    status=1
-  fi
-done < <(sources)
-while IFS= read -r file; do
-  case "$file" in "$src"/env/bullet/*) continue ;; esac
-  if grep -qE '^\s*#\s*include\s*[<"](btBulletDynamicsCommon|btBulletCollisionCommon|BulletDynamics/|BulletCollision/|LinearMath/)' "$file"; then
-    echo "${file#"$src"/}: includes a Bullet header outside env/bullet/"
-    status=1
-  fi
-done < <(sources)
+# check_includes ENGINE PATTERN ALLOWED_PREFIX...: no file outside the prefixes includes a header
+# matching PATTERN.
+check_includes() {
+  local engine="$1" pattern="$2"
+  shift 2
+  while IFS= read -r file; do
+    local allowed=0 prefix
+    for prefix in "$@"; do
+      case "$file" in "$src/$prefix"*) allowed=1 ;; esac
+    done
+    [ "$allowed" = 1 ] && continue
+    if grep -qE "^\s*#\s*include\s*[<\"]($pattern)" "$file"; then
+      echo "${file#"$src"/}: includes a $engine header outside env/${1#env/}"
+      status=1
+    fi
+  done < <(sources)
+}
+check_includes Simbody 'SimTK|simbody/|Simbody' env/simbody/ tests/env/simbody/
+check_includes MuJoCo 'mujoco/' env/mujoco/
+check_includes Bullet \
+  'btBulletDynamicsCommon|btBulletCollisionCommon|BulletDynamics/|BulletCollision/|LinearMath/' \
+  env/bullet/
 shift
 for archive in "$@"; do
   symbols="$(nm -A "$archive" | grep -m 3 'SimTK')"

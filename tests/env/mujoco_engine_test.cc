@@ -10,22 +10,13 @@
 #include "base/config_reader.h"
 #include "env/env_config.h"
 #include "env/walking_env.h"
+#include "tests/env/env_yaml.h"
 
 namespace walkopt {
 namespace {
 
-EnvConfig Parse(const std::string& yaml) {
-  return ParseEnvConfig(ConfigReader(YAML::Load(yaml), "e.yaml", "env"));
-}
-
-std::string ErrorOf(const std::string& yaml) {
-  try {
-    Parse(yaml);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using env_test::ErrorOf;
+using env_test::Parse;
 
 class MujocoEngineTest : public testing::TestWithParam<std::string> {
  protected:
