@@ -1,15 +1,18 @@
-# The paper's flat-floor experiment (Villela & Colombini, Section 5.1), with the settings the
-# authors' code used (docs/facts/implementation-facts.md), under walkopt's default physics:
-# the coupled servo solve at 1 ms steps, where replays agree with 0.25 ms steps
-# (docs/environment.md, Actuation). The same study under the diagonal 2 ms physics:
-# configs/experiments/paper/paper_flat_diagonal.yaml. Run: bin/study run configs/paper_flat.yaml
+# The paper's flat-floor experiment (Villela & Colombini, Section 5.1) with the authors' GA
+# settings, on the paper's own engine: Bullet driven as V-REP 3.4 drove Bullet 2.83
+# (env.engine bullet, docs/engines.md) and the robot of the authors' V-REP scenes
+# (env.profile vrep_nao). Everything else as configs/experiments/paper/paper_flat_vrep.yaml.
+# Run: bin/study run configs/paper_flat.yaml. The same study on Simbody and the datasheet robot:
+# configs/experiments/paper/paper_flat_simbody.yaml; on another engine or robot, one flag:
+# --set env.engine=simbody|mujoco, --set env.profile=datasheet.
 study: paper_flat
 seed: 100                 # the authors' GAlib seed
-threads: 0                # all cores; results do not depend on it
+threads: 2                # results do not depend on it
 checkpoint_every: 1
 problem:
   type: walking
   runs: 3                 # each individual walks 3 times; fitness = mean equation-5 score
+  env: {engine: bullet, profile: vrep_nao}   # the authors' robot on Bullet, driven as V-REP drove it
   terrain: {type: flat}
   episode:
     control_tick: 0.025   # 25 ms: the paper halved V-REP's default 50 ms

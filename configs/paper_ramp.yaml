@@ -1,16 +1,19 @@
-# The paper's 5-degree ramp experiment (Villela & Colombini, Section 5.2), with the settings the
-# authors' code used (docs/facts/implementation-facts.md), under walkopt's default physics:
-# the coupled servo solve at 1 ms steps, where replays agree with 0.25 ms steps
-# (docs/environment.md, Actuation). The same study under the diagonal 2 ms physics:
-# configs/experiments/paper/paper_ramp_diagonal.yaml. Run: bin/study run configs/paper_ramp.yaml
+# The paper's 5-degree ramp experiment (Villela & Colombini, Section 5.2) with the authors' GA
+# settings, on the paper's own engine: Bullet driven as V-REP 3.4 drove Bullet 2.83
+# (env.engine bullet, docs/engines.md) and the robot of the authors' V-REP scenes
+# (env.profile vrep_nao). Everything else as configs/experiments/paper/paper_ramp_vrep.yaml.
+# Run: bin/study run configs/paper_ramp.yaml. The same study on Simbody and the datasheet robot:
+# configs/experiments/paper/paper_ramp_simbody.yaml; on another engine or robot, one flag:
+# --set env.engine=simbody|mujoco, --set env.profile=datasheet.
 study: paper_ramp
 seed: 100                 # the authors' GAlib seed
-threads: 0                # all cores; results do not depend on it
+threads: 2                # results do not depend on it
 checkpoint_every: 1
 problem:
   type: walking
   runs: 3                 # each individual walks 3 times; fitness = mean equation-5 score
-  terrain: {type: ramp, ramp_angle_deg: 5.0}   # ramp runs also stop on sideways drift or sliding back
+  env: {engine: bullet, profile: vrep_nao}   # the authors' robot on Bullet, driven as V-REP drove it
+  terrain: {type: ramp, ramp_angle_deg: 5.0, ramp_start_x: 0.694}   # the V-REP ramp scene
   episode:
     control_tick: 0.025   # 25 ms: the paper halved V-REP's default 50 ms
     time_limit: 15.0      # 600 ticks

@@ -1,5 +1,6 @@
-# The optimizers on the paper's flat-floor walking problem (configs/paper_flat.yaml's problem):
-# 3 seeds x 2,550 evaluations (the paper GA's budget: 150 + 20 x 120) per run.
+# The optimizers on the paper's flat-floor walking problem
+# (configs/experiments/paper/paper_flat_simbody.yaml's problem): 3 seeds x 2,550 evaluations (the
+# paper GA's budget: 150 + 20 x 120) per run.
 #   study bench configs/bench/walking.yaml --threads 0
 # Long: 6 optimizers x 3 seeds x 2,550 evaluations = 45,900 walking evaluations (3 episodes of
 # up to 15 s each): at the 2-4 evaluations/s a core manages, about 3-6 hours on 2 cores.
@@ -11,7 +12,7 @@ budget:
 optimizers:
   - label: ga_paper
     name: ga
-    params:                 # configs/paper_flat.yaml's GA, minus its convergence stop,
+    params:                 # the paper flat study's GA, minus its convergence stop,
       population: 150       # so every optimizer gets the same budget
       replacement: 0.8
       crossover_probability: 0.9

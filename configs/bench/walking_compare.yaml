@@ -1,7 +1,8 @@
-# The optimizer comparison on the paper's flat walking problem (configs/paper_flat.yaml's
-# problem: fitness = mean equation-5 score of 3 noisy 15 s episodes): the paper's GA, CMA-ES,
-# random search, the two NLopt algorithms that did best on the test functions, and both Ceres
-# optimizers, each with the same 1,000 evaluations, 3 seeds.
+# The optimizer comparison on the paper's flat walking problem
+# (configs/experiments/paper/paper_flat_simbody.yaml's problem: fitness = mean equation-5 score of 3
+# noisy 15 s episodes): the paper's GA, CMA-ES, random search, the two NLopt algorithms that did
+# best on the test functions, and both Ceres optimizers, each with the same 1,000 evaluations, 3
+# seeds.
 #   bin/study bench configs/bench/walking_compare.yaml --threads 1
 # Measured: see docs/benchmarks.md (about 1.5 h on one core). The paper GA's own budget (2,550
 # evaluations) is configs/bench/walking.yaml (hours).
@@ -12,7 +13,7 @@ budget:
 optimizers:
   - label: ga_paper
     name: ga
-    params:                 # configs/paper_flat.yaml's GA without its generation cap
+    params:                 # the paper flat study's GA without its generation cap
       population: 150
       replacement: 0.8
       crossover_probability: 0.9

@@ -1,7 +1,7 @@
 # The optimizer comparison (configs/bench/walking_compare.yaml) on the paper's flat problem under
 # the servo fidelity fix (env.servo_solve: coupled, 1 ms steps): the paper's GA, CMA-ES, random
-# search and the best NLopt algorithm there (CRS2), 300 evaluations each (the budget of the target for
-# reaching the paper's 260), 3 seeds. The gradient methods (BOBYQA, L-BFGS, Ceres) are left out:
+# search and the best NLopt algorithm there (CRS2), 300 evaluations each (the budget of the target
+# for reaching the paper's 260), 3 seeds. The gradient methods (BOBYQA, L-BFGS, Ceres) are left out:
 # on the default physics they stalled on the noisy, piecewise-constant score (docs/benchmarks.md).
 #   bin/study bench configs/bench/walking_coupled.yaml
 bench: walking_coupled
@@ -11,7 +11,7 @@ budget:
 optimizers:
   - label: ga_paper
     name: ga
-    params:                 # configs/paper_flat.yaml's GA without its generation cap
+    params:                 # the paper flat study's GA without its generation cap
       population: 150
       replacement: 0.8
       crossover_probability: 0.9

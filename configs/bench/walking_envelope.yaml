@@ -15,7 +15,7 @@ budget:
 optimizers:
   - label: ga_paper
     name: ga
-    params:                 # configs/paper_flat.yaml's GA without its generation cap
+    params:                 # the paper flat study's GA without its generation cap
       population: 150
       replacement: 0.8
       crossover_probability: 0.9

@@ -1,8 +1,9 @@
-# The optimizer comparison on the 13-gene flat problem of configs/experiments/flat/cmaes_flat_free.yaml (the
-# paper's problem with its fixed genes Cb, Eb, th freed), where the paper's fitness of 260 is
-# within reach (cmaes_flat_free found 317.7 from a warm start). Cold starts, as in
-# configs/bench/walking_compare.yaml: the GA, CMA-ES and CRS2 (the best three there), 600
-# evaluations, 2 seeds; "evaluations to 260" is the target "paper's fitness in < 300 evaluations".
+# The optimizer comparison on the 13-gene flat problem of
+# configs/experiments/flat/cmaes_flat_free.yaml (the paper's problem with its fixed genes Cb, Eb, th
+# freed), where the paper's fitness of 260 is within reach (cmaes_flat_free found 317.7 from a warm
+# start). Cold starts, as in configs/bench/walking_compare.yaml: the GA, CMA-ES and CRS2 (the best
+# three there), 600 evaluations, 2 seeds; "evaluations to 260" is the target "paper's fitness in <
+# 300 evaluations".
 #   bin/study bench configs/bench/walking_free.yaml
 bench: walking_free
 seeds: 2
@@ -11,7 +12,7 @@ budget:
 optimizers:
   - label: ga_paper
     name: ga
-    params:                 # configs/paper_flat.yaml's GA without its generation cap
+    params:                 # the paper flat study's GA without its generation cap
       population: 150
       replacement: 0.8
       crossover_probability: 0.9

@@ -1,8 +1,8 @@
-# Trust-region Bayesian optimization (optimizer `turbo`, TuRBO-1) against the best optimizer so
-# far on the 300-evaluation budget: the paper's flat problem under the default physics (the coupled servo
-# solve, 1 ms; configs/paper_flat.yaml's problem), 300 evaluations, 3 seeds, target 260. Same
-# problem, seeds and budget as configs/bench/walking_coupled.yaml, so CRS2's rows repeat its
-# numbers and the GA, CMA-ES and random rows there compare directly.
+# Trust-region Bayesian optimization (optimizer `turbo`, TuRBO-1) against the best optimizer so far
+# on the 300-evaluation budget: the paper's flat problem under the default physics (the coupled
+# servo solve, 1 ms; configs/experiments/paper/paper_flat_simbody.yaml's problem), 300 evaluations,
+# 3 seeds, target 260. Same problem, seeds and budget as configs/bench/walking_coupled.yaml, so
+# CRS2's rows repeat its numbers and the GA, CMA-ES and random rows there compare directly.
 #   bin/study bench configs/bench/walking_turbo.yaml
 bench: walking_turbo
 seeds: 3

@@ -1,5 +1,6 @@
-"""The paper's GA (configs/paper_flat.yaml) driven from Python, then the same study run by
-the CLI: both find the same best for the same seed, evaluation seeds and budget.
+"""The paper's GA on Simbody (configs/experiments/paper/paper_flat_simbody.yaml) driven from
+Python, then the same study run by the CLI: both find the same best for the same seed,
+evaluation seeds and budget.
 
   PYTHONPATH=build/python /usr/bin/python3 docs/examples/paper_ga.py [--evaluations 300]
 
@@ -19,7 +20,8 @@ parser = argparse.ArgumentParser()
 parser.add_argument("--evaluations", type=int, default=300)
 args = parser.parse_args()
 
-config = walkopt.load_yaml(os.path.join(_build_info.SOURCE_DIR, "configs", "paper_flat.yaml"))
+config = walkopt.load_yaml(
+    os.path.join(_build_info.SOURCE_DIR, "configs", "experiments", "paper", "paper_flat_simbody.yaml"))
 problem = walkopt.WalkingProblem(config["problem"])
 params = config["optimizer"]["params"]
 

@@ -47,8 +47,8 @@ def test_paper_ga_from_python_matches_the_study(tmp_path):
 
 
 def test_read_reference_results():
-    results = walkopt.read_results(source_path("results", "reference", "paper", "paper_flat"),
-                                   use_pandas=False)
+    folder = source_path("results", "reference", "paper", "paper_flat_simbody")
+    results = walkopt.read_results(folder, use_pandas=False)
     assert results["summary"]["best"]["fitness"] == pytest.approx(133.65154715123768)
     assert results["best"]["genes"]["T"] == pytest.approx(284.9457113111403)
     assert results["generations"][0]["evaluations"] == 150

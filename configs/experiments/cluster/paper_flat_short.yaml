@@ -1,10 +1,6 @@
-# The paper flat study cut to 3 generations (390 evaluations), for timing layouts of threads
-# and MPI ranks against each other: scripts/cluster-bench.
-# The paper's flat-floor experiment (Villela & Colombini, Section 5.1), with the settings the
-# authors' code used (docs/facts/implementation-facts.md), under walkopt's default physics:
-# the coupled servo solve at 1 ms steps, where replays agree with 0.25 ms steps
-# (docs/environment.md, Actuation). The same study under the diagonal 2 ms physics:
-# configs/experiments/paper/paper_flat_diagonal.yaml. Run: bin/study run configs/paper_flat.yaml
+# The paper flat study on Simbody (configs/experiments/paper/paper_flat_simbody.yaml) cut to 3
+# generations (390 evaluations), for timing layouts of threads and MPI ranks against each other:
+# scripts/cluster-bench. Run: bin/study run configs/experiments/cluster/paper_flat_short.yaml
 study: paper_flat_short
 seed: 100                 # the authors' GAlib seed
 threads: 0                # all cores; results do not depend on it

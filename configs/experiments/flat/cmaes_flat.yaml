@@ -1,5 +1,6 @@
-# The paper's flat-floor problem (configs/paper_flat.yaml) solved by CMA-ES instead of the GA,
-# with the GA's evaluation budget. Run: bin/study run configs/experiments/flat/cmaes_flat.yaml
+# The paper's flat-floor problem (configs/experiments/paper/paper_flat_simbody.yaml) solved by
+# CMA-ES instead of the GA, with the GA's evaluation budget.
+# Run: bin/study run configs/experiments/flat/cmaes_flat.yaml
 study: cmaes_flat
 seed: 100                 # the authors' GAlib seed
 threads: 0                # all cores; results do not depend on it

@@ -1,8 +1,8 @@
-# How fast can a gait walk once the servo model is fixed? CMA-ES on the paper's flat objective
-# (3 runs of 15 s, the paper's noise) under the servo fidelity fix (env.servo_solve: coupled,
-# 1 ms steps; configs/paper_flat.yaml), started from the one committed fast gait that
-# survives the fix: the push-trained flat gait (configs/gaits/cmaes_flat_robust.yaml,
-# 0.56 m/s and no fall at 0.25 ms steps), with its 13 genes and the heading gain free.
+# How fast can a gait walk once the servo model is fixed? CMA-ES on the paper's flat objective (3
+# runs of 15 s, the paper's noise) under the servo fidelity fix (env.servo_solve: coupled, 1 ms
+# steps; configs/experiments/paper/paper_flat_simbody.yaml), started from the one committed fast
+# gait that survives the fix: the push-trained flat gait (configs/gaits/cmaes_flat_robust.yaml, 0.56
+# m/s and no fall at 0.25 ms steps), with its 13 genes and the heading gain free.
 # Run: bin/study run configs/experiments/flat/cmaes_flat_coupled.yaml
 study: cmaes_flat_coupled
 seed: 100

@@ -1,9 +1,9 @@
-# The paper's flat-floor problem (configs/paper_flat.yaml: its 10 genes, 3 runs of 15 s, noise,
-# default physics) solved by trust-region Bayesian optimization in the budget of 300
-# evaluations, with the settings that did best in configs/bench/walking_turbo_variants.yaml:
-# scores rank-transformed for the GP, a 60-point first design. About 2 minutes on 2 cores.
-# Measured (seed 100): best 32.5 only; its 60-point design found nothing above 15 and
-# the trust region climbed from there. The bench seeds 1-3 gave 77-199: the seed decides.
+# The paper's flat-floor problem (configs/experiments/paper/paper_flat_simbody.yaml: its 10 genes, 3
+# runs of 15 s, noise, default physics) solved by trust-region Bayesian optimization in the budget
+# of 300 evaluations, with the settings that did best in configs/bench/walking_turbo_variants.yaml:
+# scores rank-transformed for the GP, a 60-point first design. About 2 minutes on 2 cores. Measured
+# (seed 100): best 32.5 only; its 60-point design found nothing above 15 and the trust region
+# climbed from there. The bench seeds 1-3 gave 77-199: the seed decides.
 # Run: bin/study run configs/experiments/optimizers/turbo_flat.yaml
 study: turbo_flat
 seed: 100

@@ -1,6 +1,6 @@
-# configs/paper_ramp.yaml under the diagonal 2 ms physics: the diagonal servo solve at 2 ms
-# steps, which lets a saturated hip run past its motor's no-load speed (docs/environment.md,
-# Actuation). Kept so the results made under it reproduce:
+# configs/experiments/paper/paper_ramp_simbody.yaml under the diagonal 2 ms physics: the diagonal
+# servo solve at 2 ms steps, which lets a saturated hip run past its motor's no-load speed
+# (docs/environment.md, Actuation). Kept so the results made under it reproduce:
 # results/reference/paper/paper_ramp_diagonal.
 # Run: bin/study run configs/experiments/paper/paper_ramp_diagonal.yaml
 study: paper_ramp_diagonal

@@ -1,5 +1,6 @@
-# The paper's 5-degree ramp problem (configs/paper_ramp.yaml) solved by CMA-ES instead of the GA,
-# with the GA's evaluation budget. Run: bin/study run configs/experiments/ramp/cmaes_ramp.yaml
+# The paper's 5-degree ramp problem (configs/experiments/paper/paper_ramp_simbody.yaml) solved by
+# CMA-ES instead of the GA, with the GA's evaluation budget.
+# Run: bin/study run configs/experiments/ramp/cmaes_ramp.yaml
 study: cmaes_ramp
 seed: 100                 # the authors' GAlib seed
 threads: 0                # all cores; results do not depend on it

@@ -1,8 +1,9 @@
 # The 5-degree ramp under the servo fidelity fix (env.servo_solve: coupled, 1 ms steps;
-# configs/paper_flat.yaml): CMA-ES from the flat gait found under the same physics
-# (results/reference/flat/cmaes_flat_coupled/best_rescored.yaml: 0.669 m/s flat; on the ramp it
-# drifts sideways out of the lane within 4 s), the heading loop's gain and the paper's fixed
-# genes free. Run: bin/study run configs/experiments/ramp/cmaes_ramp_coupled.yaml
+# configs/experiments/paper/paper_flat_simbody.yaml): CMA-ES from the flat gait found under the same
+# physics (results/reference/flat/cmaes_flat_coupled/best_rescored.yaml: 0.669 m/s flat; on the ramp
+# it drifts sideways out of the lane within 4 s), the heading loop's gain and the paper's fixed
+# genes free.
+# Run: bin/study run configs/experiments/ramp/cmaes_ramp_coupled.yaml
 study: cmaes_ramp_coupled
 seed: 100
 threads: 0                # all cores; results do not depend on it

@@ -1,6 +1,7 @@
-# Beyond the paper: the 5-degree ramp problem (configs/paper_ramp.yaml) solved by CMA-ES started
-# from the paper-GA flat best (results/reference/paper/paper_flat_diagonal), a curriculum instead of a random
-# start. Cold starts (GA 34.8, CMA-ES 30.6) never found a gait that survives the slope.
+# Beyond the paper: the 5-degree ramp problem (configs/experiments/paper/paper_ramp_simbody.yaml)
+# solved by CMA-ES started from the paper-GA flat best
+# (results/reference/paper/paper_flat_diagonal), a curriculum instead of a random start. Cold starts
+# (GA 34.8, CMA-ES 30.6) never found a gait that survives the slope.
 # Run: bin/study run configs/experiments/ramp/cmaes_ramp_warm.yaml
 study: cmaes_ramp_warm
 seed: 100                 # the authors' GAlib seed

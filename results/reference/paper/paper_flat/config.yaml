@@ -1,11 +1,17 @@
 study: paper_flat
 seed: 100
-threads: 0
+threads: 2
 output: results/paper_flat
 checkpoint_every: 1
 problem:
   type: walking
   runs: 3
+  env:
+    engine: bullet
+    profile: vrep_nao
+    servo_solve: coupled
+    integrator:
+      step: 0.001
   terrain:
     type: flat
   episode:
@@ -16,10 +22,6 @@ problem:
     initial_joint_stddev: 0.01
     target_stddev: 0.005
     friction_rel_stddev: 0.05
-  env:
-    servo_solve: coupled
-    integrator:
-      step: 0.001
 optimizer:
   name: ga
   params:

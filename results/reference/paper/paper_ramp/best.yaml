@@ -1,17 +1,17 @@
 name: paper_ramp_best
-source: study paper_ramp, evaluation 1527 (generation 14)
-fitness: 76.91638063637484
+source: study paper_ramp, evaluation 1964 (generation 18)
+fitness: 191.0814079608624
 genes:
-  T: 395.5316658572644
-  A: -0.6074296903033422
-  B: 0.08883431621056075
-  Oc: -0.3390210595507286
-  C: 1.1652784308576858
-  Oj: 1.6248790159660584
-  tj: 0.16210776381187186
-  Dp: 0.5021465107786665
-  Dn: 0.2530813759183229
-  E: -0.04306834047028829
+  T: 181.05060877443356
+  A: -0.7022474833628022
+  B: -0.11769099822436697
+  Oc: -0.2522864518555818
+  C: 2.153515934288052
+  Oj: 0.6140596005558819
+  tj: 0.30033101019525194
+  Dp: 0.5677318046722442
+  Dn: 0.7723889928390761
+  E: -0.4873187482919978
   th: 0
   Os: 1.57
   ts: 0
@@ -22,6 +22,8 @@ genes:
   Kl: 0
   Kp: 0
   Pr: 0
+  Kd: 0
+  Kr: 0
   Oa: 0
   F: 0
   Fb: 0
@@ -29,14 +31,10 @@ genes:
 problem:
   type: walking
   runs: 3
-  terrain: {type: ramp, ramp_angle_deg: 5.0}
+  env: {engine: bullet, profile: vrep_nao, servo_solve: coupled, integrator: {step: 0.001}}
+  terrain: {type: ramp, ramp_angle_deg: 5.0, ramp_start_x: 0.694}
   episode:
     control_tick: 0.025
     time_limit: 15.0
     fall_drop: 0.15
   noise: {initial_joint_stddev: 0.01, target_stddev: 0.005, friction_rel_stddev: 0.05}
-  env:
-    profile: datasheet
-    servo_solve: coupled
-    integrator:
-      step: 0.001

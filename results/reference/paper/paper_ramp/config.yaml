@@ -1,14 +1,21 @@
 study: paper_ramp
 seed: 100
-threads: 0
+threads: 2
 output: results/paper_ramp
 checkpoint_every: 1
 problem:
   type: walking
   runs: 3
+  env:
+    engine: bullet
+    profile: vrep_nao
+    servo_solve: coupled
+    integrator:
+      step: 0.001
   terrain:
     type: ramp
     ramp_angle_deg: 5.0
+    ramp_start_x: 0.694
   episode:
     control_tick: 0.025
     time_limit: 15.0
@@ -17,11 +24,6 @@ problem:
     initial_joint_stddev: 0.01
     target_stddev: 0.005
     friction_rel_stddev: 0.05
-  env:
-    profile: datasheet
-    servo_solve: coupled
-    integrator:
-      step: 0.001
 optimizer:
   name: ga
   params:

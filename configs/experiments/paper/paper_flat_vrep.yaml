@@ -1,17 +1,17 @@
-# The paper's 5-degree ramp experiment (Villela & Colombini, Section 5.2) with the authors' GA
-# settings, on the paper's own engine: Bullet driven as V-REP 3.4 drove Bullet 2.83
-# (env.engine bullet, docs/engines.md) and the robot of the authors' V-REP scenes
-# (env.profile vrep_nao). Everything else as configs/paper_ramp_vrep.yaml.
-# Run: bin/study run configs/experiments/paper/paper_ramp_bullet.yaml
-study: paper_ramp_bullet
+# The paper's flat-floor experiment (Villela & Colombini, Section 5.1), with the settings the
+# authors' code used (docs/facts/implementation-facts.md), on Simbody (walkopt's reference engine)
+# and the robot of the authors' V-REP scenes, under the default physics (the coupled servo solve
+# at 1 ms steps). The same robot on the paper's own engine: configs/paper_flat.yaml.
+# Run: bin/study run configs/experiments/paper/paper_flat_vrep.yaml
+study: paper_flat_vrep
 seed: 100                 # the authors' GAlib seed
-threads: 2                # results do not depend on it
+threads: 0                # all cores; results do not depend on it
 checkpoint_every: 1
 problem:
   type: walking
   runs: 3                 # each individual walks 3 times; fitness = mean equation-5 score
-  env: {engine: bullet, profile: vrep_nao}   # the authors' robot on Bullet, driven as V-REP drove it
-  terrain: {type: ramp, ramp_angle_deg: 5.0, ramp_start_x: 0.694}   # the V-REP ramp scene
+  env: {profile: vrep_nao}   # the robot of the authors' V-REP scenes (env/robot_profile.h)
+  terrain: {type: flat}
   episode:
     control_tick: 0.025   # 25 ms: the paper halved V-REP's default 50 ms
     time_limit: 15.0      # 600 ticks

@@ -1,19 +1,14 @@
-study: paper_flat_bullet
+study: paper_ramp_simbody
 seed: 100
-threads: 2
-output: results/paper_flat_bullet
+threads: 0
+output: results/paper_ramp_simbody
 checkpoint_every: 1
 problem:
   type: walking
   runs: 3
-  env:
-    engine: bullet
-    profile: vrep_nao
-    servo_solve: coupled
-    integrator:
-      step: 0.001
   terrain:
-    type: flat
+    type: ramp
+    ramp_angle_deg: 5.0
   episode:
     control_tick: 0.025
     time_limit: 15.0
@@ -22,6 +17,11 @@ problem:
     initial_joint_stddev: 0.01
     target_stddev: 0.005
     friction_rel_stddev: 0.05
+  env:
+    profile: datasheet
+    servo_solve: coupled
+    integrator:
+      step: 0.001
 optimizer:
   name: ga
   params:
