@@ -77,8 +77,8 @@ add_compile_definitions(WALKOPT_VERSION="${PROJECT_VERSION}"
                         WALKOPT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # Dependency direction: study, python -> optimizers, problems -> env -> base. Never back. Inside
-# env/: the engines' libraries over a shared core (env/CMakeLists.txt); inside study/: run <-
-# walking, benchmark <- cli (study/CMakeLists.txt).
+# env/: the engines' libraries over a shared core (env/CMakeLists.txt); inside study/: tasks <- run <-
+# walking, benchmark <- viewer <- cli (study/CMakeLists.txt).
 add_subdirectory(base)
 add_subdirectory(env)
 add_subdirectory(problems)

@@ -11,7 +11,7 @@ set(WALKOPT_INSTALL_DATA_DIR ${CMAKE_INSTALL_DATADIR}/walkopt)
 # Each library exported as walkopt::<name without walkopt_>; walkopt::study is all of study/.
 set(WALKOPT_PACKAGE_LIBRARIES walkopt_base walkopt_env_core walkopt_env_simbody walkopt_env_mujoco
     walkopt_env_bullet walkopt_env walkopt_problems walkopt_optimizers walkopt_tasks walkopt_study_run
-    walkopt_study_walking walkopt_study_benchmark walkopt_study_cli walkopt_study)
+    walkopt_study_walking walkopt_study_benchmark walkopt_study_viewer walkopt_study_cli walkopt_study)
 foreach(target ${WALKOPT_PACKAGE_LIBRARIES})
   string(REPLACE "walkopt_" "" name ${target})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
@@ -40,7 +40,8 @@ install(TARGETS study RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # (env/simbody/, env/mujoco/) are their libraries' implementation and the only headers that
 # include Simbody's or MuJoCo's, so no installed header needs Simbody's (C++17-only,
 # NDEBUG-sensitive) headers.
-foreach(folder base env problems optimizers study/run study/walking study/benchmark study/cli)
+foreach(folder base env problems optimizers study/tasks study/run study/walking study/benchmark
+               study/viewer study/cli)
   file(GLOB headers RELATIVE ${WALKOPT_SOURCE_DIR} CONFIGURE_DEPENDS
        ${WALKOPT_SOURCE_DIR}/${folder}/*.h)
   install(FILES ${headers} DESTINATION ${WALKOPT_INSTALL_INCLUDE_DIR}/${folder})

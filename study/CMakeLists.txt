@@ -1,34 +1,36 @@
-# study/ is four libraries, each depending only on those before it:
-#   run (engine: config, runner, recorders, evaluator, checkpoint, results files; its task
-#        scheduler alone is walkopt_tasks, which the Python module shares)
-#   <- walking (replay, check, rescore, plot, view, trajectories), benchmark (study bench)
+# study/ is six libraries, each depending only on those before it:
+#   tasks (the task scheduler, worker pool, task server and cluster: work handed to threads
+#          and ranks; the Python module shares its scheduler)
+#   <- run (config, runner, recorders, evaluator, checkpoint, results files)
+#   <- walking (replay, course runs, check, rescore, plot, trajectories), benchmark (study bench)
+#   <- viewer (`study view`: the recording, its page and the viewer's script)
 #   <- cli (the `study` commands).
 function(walkopt_study_library name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cc)
-  list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cc
-       ${CMAKE_CURRENT_SOURCE_DIR}/run/cluster_mpi.cc ${CMAKE_CURRENT_SOURCE_DIR}/run/cluster_serial.cc
-       ${CMAKE_CURRENT_SOURCE_DIR}/run/task_scheduler.cc)
+  list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cc)  # the executable's
   add_library(${name} STATIC ${sources})
   target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${WALKOPT_SOURCE_DIR}>)
   target_link_libraries(${name} PUBLIC ${ARGN})
 endfunction()
 
-add_library(walkopt_tasks STATIC run/task_scheduler.cc)
+add_library(walkopt_tasks STATIC tasks/task_scheduler.cc tasks/task_server.cc tasks/worker_pool.cc)
 target_include_directories(walkopt_tasks PUBLIC $<BUILD_INTERFACE:${WALKOPT_SOURCE_DIR}>)
-target_link_libraries(walkopt_tasks PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
-walkopt_study_library(walkopt_study_run run walkopt_tasks walkopt_optimizers walkopt_problems
-                      nlohmann_json::nlohmann_json yaml-cpp Threads::Threads)
+target_link_libraries(walkopt_tasks PUBLIC walkopt_problems nlohmann_json::nlohmann_json yaml-cpp
+                                           Threads::Threads)
 # The cluster: MPI when the build has it (WALKOPT_MPI), otherwise one process that refuses a
 # launch of several ranks.
 if(WALKOPT_MPI)
-  target_sources(walkopt_study_run PRIVATE run/cluster_mpi.cc)
-  target_link_libraries(walkopt_study_run PUBLIC MPI::MPI_CXX)
+  target_sources(walkopt_tasks PRIVATE tasks/cluster_mpi.cc)
+  target_link_libraries(walkopt_tasks PUBLIC MPI::MPI_CXX)
 else()
-  target_sources(walkopt_study_run PRIVATE run/cluster_serial.cc)
+  target_sources(walkopt_tasks PRIVATE tasks/cluster_serial.cc)
 endif()
+walkopt_study_library(walkopt_study_run run walkopt_tasks walkopt_optimizers walkopt_problems
+                      nlohmann_json::nlohmann_json yaml-cpp Threads::Threads)
 walkopt_study_library(walkopt_study_walking walking walkopt_study_run)
 walkopt_study_library(walkopt_study_benchmark benchmark walkopt_study_run)
-walkopt_study_library(walkopt_study_cli cli walkopt_study_walking walkopt_study_benchmark
+walkopt_study_library(walkopt_study_viewer viewer walkopt_study_walking)
+walkopt_study_library(walkopt_study_cli cli walkopt_study_viewer walkopt_study_benchmark
                       CLI11::CLI11)
 
 # The viewer of `study view`: its page, script and Debian's three.js (libjs-three) compiled in,
@@ -57,7 +59,7 @@ add_custom_command(
   DEPENDS ${WALKOPT_VIEW_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed.cmake
   COMMENT "Embedding the viewer's files"
   VERBATIM)
-target_sources(walkopt_study_walking PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/view_assets.cc)
+target_sources(walkopt_study_viewer PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/view_assets.cc)
 
 # Everything study/ offers, for the tests and the micro-benchmarks.
 add_library(walkopt_study INTERFACE)

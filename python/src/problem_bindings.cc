@@ -12,7 +12,7 @@
 #include "problems/torso_attitude.h"
 #include "problems/walking_problem.h"
 #include "python/src/bindings.h"
-#include "study/run/task_scheduler.h"
+#include "study/tasks/task_scheduler.h"
 
 namespace walkopt::python {
 namespace {

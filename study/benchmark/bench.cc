@@ -15,7 +15,7 @@
 #include "study/run/config.h"
 #include "study/run/results_writer.h"
 #include "study/run/runner.h"
-#include "study/run/task_scheduler.h"
+#include "study/tasks/task_scheduler.h"
 
 namespace walkopt {
 

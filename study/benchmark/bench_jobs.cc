@@ -7,7 +7,7 @@
 #include "optimizers/registry.h"
 #include "problems/registry.h"
 #include "study/run/config.h"
-#include "study/run/task_server.h"
+#include "study/tasks/task_server.h"
 
 namespace walkopt {
 namespace {

@@ -19,7 +19,7 @@
 #include "study/cli/commands.h"
 #include "study/run/gnuplot.h"
 #include "study/run/results_writer.h"
-#include "study/walking/best_view.h"
+#include "study/viewer/best_view.h"
 #include "study/walking/plot.h"
 
 namespace walkopt {

@@ -8,7 +8,7 @@
 #include "base/config_reader.h"
 #include "study/benchmark/bench_jobs.h"
 #include "study/cli/commands.h"
-#include "study/run/cluster.h"
+#include "study/tasks/cluster.h"
 #include "study/walking/episode_requests.h"
 
 namespace {

@@ -8,7 +8,7 @@
 #include "base/config_reader.h"
 #include "study/cli/commands.h"
 #include "study/run/results_writer.h"
-#include "study/walking/view.h"
+#include "study/viewer/view.h"
 
 namespace walkopt {
 namespace {

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "problems/record_json.h"
+
 namespace walkopt {
 namespace {
 
@@ -18,54 +20,6 @@ nlohmann::json Num(double v) {
 double NumFrom(const nlohmann::json& j) {
   if (j.is_string()) return std::stod(j.get<std::string>());
   return j.get<double>();
-}
-
-nlohmann::json RunToJson(const RunRecord& r) {
-  nlohmann::json j = {{"seed", r.seed},
-                      {"duration_s", Num(r.duration_s)},
-                      {"dx", Num(r.dx)},
-                      {"dy", Num(r.dy)},
-                      {"distance", Num(r.distance)},
-                      {"vx", Num(r.vx)},
-                      {"fell", r.fell},
-                      {"blew_up", r.blew_up},
-                      {"end_reason", r.end_reason},
-                      {"score", Num(r.score)}};
-  if (r.along != 0 || r.completed) {  // course runs only: other checkpoints keep their layout
-    j["along"] = Num(r.along);
-    j["completed"] = r.completed;
-  }
-  if (!r.switches.empty()) {  // gait library runs only; also what a rank sends back
-    nlohmann::json switches = nlohmann::json::array();
-    for (const GaitSwitch& s : r.switches) {
-      switches.push_back({{"time", s.time}, {"x", s.x}, {"gait", s.gait}, {"slope", s.slope}});
-    }
-    j["switches"] = switches;
-  }
-  return j;
-}
-
-RunRecord RunFromJson(const nlohmann::json& j) {
-  RunRecord r;
-  r.seed = j.at("seed").get<uint64_t>();
-  r.duration_s = NumFrom(j.at("duration_s"));
-  r.dx = NumFrom(j.at("dx"));
-  r.dy = NumFrom(j.at("dy"));
-  r.distance = NumFrom(j.at("distance"));
-  r.vx = NumFrom(j.at("vx"));
-  r.fell = j.at("fell").get<bool>();
-  r.blew_up = j.at("blew_up").get<bool>();
-  r.end_reason = j.at("end_reason").get<std::string>();
-  r.score = NumFrom(j.at("score"));
-  if (j.contains("along")) r.along = NumFrom(j.at("along"));
-  if (j.contains("completed")) r.completed = j.at("completed").get<bool>();
-  if (j.contains("switches")) {
-    for (const auto& s : j.at("switches")) {
-      r.switches.push_back({s.at("time").get<double>(), s.at("x").get<double>(),
-                            s.at("gait").get<std::string>(), s.at("slope").get<double>()});
-    }
-  }
-  return r;
 }
 
 nlohmann::json StatsToJson(const GenerationStats& s) {
@@ -100,26 +54,14 @@ GenerationStats StatsFromJson(const nlohmann::json& j) {
 
 }  // namespace
 
+// An evaluated point is its record's one form (problems/record_json.h) with where it came from.
 nlohmann::json ToJson(const EvaluatedPoint& p) {
   nlohmann::json x = nlohmann::json::array();
   for (double v : p.x) x.push_back(Num(v));
-  nlohmann::json runs = nlohmann::json::array();
-  for (const auto& r : p.record.runs) runs.push_back(RunToJson(r));
-  nlohmann::json residuals = nlohmann::json::array();
-  for (double v : p.record.residuals) residuals.push_back(Num(v));
-  nlohmann::json j = {{"index", p.index},
-                      {"seed", p.seed},
-                      {"x", x},
-                      {"fitness", Num(p.record.fitness)},
-                      {"runs", runs},
-                      {"residuals", residuals},
-                      {"error", p.record.error}};
-  // Only a multi-objective point has the key, so single-objective checkpoints stay as they were.
-  if (!p.record.objectives.empty()) {
-    nlohmann::json objectives = nlohmann::json::array();
-    for (double v : p.record.objectives) objectives.push_back(Num(v));
-    j["objectives"] = objectives;
-  }
+  nlohmann::json j = p.record;
+  j["index"] = p.index;
+  j["seed"] = p.seed;
+  j["x"] = x;
   return j;
 }
 
@@ -128,13 +70,7 @@ EvaluatedPoint PointFromJson(const nlohmann::json& j) {
   p.index = j.at("index").get<int64_t>();
   p.seed = j.at("seed").get<uint64_t>();
   for (const auto& v : j.at("x")) p.x.push_back(NumFrom(v));
-  p.record.fitness = NumFrom(j.at("fitness"));
-  for (const auto& r : j.at("runs")) p.record.runs.push_back(RunFromJson(r));
-  for (const auto& v : j.at("residuals")) p.record.residuals.push_back(NumFrom(v));
-  p.record.error = j.at("error").get<std::string>();
-  if (j.contains("objectives")) {
-    for (const auto& v : j.at("objectives")) p.record.objectives.push_back(NumFrom(v));
-  }
+  p.record = j.get<EvaluationRecord>();
   return p;
 }
 

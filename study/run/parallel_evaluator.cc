@@ -6,8 +6,8 @@
 
 #include "optimizers/rng.h"
 #include "study/run/config.h"
-#include "study/run/task_scheduler.h"
-#include "study/run/task_server.h"
+#include "study/tasks/task_scheduler.h"
+#include "study/tasks/task_server.h"
 
 namespace walkopt {
 

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "problems/individual.h"
+#include "problems/record_json.h"
 #include "study/run/statistics.h"
 
 namespace walkopt {
@@ -253,13 +254,8 @@ std::map<std::string, double> GeneMap(const Problem& problem, const Vector& x) {
   return problem.NamedGenes(x);
 }
 
-nlohmann::json RunJson(const RunRecord& run) {
-  return {{"duration_s", run.duration_s},
-          {"dx", run.dx},
-          {"dy", run.dy},
-          {"vx", run.vx},
-          {"fell", run.fell},
-          {"score", run.score}};
+nlohmann::json ResultRunJson(const RunRecord& run) {
+  return RunJson(run, {"duration_s", "dx", "dy", "vx", "fell", "score"});
 }
 
 nlohmann::json SummaryJson(const std::string& study, const OptimizeResult& result, uint64_t seed,
@@ -289,7 +285,7 @@ nlohmann::json SummaryJson(const std::string& study, const OptimizeResult& resul
   b["seed"] = best->point.seed;
   b["genome"] = GeneMap(problem, best->point.x);
   b["runs"] = nlohmann::json::array();
-  for (const auto& run : best->point.record.runs) b["runs"].push_back(RunJson(run));
+  for (const auto& run : best->point.record.runs) b["runs"].push_back(ResultRunJson(run));
   j["best"] = b;
   return j;
 }

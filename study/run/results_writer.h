@@ -83,7 +83,9 @@ std::vector<std::string> GenerationsCsvHeader();
 // Full gene map of a point: Problem::NamedGenes.
 std::map<std::string, double> GeneMap(const Problem& problem, const Vector& x);
 
-nlohmann::json RunJson(const RunRecord& run);
+// A run as summary.json and `study replay --json` show it: the paper's Table 3 fields of its
+// one JSON form (problems/record_json.h).
+nlohmann::json ResultRunJson(const RunRecord& run);
 nlohmann::json SummaryJson(const std::string& study, const OptimizeResult& result, uint64_t seed,
                            int threads, const Problem& problem,
                            const std::optional<BestRecord>& best);

@@ -13,7 +13,7 @@
 #include "study/run/problem_objective.h"
 #include "study/run/progress.h"
 #include "study/run/results_writer.h"
-#include "study/run/task_server.h"
+#include "study/tasks/task_server.h"
 
 namespace walkopt {
 namespace {
@@ -118,7 +118,7 @@ class StudyRunner : public Observer {
     evaluator_ = std::make_unique<ParallelEvaluator>(*config_.problem, config_.threads);
     evaluator_->set_eval_delay_ms(options_.eval_delay_ms);
     if (options_.results_folder) {
-      evaluator_->Distribute(ProblemSpec(config_.problem_node), config_.threads);
+      evaluator_->Distribute(ProblemSpec(EmitYaml(config_.problem_node)), config_.threads);
       SetHeartbeat();
     }
 

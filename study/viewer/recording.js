@@ -4,7 +4,7 @@
 (function (view) {
   'use strict';
 
-  // Poses are per-channel differences of integers in 1 / pose_scale units (study/walking/view_json.cc).
+  // Poses are per-channel differences of integers in 1 / pose_scale units (study/viewer/view_json.cc).
   view.decodeEpisode = function (data, e) {
     const model = data.models[e.model];
     const bodies = model.bodies.length;

@@ -10,7 +10,7 @@
 #include "problems/individual.h"
 #include "study/run/csv_table.h"
 #include "study/run/results_writer.h"
-#include "study/walking/course_report.h"
+#include "study/walking/course_check.h"
 
 namespace walkopt {
 namespace {

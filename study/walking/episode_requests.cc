@@ -2,9 +2,9 @@
 
 #include <stdexcept>
 
-#include "study/run/checkpoint.h"
+#include "problems/record_json.h"
 #include "study/run/config.h"
-#include "study/run/task_server.h"
+#include "study/tasks/task_server.h"
 
 namespace walkopt {
 namespace {
@@ -26,11 +26,11 @@ std::unique_ptr<Problem> BuildEpisodeProblem(const ConfigReader& settings,
 nlohmann::json AnswerEpisode(Problem* problem, const nlohmann::json& request) {
   auto* walking = dynamic_cast<WalkingProblem*>(problem);
   if (!walking) throw std::invalid_argument("an episode request needs a walking problem");
-  EvaluatedPoint point;
-  point.record.runs.push_back(
+  EvaluationRecord record;
+  record.runs.push_back(
       walking->RunEpisode(request.at("genes").get<std::map<std::string, double>>(),
                           request.at("seed").get<uint64_t>()));
-  return {{"point", ToJson(point)}};
+  return {{"record", record}};
 }
 
 }  // namespace

@@ -13,7 +13,7 @@ namespace walkopt {
 
 // `study replay` on the cluster's ranks: the walking problem as the replay adjusted it
 // (terrain, time limit, distance cap, runs) travels as a spec section, and each of runs 1..
-// as an episode request (study/run/task_server.h carries both).
+// as an episode request (study/tasks/task_server.h carries both).
 
 nlohmann::json EpisodeSpec(const WalkingProblem& problem);
 nlohmann::json EpisodeRequest(const std::map<std::string, double>& genes, uint64_t seed);

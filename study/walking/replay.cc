@@ -10,10 +10,10 @@
 #include "problems/registry.h"
 #include "study/run/config.h"
 #include "study/run/results_writer.h"
-#include "study/run/task_scheduler.h"
-#include "study/run/task_server.h"
 #include "study/run/text_format.h"
-#include "study/walking/course_report.h"
+#include "study/tasks/task_scheduler.h"
+#include "study/tasks/task_server.h"
+#include "study/walking/course_runs.h"
 #include "study/walking/episode_requests.h"
 
 namespace walkopt {
@@ -216,7 +216,7 @@ nlohmann::json ReplayJson(const ReplayResult& result) {
   j["time_limit"] = result.time_limit;
   j["max_distance"] = result.max_distance;
   j["runs"] = nlohmann::json::array();
-  for (const auto& r : result.runs) j["runs"].push_back(RunJson(r));
+  for (const auto& r : result.runs) j["runs"].push_back(ResultRunJson(r));
   if (result.terrain == "course")
     j["course"] = CourseRunsJson(result.runs, result.terrain_settings);
   j["fitness"] = result.fitness;

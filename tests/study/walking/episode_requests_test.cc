@@ -8,7 +8,7 @@
 
 #include "base/config_reader.h"
 #include "problems/registry.h"
-#include "study/run/task_server.h"
+#include "study/tasks/task_server.h"
 
 namespace walkopt {
 namespace {

@@ -1,4 +1,6 @@
-#include "study/run/task_scheduler.h"
+#include "study/tasks/task_scheduler.h"
+
+#include <sched.h>
 
 #include <algorithm>
 #include <atomic>
@@ -138,6 +140,12 @@ void RunTasks(const TaskBatch& batch) {
   state.Watch();
   for (auto& t : pool) t.join();
   state.Rethrow();
+}
+
+int UsableCores() {
+  cpu_set_t cpus;
+  if (sched_getaffinity(0, sizeof cpus, &cpus) == 0) return std::max(1, CPU_COUNT(&cpus));
+  return std::max(1u, std::thread::hardware_concurrency());
 }
 
 }  // namespace walkopt

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "study/walking/view.h"
+#include "study/viewer/view.h"
 #include "tests/study/study_test_util.h"
 
 namespace walkopt::study_test {

@@ -2,8 +2,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "study/walking/view.h"
-#include "study/walking/view_assets.h"
+#include "study/viewer/view.h"
+#include "study/viewer/view_assets.h"
 
 namespace walkopt {
 namespace {

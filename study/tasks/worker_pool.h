@@ -1,5 +1,5 @@
-#ifndef WALKOPT_STUDY_RUN_WORKER_POOL_H_
-#define WALKOPT_STUDY_RUN_WORKER_POOL_H_
+#ifndef WALKOPT_STUDY_TASKS_WORKER_POOL_H_
+#define WALKOPT_STUDY_TASKS_WORKER_POOL_H_
 
 #include <condition_variable>
 #include <cstdint>
@@ -53,4 +53,4 @@ class WorkerPool {
 
 }  // namespace walkopt
 
-#endif  // WALKOPT_STUDY_RUN_WORKER_POOL_H_
+#endif  // WALKOPT_STUDY_TASKS_WORKER_POOL_H_

@@ -1,9 +1,9 @@
-#include "study/walking/course_report.h"
+#include "study/walking/course_runs.h"
 
 #include <cstdio>
 
+#include "problems/record_json.h"
 #include "study/run/text_format.h"
-#include "study/walking/replay.h"
 
 namespace walkopt {
 namespace {
@@ -115,78 +115,17 @@ std::string FormatCourseTable(const std::vector<RunRecord>& runs, const TerrainS
 nlohmann::json CourseRunsJson(const std::vector<RunRecord>& runs, const TerrainSettings& t) {
   nlohmann::json list = nlohmann::json::array();
   for (const RunRecord& r : runs) {
-    nlohmann::json switches = nlohmann::json::array();
-    for (const GaitSwitch& s : r.switches) {
-      switches.push_back({{"time", s.time}, {"x", s.x}, {"gait", s.gait}, {"slope", s.slope}});
-    }
-    list.push_back({{"seed", std::to_string(r.seed)},
-                    {"duration_s", r.duration_s},
-                    {"along", r.along},
-                    {"dy", r.dy},
-                    {"completed", r.completed},
-                    {"end_reason", r.end_reason},
-                    {"where", WhereEnded(r, t)},
-                    {"score", r.score},
-                    {"switches", switches}});
+    nlohmann::json j =
+        RunJson(r, {"duration_s", "along", "dy", "completed", "end_reason", "score", "switches"});
+    j["seed"] = std::to_string(r.seed);  // 64 bits: a JavaScript number would round it
+    j["where"] = WhereEnded(r, t);
+    list.push_back(std::move(j));
   }
   const CourseSummary s = SummarizeCourse(runs);
   return {{"course", DescribeCourse(t)}, {"runs", list},
           {"completed", s.completed},    {"stopped", s.stopped},
           {"speed_mean", s.speed_mean},  {"time_mean", s.time_mean},
           {"along_mean", s.along_mean}};
-}
-
-bool IsCourse(const Individual& best, const PaperCheckOptions& options) {
-  ReplayOptions replay;
-  replay.settings = options.settings;
-  return ReplayProblem(best, replay)->env_config().terrain.type == "course";
-}
-
-CheckReport RunCourseCheck(const Individual& best, const std::string& results_dir,
-                           const PaperCheckOptions& options) {
-  CheckReport report;
-  report.course = true;
-  report.results_dir = results_dir;
-  report.individual = best.name;
-  report.settings = options.settings;
-  ReplayOptions main;
-  main.runs = 3;
-  main.threads = options.threads;
-  main.seed = DefaultReplaySeed(results_dir);
-  main.settings = options.settings;
-  report.main = Replay(best, main);
-  report.terrain = report.main.terrain;
-  RunFreshTest(best, main, options.fresh_runs, report);
-  return report;
-}
-
-std::string CourseCheckMarkdown(const CheckReport& r) {
-  std::string md = "# Course check: " + r.individual + "\n\n";
-  md += "Results folder: `" + r.results_dir + "`; robot: " + r.main.robot + "; time limit " +
-        FormatFixed(r.main.time_limit, 1) +
-        " s. A run completes when the torso passes the finish.\n\n";
-  md += ViewAndSettingsMarkdown(r);
-  md += "## 3 runs (the study's replay seed)\n\n```\n" +
-        FormatCourseTable(r.main.runs, r.main.terrain_settings) + "```\n";
-  if (r.has_fresh) {
-    md += "\n## Fresh seeds: " + std::to_string(r.fresh.runs.size()) +
-          " runs under noise the study never used (seed " + std::to_string(r.fresh_seed) +
-          ")\n\n```\n" + FormatCourseTable(r.fresh.runs, r.fresh.terrain_settings) + "```\n";
-  }
-  return md;
-}
-
-nlohmann::json CourseCheckJson(const CheckReport& r) {
-  nlohmann::json j;
-  j["results_dir"] = r.results_dir;
-  j["individual"] = r.individual;
-  j["robot"] = r.main.robot;
-  j["terrain"] = r.terrain;
-  j["settings"] = r.settings;
-  j["main"] = ReplayJson(r.main);
-  if (r.has_fresh) j["fresh"] = ReplayJson(r.fresh);
-  if (!r.view_page.empty()) j["view"] = r.view_page;
-  return j;
 }
 
 }  // namespace walkopt

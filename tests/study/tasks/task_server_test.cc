@@ -1,6 +1,6 @@
 // What a worker rank does, without a launcher: problems rebuilt from a spec answer requests
 // bit for bit as the original does, through the wire format and the worker pool.
-#include "study/run/task_server.h"
+#include "study/tasks/task_server.h"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,9 @@
 #include "base/config_reader.h"
 #include "optimizers/rng.h"
 #include "problems/registry.h"
-#include "study/run/task_scheduler.h"
-#include "study/run/worker_pool.h"
+#include "study/run/config.h"
+#include "study/tasks/task_scheduler.h"
+#include "study/tasks/worker_pool.h"
 
 namespace walkopt {
 namespace {
@@ -37,7 +38,7 @@ std::unique_ptr<Problem> Build(const YAML::Node& node) {
 TEST(TaskServerTest, ARebuiltWalkingProblemAnswersBitForBit) {
   const std::unique_ptr<Problem> original = Build(WalkingSettings());
   const std::unique_ptr<Problem> rebuilt =
-      BuildSpecProblem(FromWire(ToWire(ProblemSpec(original->Settings()))));
+      BuildSpecProblem(FromWire(ToWire(ProblemSpec(EmitYaml(original->Settings())))));
   const Vector x = Middle(*original);
   const EvaluationRecord direct = original->Evaluate(x, 77);
   const nlohmann::json answer = FromWire(ToWire(RunRequest(rebuilt.get(), EvaluateRequest(x, 77))));
@@ -56,7 +57,7 @@ TEST(TaskServerTest, ARebuiltCrossEngineProblemAnswersBitForBit) {
   settings["engines"] = YAML::Load("[simbody, mujoco]");
   const std::unique_ptr<Problem> original = Build(settings);
   const std::unique_ptr<Problem> rebuilt =
-      BuildSpecProblem(FromWire(ToWire(ProblemSpec(original->Settings()))));
+      BuildSpecProblem(FromWire(ToWire(ProblemSpec(EmitYaml(original->Settings())))));
   const Vector x = Middle(*original);
   const EvaluationRecord direct = original->Evaluate(x, 78);
   const EvaluationRecord remote =
@@ -74,9 +75,8 @@ TEST(TaskServerTest, BadRequestsAreAnswersNotCrashes) {
   EXPECT_TRUE(unknown.contains("error"));
   EXPECT_THROW(RecordFromAnswer(unknown), std::runtime_error);
   EXPECT_TRUE(RunRequest(nullptr, EvaluateRequest({1, 2, 3}, 1)).contains("error"));
-  EXPECT_THROW(BuildSpecProblem(ProblemSpec(YAML::Load("{type: no_such_problem}"))),
-               std::exception);
-  nlohmann::json unregistered = ProblemSpec(YAML::Load("{type: sphere, dimension: 3}"));
+  EXPECT_THROW(BuildSpecProblem(ProblemSpec("{type: no_such_problem}")), std::exception);
+  nlohmann::json unregistered = ProblemSpec("{type: sphere, dimension: 3}");
   unregistered["no_such_section"] = nlohmann::json::object();
   EXPECT_THROW(BuildSpecProblem(unregistered), std::invalid_argument);
 }
@@ -92,7 +92,7 @@ TEST(TaskServerTest, RegisteredSectionsAndKindsReachTheirHandlers) {
   RegisterRequestKind("test_dimension", [](Problem* problem, const nlohmann::json&) {
     return nlohmann::json{{"dimension", problem ? problem->Dimension() : -1}};
   });
-  nlohmann::json spec = ProblemSpec(YAML::Load("{type: sphere, dimension: 3}"));
+  nlohmann::json spec = ProblemSpec("{type: sphere, dimension: 3}");
   spec["test_dimension"] = {{"dimension", 5}};
   const std::unique_ptr<Problem> rebuilt = BuildSpecProblem(FromWire(ToWire(spec)));
   ASSERT_NE(rebuilt, nullptr);
@@ -105,7 +105,8 @@ TEST(WorkerPoolTest, AnswersEveryTicketAsTheProblemWould) {
   const YAML::Node settings = YAML::Load("{type: rastrigin, dimension: 4, noise_stddev: 0.5}");
   const std::unique_ptr<Problem> direct = Build(settings);
   WorkerPool pool;
-  const nlohmann::json ready = pool.SetUp({{"spec", ProblemSpec(settings)}, {"threads", 3}});
+  const nlohmann::json ready =
+      pool.SetUp({{"spec", ProblemSpec(EmitYaml(settings))}, {"threads", 3}});
   ASSERT_EQ(ready.value("threads", 0), 3) << ready.dump();
   Rng rng(3);
   std::vector<Vector> xs(20, Vector(4));
@@ -124,8 +125,8 @@ TEST(WorkerPoolTest, AnswersEveryTicketAsTheProblemWould) {
   for (size_t i = 0; i < xs.size(); ++i) {
     EXPECT_TRUE(SameBits(answers.at(100 + i), direct->Evaluate(xs[i], i).fitness)) << i;
   }
-  EXPECT_TRUE(pool.SetUp({{"spec", ProblemSpec(YAML::Load("{type: nope}"))}, {"threads", 1}})
-                  .contains("error"));
+  EXPECT_TRUE(
+      pool.SetUp({{"spec", ProblemSpec("{type: nope}")}, {"threads", 1}}).contains("error"));
   EXPECT_EQ(pool.threads(), 0);
 }
 

@@ -4,7 +4,8 @@
 #include <sstream>
 
 #include "base/config_reader.h"
-#include "study/walking/view.h"
+#include "problems/record_json.h"
+#include "study/viewer/view.h"
 
 namespace walkopt {
 namespace {
@@ -86,24 +87,13 @@ json ContactsJson(const std::vector<BodyPoses>& frames, size_t spheres) {
   return out;
 }
 
-json RunNumbersJson(const RunRecord& r) {
-  return {{"duration_s", r.duration_s},
-          {"dx", r.dx},
-          {"dy", r.dy},
-          {"vx", r.vx},
-          {"fell", r.fell},
-          {"blew_up", r.blew_up},
-          {"score", r.score},
-          {"end_reason", r.end_reason}};
-}
-
+// The run as the viewer's table shows it: its one JSON form (problems/record_json.h) without
+// the seed (the episode has it, as text) and the distance; a course run's fields for a course.
 json RunRecordJson(const RunRecord& r) {
-  json j = RunNumbersJson(r);
-  if (r.along != 0 || r.completed) {
-    j["along"] = r.along;
-    j["completed"] = r.completed;
-  }
-  return j;
+  std::vector<std::string> keys = {"duration_s", "dx",      "dy",    "vx",
+                                   "fell",       "blew_up", "score", "end_reason"};
+  if (IsCourseRun(r)) keys.insert(keys.end(), {"along", "completed"});
+  return RunJson(r, keys);
 }
 
 }  // namespace
@@ -173,11 +163,6 @@ class Reader {
     const json& v = Field(obj, path, key);
     if (!v.is_string()) Fail(Join(path, key), "expected a string");
     return v.get<std::string>();
-  }
-  bool Bool(const json& obj, const std::string& path, const char* key) const {
-    const json& v = Field(obj, path, key);
-    if (!v.is_boolean()) Fail(Join(path, key), "expected true or false");
-    return v.get<bool>();
   }
   const json& Array(const json& obj, const std::string& path, const char* key) const {
     const json& v = Field(obj, path, key);
@@ -318,19 +303,12 @@ ViewEpisode ParseEpisode(const Reader& in, const json& j, const std::string& pat
   e.terrain.ramp_start_x = in.Number(terrain, path + ".terrain", "ramp_start_x");
   ParseProfile(in, terrain, path + ".terrain", e.terrain);
   const json& run = in.Field(j, path, "run");
-  const std::string rp = path + ".run";
+  try {
+    e.run = run.get<RunRecord>();
+  } catch (const RecordJsonError& error) {
+    in.Fail(error.key().empty() ? path + ".run" : path + ".run." + error.key(), error.problem());
+  }
   e.run.seed = e.seed;
-  e.run.duration_s = in.Number(run, rp, "duration_s");
-  e.run.dx = in.Number(run, rp, "dx");
-  e.run.dy = in.Number(run, rp, "dy");
-  e.run.distance = std::hypot(e.run.dx, e.run.dy);
-  e.run.vx = in.Number(run, rp, "vx");
-  e.run.fell = in.Bool(run, rp, "fell");
-  e.run.blew_up = in.Bool(run, rp, "blew_up");
-  e.run.score = in.Number(run, rp, "score");
-  e.run.end_reason = in.String(run, rp, "end_reason");
-  if (run.contains("along")) e.run.along = in.Number(run, rp, "along");
-  if (run.contains("completed")) e.run.completed = in.Bool(run, rp, "completed");
   const long long model = in.Integer(in.Field(j, path, "model"), path + ".model");
   if (model < 0 || model >= static_cast<long long>(models.size())) {
     in.Fail(path + ".model", "no such model");

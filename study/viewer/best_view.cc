@@ -1,9 +1,9 @@
-#include "study/walking/best_view.h"
+#include "study/viewer/best_view.h"
 
 #include <filesystem>
 
 #include "study/run/results_writer.h"
-#include "study/walking/view.h"
+#include "study/viewer/view.h"
 
 namespace walkopt {
 

@@ -1,5 +1,5 @@
-#ifndef WALKOPT_STUDY_WALKING_VIEW_ASSETS_H_
-#define WALKOPT_STUDY_WALKING_VIEW_ASSETS_H_
+#ifndef WALKOPT_STUDY_VIEWER_VIEW_ASSETS_H_
+#define WALKOPT_STUDY_VIEWER_VIEW_ASSETS_H_
 
 // The files `study view` inlines into its page, compiled in (study/viewer/embed.cmake).
 namespace walkopt {
@@ -11,4 +11,4 @@ extern const char* const kOrbitControlsJs;  // libjs-three's OrbitControls.js (s
 
 }  // namespace walkopt
 
-#endif  // WALKOPT_STUDY_WALKING_VIEW_ASSETS_H_
+#endif  // WALKOPT_STUDY_VIEWER_VIEW_ASSETS_H_

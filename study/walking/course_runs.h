@@ -1,14 +1,12 @@
-#ifndef WALKOPT_STUDY_WALKING_COURSE_REPORT_H_
-#define WALKOPT_STUDY_WALKING_COURSE_REPORT_H_
+#ifndef WALKOPT_STUDY_WALKING_COURSE_RUNS_H_
+#define WALKOPT_STUDY_WALKING_COURSE_RUNS_H_
 
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "env/env_config.h"
-#include "problems/individual.h"
 #include "problems/problem.h"
-#include "study/walking/check.h"
 
 namespace walkopt {
 
@@ -34,15 +32,6 @@ CourseSummary SummarizeCourse(const std::vector<RunRecord>& runs);
 std::string FormatCourseTable(const std::vector<RunRecord>& runs, const TerrainSettings& terrain);
 nlohmann::json CourseRunsJson(const std::vector<RunRecord>& runs, const TerrainSettings& terrain);
 
-// `study check` of a course study: whether its best individual walks on a course (with the
-// check's --set applied), then its runs: 3 under the study's replay seed and the fresh runs,
-// each with the study's own time limit.
-bool IsCourse(const Individual& best, const PaperCheckOptions& options);
-CheckReport RunCourseCheck(const Individual& best, const std::string& results_dir,
-                           const PaperCheckOptions& options);
-std::string CourseCheckMarkdown(const CheckReport& report);
-nlohmann::json CourseCheckJson(const CheckReport& report);
-
 }  // namespace walkopt
 
-#endif  // WALKOPT_STUDY_WALKING_COURSE_REPORT_H_
+#endif  // WALKOPT_STUDY_WALKING_COURSE_RUNS_H_

@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "study/run/cluster.h"
+#include "study/tasks/cluster.h"
 
 namespace walkopt {
 namespace {

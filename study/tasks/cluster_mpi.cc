@@ -16,9 +16,9 @@
 #include <thread>
 
 #include "base/config_reader.h"
-#include "study/run/cluster.h"
-#include "study/run/task_server.h"
-#include "study/run/worker_pool.h"
+#include "study/tasks/cluster.h"
+#include "study/tasks/task_server.h"
+#include "study/tasks/worker_pool.h"
 
 namespace walkopt {
 namespace {

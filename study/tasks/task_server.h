@@ -1,5 +1,5 @@
-#ifndef WALKOPT_STUDY_RUN_TASK_SERVER_H_
-#define WALKOPT_STUDY_RUN_TASK_SERVER_H_
+#ifndef WALKOPT_STUDY_TASKS_TASK_SERVER_H_
+#define WALKOPT_STUDY_TASKS_TASK_SERVER_H_
 
 #include <yaml-cpp/yaml.h>
 
@@ -21,8 +21,9 @@ namespace walkopt {
 // format lives in one place and is tested without a launcher. Doubles travel as CBOR binary
 // floats, so a record comes back bit for bit.
 
-// A problem rebuilt from its resolved settings (a study's config.yaml `problem:`).
-nlohmann::json ProblemSpec(const YAML::Node& problem_settings);
+// A problem rebuilt from its resolved settings as YAML text (a study's config.yaml `problem:`,
+// EmitYaml in study/run/config.h, which keeps quoted scalars quoted).
+nlohmann::json ProblemSpec(const std::string& problem_yaml);
 // Throws ConfigError when the spec no longer builds (a file missing on this node), and
 // std::invalid_argument for a section no builder is registered for.
 std::unique_ptr<Problem> BuildSpecProblem(const nlohmann::json& spec);
@@ -55,4 +56,4 @@ nlohmann::json FromWire(const std::vector<uint8_t>& bytes);
 
 }  // namespace walkopt
 
-#endif  // WALKOPT_STUDY_RUN_TASK_SERVER_H_
+#endif  // WALKOPT_STUDY_TASKS_TASK_SERVER_H_

@@ -1,11 +1,11 @@
-#ifndef WALKOPT_STUDY_RUN_TASK_SCHEDULER_H_
-#define WALKOPT_STUDY_RUN_TASK_SCHEDULER_H_
+#ifndef WALKOPT_STUDY_TASKS_TASK_SCHEDULER_H_
+#define WALKOPT_STUDY_TASKS_TASK_SCHEDULER_H_
 
 #include <cstdint>
 #include <functional>
 #include <nlohmann/json.hpp>
 
-#include "study/run/cluster.h"
+#include "study/tasks/cluster.h"
 
 namespace walkopt {
 
@@ -30,6 +30,10 @@ struct TaskBatch {
 // Returns when every task is done; rethrows the first exception of a task.
 void RunTasks(const TaskBatch& batch);
 
+// The cores this process may run on (under mpirun each rank is bound to its own): what a
+// worker pool set up with 0 threads starts.
+int UsableCores();
+
 }  // namespace walkopt
 
-#endif  // WALKOPT_STUDY_RUN_TASK_SCHEDULER_H_
+#endif  // WALKOPT_STUDY_TASKS_TASK_SCHEDULER_H_

@@ -1,10 +1,10 @@
-#include "study/run/worker_pool.h"
+#include "study/tasks/worker_pool.h"
 
 #include <chrono>
 #include <exception>
 
-#include "study/run/config.h"
-#include "study/run/task_server.h"
+#include "study/tasks/task_scheduler.h"
+#include "study/tasks/task_server.h"
 
 namespace walkopt {
 
@@ -14,7 +14,8 @@ nlohmann::json WorkerPool::SetUp(const nlohmann::json& setup) {
   Shutdown();
   try {
     std::unique_ptr<Problem> prototype = BuildSpecProblem(setup.at("spec"));
-    const int n = ResolveThreads(setup.at("threads").get<int>());
+    const int threads = setup.at("threads").get<int>();
+    const int n = threads > 0 ? threads : UsableCores();
     delay_ms_ = setup.value("delay_ms", 0);
     for (int i = 0; i < n; ++i) clones_.push_back(prototype ? prototype->Clone() : nullptr);
   } catch (const std::exception& e) {

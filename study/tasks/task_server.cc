@@ -1,11 +1,10 @@
-#include "study/run/task_server.h"
+#include "study/tasks/task_server.h"
 
 #include <map>
 #include <stdexcept>
 
+#include "problems/record_json.h"
 #include "problems/registry.h"
-#include "study/run/checkpoint.h"
-#include "study/run/config.h"
 
 namespace walkopt {
 namespace {
@@ -24,9 +23,7 @@ std::map<std::string, RequestHandler>& Handlers() {
 
 }  // namespace
 
-nlohmann::json ProblemSpec(const YAML::Node& problem_settings) {
-  return {{"problem", EmitYaml(problem_settings)}};
-}
+nlohmann::json ProblemSpec(const std::string& problem_yaml) { return {{"problem", problem_yaml}}; }
 
 std::unique_ptr<Problem> BuildSpecProblem(const nlohmann::json& spec) {
   if (!spec.contains("problem")) return nullptr;
@@ -63,10 +60,9 @@ nlohmann::json RunRequest(Problem* problem_or_null, const nlohmann::json& reques
     }
     if (kind != "evaluate") throw std::invalid_argument("unknown request kind '" + kind + "'");
     if (!problem_or_null) throw std::invalid_argument("an evaluate request needs a problem");
-    EvaluatedPoint point;
-    point.x = request.at("x").get<Vector>();
-    point.record = problem_or_null->Evaluate(point.x, request.at("seed").get<uint64_t>());
-    return {{"point", ToJson(point)}};
+    const EvaluationRecord record = problem_or_null->Evaluate(request.at("x").get<Vector>(),
+                                                              request.at("seed").get<uint64_t>());
+    return {{"record", record}};
   } catch (const std::exception& e) {
     return {{"error", e.what()}};
   }
@@ -74,7 +70,7 @@ nlohmann::json RunRequest(Problem* problem_or_null, const nlohmann::json& reques
 
 EvaluationRecord RecordFromAnswer(const nlohmann::json& answer) {
   if (answer.contains("error")) throw std::runtime_error(answer.at("error").get<std::string>());
-  return PointFromJson(answer.at("point")).record;
+  return answer.at("record").get<EvaluationRecord>();
 }
 
 std::vector<uint8_t> ToWire(const nlohmann::json& message) {

@@ -1,5 +1,5 @@
-#ifndef WALKOPT_STUDY_RUN_CLUSTER_H_
-#define WALKOPT_STUDY_RUN_CLUSTER_H_
+#ifndef WALKOPT_STUDY_TASKS_CLUSTER_H_
+#define WALKOPT_STUDY_TASKS_CLUSTER_H_
 
 #include <cstdint>
 #include <memory>
@@ -56,4 +56,4 @@ class RemoteWorkers {
 
 }  // namespace walkopt
 
-#endif  // WALKOPT_STUDY_RUN_CLUSTER_H_
+#endif  // WALKOPT_STUDY_TASKS_CLUSTER_H_

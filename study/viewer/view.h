@@ -1,5 +1,5 @@
-#ifndef WALKOPT_STUDY_WALKING_VIEW_H_
-#define WALKOPT_STUDY_WALKING_VIEW_H_
+#ifndef WALKOPT_STUDY_VIEWER_VIEW_H_
+#define WALKOPT_STUDY_VIEWER_VIEW_H_
 
 #include <array>
 #include <cstdint>
@@ -76,4 +76,4 @@ std::string ViewPage(const nlohmann::json& data, const std::string& title);
 
 }  // namespace walkopt
 
-#endif  // WALKOPT_STUDY_WALKING_VIEW_H_
+#endif  // WALKOPT_STUDY_VIEWER_VIEW_H_

@@ -1,6 +1,6 @@
 // study view's data path: recording real episodes, the compact JSON and its inverse, the page,
 // the jobs of a results folder, and the CLI's bad-input handling.
-#include "study/walking/view.h"
+#include "study/viewer/view.h"
 
 #include <gtest/gtest.h>
 

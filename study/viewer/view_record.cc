@@ -11,9 +11,9 @@
 #include "problems/walking_problem.h"
 #include "study/run/config.h"
 #include "study/run/csv_table.h"
-#include "study/run/task_scheduler.h"
+#include "study/tasks/task_scheduler.h"
+#include "study/viewer/view.h"
 #include "study/walking/replay.h"
-#include "study/walking/view.h"
 
 namespace walkopt {
 namespace {

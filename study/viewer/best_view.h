@@ -1,5 +1,5 @@
-#ifndef WALKOPT_STUDY_WALKING_BEST_VIEW_H_
-#define WALKOPT_STUDY_WALKING_BEST_VIEW_H_
+#ifndef WALKOPT_STUDY_VIEWER_BEST_VIEW_H_
+#define WALKOPT_STUDY_VIEWER_BEST_VIEW_H_
 
 #include <string>
 
@@ -18,4 +18,4 @@ std::string WriteBestView(const std::string& results_dir, const std::string& ind
 
 }  // namespace walkopt
 
-#endif  // WALKOPT_STUDY_WALKING_BEST_VIEW_H_
+#endif  // WALKOPT_STUDY_VIEWER_BEST_VIEW_H_
