@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "base/config_reader.h"
-#include "optimizers/rng.h"
 #include "problems/individual.h"
 #include "study/run/csv_table.h"
 #include "study/run/results_writer.h"
@@ -123,19 +122,6 @@ std::vector<CheckRow> MainRows(const std::string& terrain, const ReplayResult& m
   return rows;
 }
 
-void RunFreshTest(const Individual& best, const ReplayOptions& main, int runs,
-                  CheckReport& report) {
-  if (runs <= 0) return;
-  ReplayOptions fresh = main;
-  fresh.runs = runs;
-  fresh.seed = FreshSeed(main.seed);
-  report.fresh = Replay(best, fresh);
-  report.fresh_seed = fresh.seed;
-  report.has_fresh = true;
-}
-
-uint64_t FreshSeed(uint64_t study_seed) { return DeriveSeed(study_seed, 0x66726573680aULL); }
-
 std::vector<CheckRow> FreshRows(const std::string& terrain, const ReplayResult& fresh) {
   const std::string test = terrain == "ramp" ? "ramp_fresh" : "flat_fresh";
   const size_t n = fresh.runs.size();
@@ -228,20 +214,6 @@ CheckReport RunCheck(const std::string& results_dir, const PaperCheckOptions& op
     for (auto& row : TransferRows(report.transfer)) report.rows.push_back(row);
   }
   return report;
-}
-
-std::string ViewAndSettingsMarkdown(const CheckReport& r) {
-  std::string md;
-  if (!r.view_page.empty()) {
-    md += "Watch it walk: [" + r.view_page + "](" + r.view_page +
-          ") (a 3-D replay of one run, `study view`).\n\n";
-  }
-  if (!r.settings.empty()) {
-    md += "Settings changed from the study's (`--set`):";
-    for (const auto& setting : r.settings) md += " `" + setting + "`";
-    md += ".\n\n";
-  }
-  return md;
 }
 
 std::string CheckMarkdown(const CheckReport& r) {

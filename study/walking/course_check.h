@@ -5,7 +5,7 @@
 #include <string>
 
 #include "problems/individual.h"
-#include "study/walking/check.h"
+#include "study/walking/check_report.h"
 
 namespace walkopt {
 
