@@ -32,9 +32,13 @@ TEST(CheckpointFormatTest, ACourseCheckpointKeepsItsCourseAndLibraryFields) {
   const std::optional<Checkpoint> c = LoadCheckpoint(file);
   ASSERT_TRUE(c.has_value());
   ASSERT_TRUE(c->best.has_value());
-  bool along = false;
-  for (const RunRecord& r : c->best->point.record.runs) along = along || r.along != 0;
+  bool along = false, switches = false;
+  for (const RunRecord& r : c->best->point.record.runs) {
+    along = along || r.along != 0;
+    switches = switches || !r.switches.empty();
+  }
   EXPECT_TRUE(along);
+  EXPECT_TRUE(switches);
   EXPECT_EQ(ToJson(*c), ReadJson(file));
 }
 
