@@ -31,8 +31,9 @@ std::unique_ptr<Problem> BuildSpecProblem(const nlohmann::json& spec);
 nlohmann::json EvaluateRequest(const Vector& x, uint64_t seed);
 
 // Answers one request on `problem` (the calling thread's own clone of the spec's problem;
-// null for a spec without one). Exceptions become {"error": what}, so one bad request does
-// not take a rank down.
+// null for a spec without one): an evaluation as {"record": its EvaluationRecord in the one
+// JSON form, problems/record_json.h}. Exceptions become {"error": what}, so one bad request
+// does not take a rank down.
 nlohmann::json RunRequest(Problem* problem, const nlohmann::json& request);
 
 // What the code above the run engine adds to the wire, registered by the program before it
