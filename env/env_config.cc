@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "base/data_dir.h"
+#include "env/terrain_course.h"
 
 namespace walkopt {
 namespace {
@@ -219,13 +220,23 @@ void ParseSegments(const ConfigReader& k, TerrainSettings& t) {
 
 void ParseCourse(const ConfigReader& k, TerrainSettings& t) {
   for (const char* key : {"ramp_angle_deg", "ramp_start_x"}) {
-    if (k.Has(key)) k.Fail(key, "applies to type ramp; a course takes `course` or `segments`");
+    if (k.Has(key))
+      k.Fail(key, "applies to type ramp; a course takes `course`, `segments` or `random`");
   }
-  if (k.Has("course") == k.Has("segments")) {
-    k.Fail(k.Has("course") ? "segments" : "course",
-           "a course takes either `course` (a name) or `segments` (a list), exactly one");
+  const int given = k.Has("course") + k.Has("segments") + k.Has("random");
+  if (given != 1) {
+    const char* key = given == 0 ? "course" : !k.Has("random") ? "segments" : "random";
+    k.Fail(key,
+           "a course takes exactly one of `course` (a name), `segments` (a list) or `random` "
+           "(a seed)");
   }
   if (k.Has("segments")) return ParseSegments(k, t);
+  if (k.Has("random")) {
+    const RandomCourseSpec spec = ParseRandomCourse(k.Child("random"));
+    t.course = RandomCourseName(spec);
+    t.segments = RandomCourse(spec);
+    return;
+  }
   t.course = k.GetString("course", "");
   const std::vector<TerrainSegment>* named = NamedCourse(t.course);
   if (named == nullptr) {
@@ -248,8 +259,8 @@ void ParseTerrain(const ConfigReader& k, TerrainSettings& t) {
   if (t.type == "course") {
     ParseCourse(k, t);
   } else {
-    if (k.Has("course") || k.Has("segments")) {
-      k.Fail(k.Has("course") ? "course" : "segments", "applies to type course only");
+    for (const char* key : {"course", "segments", "random"}) {
+      if (k.Has(key)) k.Fail(key, "applies to type course only");
     }
     t.ramp_angle_deg = k.GetDouble("ramp_angle_deg", t.ramp_angle_deg);
     t.ramp_start_x = k.GetDouble("ramp_start_x", t.ramp_start_x);
@@ -265,7 +276,7 @@ void ParseTerrain(const ConfigReader& k, TerrainSettings& t) {
 // not a downhill or a course's.
 void CheckTerrainEngine(const ConfigReader& k, const EnvConfig& c) {
   if (c.engine != "mujoco") return;
-  if (c.terrain.type == "course") k.Fail("type", "a course needs engine simbody");
+  if (c.terrain.type == "course") k.Fail("type", "a course needs engine simbody or bullet");
   if (c.terrain.type == "ramp" && c.terrain.ramp_angle_deg < 0) {
     k.Fail("ramp_angle_deg", "a downhill ramp needs engine simbody");
   }

@@ -132,11 +132,11 @@ TEST(CourseTerrainTest, BadCoursesGetOneLineErrorsNamingTheKey) {
        "e.yaml: env.terrain.course: unknown course 'hil' (did you mean 'hill'?); courses: hill, "
        "valley, long_hill, rolling"},
       {"{terrain: {type: course}}",
-       "e.yaml: env.terrain.course: a course takes either `course` (a name) or `segments` (a "
-       "list), exactly one"},
+       "e.yaml: env.terrain.course: a course takes exactly one of `course` (a name), `segments` "
+       "(a list) or `random` (a seed)"},
       {"{terrain: {type: course, course: hill, segments: [{length: 1}]}}",
-       "e.yaml: env.terrain.segments: a course takes either `course` (a name) or `segments` (a "
-       "list), exactly one"},
+       "e.yaml: env.terrain.segments: a course takes exactly one of `course` (a name), "
+       "`segments` (a list) or `random` (a seed)"},
       {"{terrain: {type: course, segments: []}}",
        "e.yaml: env.terrain.segments: expected a non-empty list like [{length: 2}, {length: 3, "
        "angle_deg: 5}]"},
@@ -148,12 +148,12 @@ TEST(CourseTerrainTest, BadCoursesGetOneLineErrorsNamingTheKey) {
       {"{terrain: {type: course, segments: [{length: 2, angel_deg: 3}]}}",
        "e.yaml: env.terrain.segments[0].angel_deg: unknown key (did you mean 'angle_deg'?)"},
       {"{terrain: {type: course, course: hill, ramp_angle_deg: 5}}",
-       "e.yaml: env.terrain.ramp_angle_deg: applies to type ramp; a course takes `course` or "
-       "`segments`"},
+       "e.yaml: env.terrain.ramp_angle_deg: applies to type ramp; a course takes `course`, "
+       "`segments` or `random`"},
       {"{terrain: {type: ramp, course: hill}}",
        "e.yaml: env.terrain.course: applies to type course only"},
       {"{engine: mujoco, terrain: {type: course, course: hill}}",
-       "e.yaml: env.terrain.type: a course needs engine simbody"},
+       "e.yaml: env.terrain.type: a course needs engine simbody or bullet"},
   };
   for (const auto& [yaml, message] : cases) {
     const std::string error = ErrorOf(yaml);
