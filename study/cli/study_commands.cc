@@ -12,6 +12,7 @@
 #include "study/walking/best_view.h"
 #include "study/walking/check.h"
 #include "study/walking/course_report.h"
+#include "study/walking/course_set.h"
 #include "study/walking/replay.h"
 #include "study/walking/rescore.h"
 #include "study/walking/trajectory_recorder.h"
@@ -108,6 +109,7 @@ struct ReplayFlags {
   int threads = 1;
   bool json = false;
   std::vector<std::string> settings;
+  std::string courses;
 };
 
 void RegisterReplay(CLI::App& app, int& exit_code) {
@@ -128,6 +130,9 @@ void RegisterReplay(CLI::App& app, int& exit_code) {
   replay->add_option("--max-distance", f->max_distance, "End a run after this distance (m)");
   replay->add_option("--threads", f->threads, "Runs in parallel (0 = all cores)");
   replay->add_flag("--json", f->json, "Print JSON instead of the table");
+  replay->add_option("--courses", f->courses,
+                     "Walk every course of a named set (random100, named), --runs runs each "
+                     "(default 1), and summarise the set");
   replay
       ->add_option("--set", f->settings,
                    "KEY=VALUE inside the individual's problem, e.g. env.servo_line=dc, "
@@ -146,6 +151,12 @@ void RegisterReplay(CLI::App& app, int& exit_code) {
     options.max_distance = f->max_distance;
     options.threads = f->threads;
     options.settings = f->settings;
+    if (!f->courses.empty()) {
+      const CourseSetResult set = ReplayCourseSet(individual, f->courses, options);
+      std::cout << (f->json ? CourseSetJson(set).dump(2) + "\n" : FormatCourseSetReport(set));
+      exit_code = 0;
+      return;
+    }
     const ReplayResult result = Replay(individual, options);
     if (f->json) {
       std::cout << ReplayJson(result).dump(2) << "\n";

@@ -1,0 +1,97 @@
+// Course sets through the real binary (replay --courses) and a random course in study view.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "env/terrain.h"
+#include "env/terrain_course.h"
+#include "study/walking/view.h"
+#include "tests/study/study_test_util.h"
+
+namespace walkopt::study_test {
+namespace {
+
+const char kLibrary[] = "configs/gaits/cmaes_library_hill_noise.yaml";
+
+TEST(CourseSetCliTest, ViewDrawsARandomCourseFromItsSeed) {
+  ViewOptions options;
+  options.runs = 1;
+  options.seed = 7;
+  options.settings = {"terrain={type: course, random: {seed: 3}}", "episode.time_limit=1"};
+  const std::vector<ViewEpisode> episodes =
+      RecordEpisodes(ViewJobs(SourcePath(kLibrary), options), options);
+  ASSERT_EQ(episodes.size(), 1u);
+  RandomCourseSpec spec;
+  spec.seed = 3;
+  TerrainSettings settings;
+  settings.type = "course";
+  settings.segments = RandomCourse(spec);
+  const Terrain terrain(settings);
+  const ViewTerrain& t = episodes[0].terrain;
+  EXPECT_EQ(t.type, "course");
+  ASSERT_EQ(t.profile.size(), settings.segments.size() + 1);
+  for (size_t i = 0; i < t.profile.size(); ++i) {
+    EXPECT_DOUBLE_EQ(t.profile[i][0], terrain.vertices()[i][0]);
+    EXPECT_DOUBLE_EQ(t.profile[i][1], terrain.vertices()[i][1]);
+  }
+}
+
+TEST(CourseSetCliTest, ReplayOverASetSummarisesEveryCourseAndWhereRunsEnded) {
+  // 2 s per run: every run ends on the flat start by the time limit, so the ends table is full.
+  const std::string base = "replay " + Quote(SourcePath(kLibrary)) +
+                           " --courses named --runs 2 --seed 9 --set episode.time_limit=2";
+  const CliResult one = RunStudyCli(base + " --json");
+  ASSERT_EQ(one.code, 0) << one.err;
+  const nlohmann::json j = nlohmann::json::parse(one.out);
+  EXPECT_EQ(j["set"], "named");
+  EXPECT_EQ(j["runs"], 8);
+  EXPECT_EQ(j["completed"], 0);
+  ASSERT_EQ(j["courses"].size(), 4u);
+  EXPECT_EQ(j["courses"][3]["name"], "rolling");
+  int ends = 0;
+  for (const auto& [metre, n] : j["ends_by_metre"].items()) ends += n.get<int>();
+  EXPECT_EQ(ends, 8);
+  EXPECT_EQ(j["ends_by_face"]["flat start"], 8);
+  // The robot walked: each run got somewhere along its course.
+  for (const auto& c : j["courses"]) {
+    for (const auto& run : c["runs"]) EXPECT_GT(run["along"].get<double>(), 0.1);
+  }
+  // Runs in parallel give the same numbers.
+  const CliResult two = RunStudyCli(base + " --json --threads 2");
+  ASSERT_EQ(two.code, 0) << two.err;
+  EXPECT_EQ(one.out, two.out);
+  const CliResult table = RunStudyCli(base);
+  ASSERT_EQ(table.code, 0) << table.err;
+  EXPECT_NE(table.out.find("course set named: 4 courses, 2 run(s) each"), std::string::npos)
+      << table.out;
+  EXPECT_NE(table.out.find("completed 0/8 runs"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("| flat start | 8 |"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("| 2 time on flat start at "), std::string::npos) << table.out;
+}
+
+TEST(CourseSetCliTest, BadSetsAndEnginesAreOneLineAndExit2) {
+  for (const auto& [flags, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--courses random10",
+            "--courses: unknown course set 'random10'; sets: random100, named"},
+           // The library's own problem is a course: MuJoCo refuses it where it is read.
+           {"--courses named --set env.engine=mujoco",
+            "problem.terrain.type: a course needs engine simbody or bullet"},
+           {"--set " + Quote("terrain={type: course, random: {seed: 3, lenght: 4}}"),
+            "terrain.random.lenght: unknown key (did you mean 'length'?)"}}) {
+    const CliResult r = RunStudyCli("replay " + Quote(SourcePath(kLibrary)) + " " + flags);
+    EXPECT_EQ(r.code, 2) << flags;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  // A flat gait on MuJoCo is refused by --courses itself.
+  const CliResult r =
+      RunStudyCli("replay " + Quote(SourcePath("configs/gaits/cmaes_flat_coupled_many.yaml")) +
+                  " --courses named --set env.engine=mujoco");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--courses: a course needs engine simbody or bullet, not mujoco"),
+            std::string::npos)
+      << r.err;
+}
+
+}  // namespace
+}  // namespace walkopt::study_test
