@@ -45,8 +45,8 @@ double SmoothStep(double u) {
 const std::vector<std::pair<std::string, double>>& GaitLibrary::SwitchDefaults() {
   // 2.5 and 1.5 degrees: between flat ground and a 5 degree slope, with hysteresis.
   static const std::vector<std::pair<std::string, double>> defaults = {
-      {"Su", 0.044}, {"Sd", 0.044}, {"Sf", 0.026}, {"Sb", 0.25},
-      {"Sc", 2},     {"Zf", 0.0},   {"Zu", 0.0},   {"Zd", 0.0}};
+      {"Su", 0.044}, {"Sd", 0.044}, {"Sf", 0.026}, {"Sb", 0.25}, {"Sc", 2},  {"Zf", 0.0},
+      {"Zu", 0.0},   {"Zd", 0.0},   {"St", 0.0},   {"Sl", 0.0},  {"Ss", 1.0}};
   return defaults;
 }
 
@@ -68,15 +68,19 @@ GaitLibrary::GaitLibrary(const std::map<std::string, double>& genes, double cont
       blend_s_(GeneOr(genes, "Sb")),
       confirm_cycles_(static_cast<int>(std::lround(GeneOr(genes, "Sc")))),
       flat_reading_{GeneOr(genes, "Zf"), GeneOr(genes, "Zu"), GeneOr(genes, "Zd")},
-      tick_s_(control_tick_s) {
+      tick_s_(control_tick_s),
+      trend_(GeneOr(genes, "St")),
+      leave_cycles_(static_cast<int>(std::lround(GeneOr(genes, "Sl")))),
+      settle_cycles_(static_cast<int>(std::lround(GeneOr(genes, "Ss")))) {
   for (int t = 0; t < 3; ++t) {
     const std::map<std::string, double> own = GaitGenes(genes, kPrefixes[t]);
     if (t == kFlat || !own.empty()) gaits_[t] = std::make_unique<SinusoidGait>(own, tick_s_);
   }
-  for (double v :
-       {up_threshold_, down_threshold_, flat_threshold_, blend_s_, GeneOr(genes, "Sc")}) {
+  for (double v : {up_threshold_, down_threshold_, flat_threshold_, blend_s_, GeneOr(genes, "Sc"),
+                   trend_, GeneOr(genes, "Sl"), GeneOr(genes, "Ss")}) {
     if (!std::isfinite(v) || v < 0) {
-      throw std::invalid_argument("gait library: genes Su, Sd, Sf, Sb, Sc must be finite and >= 0");
+      throw std::invalid_argument(
+          "gait library: genes Su, Sd, Sf, Sb, Sc, St, Sl, Ss must be finite and >= 0");
     }
   }
   for (double z : flat_reading_) {
@@ -86,9 +90,12 @@ GaitLibrary::GaitLibrary(const std::map<std::string, double>& genes, double cont
 }
 
 void GaitLibrary::EndCycle() {
+  const double last = slope_estimate_;
   if (slope_count_ > 0) {
     slope_estimate_ = slope_sum_ / slope_count_ - flat_reading_[active_];
   }
+  // The slope a cycle ahead, extrapolated from the last two cycles (St = 0: this cycle's).
+  const double ahead = slope_estimate_ + trend_ * (slope_estimate_ - last);
   slope_sum_ = 0;
   slope_count_ = 0;
   ++cycles_;
@@ -99,20 +106,21 @@ void GaitLibrary::EndCycle() {
     pending_count_ = 0;
     return;
   }
-  const int want = Decide(slope_estimate_);
+  const int want = Decide(ahead);
   if (want == active_) {
     pending_count_ = 0;
     return;
   }
   pending_count_ = want == pending_ ? pending_count_ + 1 : 1;
   pending_ = want;
-  if (pending_count_ < std::max(1, confirm_cycles_)) return;
+  const int confirm = active_ != kFlat && leave_cycles_ > 0 ? leave_cycles_ : confirm_cycles_;
+  if (pending_count_ < std::max(1, confirm)) return;
   switches_.push_back({tick_ * tick_s_, active_, want, slope_estimate_});
   previous_ = active_;
   active_ = want;
   blend_left_ = blend_s_;
   pending_count_ = 0;
-  settle_ = 1;
+  settle_ = settle_cycles_;
   gaits_[active_]->StartSteady();
 }
 

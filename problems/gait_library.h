@@ -30,12 +30,16 @@ struct GaitSenses {
 //   Sb:     the blend time (s) from the old gait's targets to the new one's;
 //   Sc:     the cycles in a row a sensed terrain must persist before the switch (rounded);
 //   Zf, Zu, Zd: what the flat, up and down gaits read on flat ground (rad; each gait's feet
-//           roll through a step differently), subtracted from their readings.
+//           roll through a step differently), subtracted from their readings;
+//   St:     the slope ahead: the decision reads this cycle's slope plus St times its change
+//           from the last cycle's (default 0), so a reading falling at a crest acts sooner;
+//   Sl:     the cycles in a row to confirm leaving a slope gait (0, the default: Sc);
+//   Ss:     the cycle ends not read after a blend (default 1).
 // The sensed slope is the stance foot's pitch, negated (a foot flat on an uphill points its
 // toes up), averaged over the active gait's last cycle. It is read, and a switch made, only
 // when that gait ends a cycle; the new gait starts at its own cycle start at full amplitude and
 // its targets are blended in over Sb while the old gait runs on. The cycle of a blend and the
-// one after it are not read (the robot is between two gaits).
+// Ss after it are not read (the robot is between two gaits).
 class GaitLibrary {
  public:
   enum Terrain { kFlat = 0, kUp = 1, kDown = 2 };
@@ -69,6 +73,8 @@ class GaitLibrary {
   int confirm_cycles_;
   double flat_reading_[3];
   double tick_s_;
+  double trend_;
+  int leave_cycles_, settle_cycles_;
   int active_ = kFlat;
   int pending_ = -1;  // the terrain sensed at the last cycle end, if not the active one's
   int pending_count_ = 0;
