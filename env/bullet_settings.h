@@ -5,9 +5,9 @@
 // (docs/engines.md, "Bullet, driven as V-REP drove it"). No Bullet header here: EnvConfig holds
 // these numbers and only env/bullet/*.cc sees Bullet.
 
-namespace walkopt {
+#include "env/settings_table.h"
 
-class ConfigReader;
+namespace walkopt {
 
 struct BulletSettings {
   // s; 0: 0.005, one Bullet step per V-REP dynamics pass (the preset's 5 ms), when every servo
@@ -29,10 +29,24 @@ struct BulletSettings {
   double joint_stop_erp = 0.2;     // V-REP's per-joint stop ERP (the limit rows)
   double floor_restitution = 0.5;  // the floor tiles'; the robot's is 0 (their product counts)
   bool self_collision = false;     // V-REP's NAO: links do not collide with each other
-};
 
-// Reads `bullet` (a child of env); throws ConfigError naming the key.
-BulletSettings ParseBulletSettings(const ConfigReader& bullet);
+  // env.bullet, each value bounded here so a bad one is refused naming its key.
+  template <class S, class V>
+  static void Fields(S& b, V& v) {
+    v.Number("step", b.step, Bound::In(1e-4, 0.025).OrZero().Unit("s").Note("(0: by servo law)"));
+    v.Integer("iterations", b.iterations, 1, 10000);
+    v.Flag("split_impulse", b.split_impulse);
+    v.Number("split_impulse_threshold", b.split_impulse_threshold,
+             Bound::In(-0.1, 0).Unit("m").Note("(a penetration)"));
+    v.Number("contact_erp", b.contact_erp, Bound::In(0, 1));
+    v.Number("deep_contact_erp", b.deep_contact_erp,
+             Bound::In(0, 1).Note("(0: contact_erp at any depth)"));
+    v.Number("margin", b.margin, Bound::AboveTo(0, 0.05).Unit("m"));
+    v.Number("joint_stop_erp", b.joint_stop_erp, Bound::AboveTo(0, 1));
+    v.Number("floor_restitution", b.floor_restitution, Bound::In(0, 1));
+    v.Flag("self_collision", b.self_collision);
+  }
+};
 
 }  // namespace walkopt
 

@@ -1,6 +1,7 @@
 #include "env/env_config.h"
 
 #include <algorithm>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "base/data_dir.h"
@@ -34,157 +35,22 @@ ServoSettings DefaultServo(const std::string& joint) {
   return {20.0, 0.03, 2.477, 6.469};  // type 3 x 173.22: HeadPitch, ShoulderRoll, ElbowRoll
 }
 
-void ParseServo(const ConfigReader& r, ServoSettings& s) {
-  if (r.Has("law")) {
-    const std::string law = r.GetString("law", "position");
-    try {
-      s.law = ParseServoLaw(law);
-    } catch (const std::invalid_argument&) {
-      r.Fail("law", "must be position or velocity, got '" + law + "'");
-    }
-  }
-  s.kp = r.GetDouble("kp", s.kp);
-  s.kd = r.GetDouble("kd", s.kd);
-  s.max_torque = r.GetDouble("max_torque", s.max_torque);
-  s.no_load_speed = r.GetDouble("no_load_speed", s.no_load_speed);
-  s.speed_gain = r.GetDouble("speed_gain", s.speed_gain);
-  s.max_speed = r.GetDouble("max_speed", s.max_speed);
-  if (!(s.kp >= 0)) r.Fail("kp", "must be >= 0");
-  if (!(s.kd >= 0)) r.Fail("kd", "must be >= 0");
-  if (!(s.max_torque > 0)) r.Fail("max_torque", "must be > 0");
-  if (s.law == ServoLaw::kPosition && !(s.no_load_speed > 0)) {
-    r.Fail("no_load_speed", "must be > 0");
-  }
-  if (s.law == ServoLaw::kVelocity) {
-    if (!(s.speed_gain > 0)) r.Fail("speed_gain", "must be > 0 for a velocity servo");
-    if (!(s.max_speed > 0)) r.Fail("max_speed", "must be > 0 for a velocity servo");
-  }
-  r.CheckNoUnknownKeys();
-}
-
-void ParseServoKeys(const ConfigReader& r, EnvConfig& c) {
-  if (r.Has("servo")) {
-    ConfigReader servo = r.Child("servo");
-    for (const auto& joint : servo.Keys()) {
-      ServoSettings s = c.ServoFor(joint);
-      ParseServo(servo.Child(joint), s);
-      c.servo[joint] = s;
-    }
-  }
-  c.servo_kp_scale = r.GetDouble("servo_kp_scale", c.servo_kp_scale);
-  if (c.servo_kp_scale <= 0) r.Fail("servo_kp_scale", "must be > 0");
-  if (r.Has("servo_line")) {
-    const std::string line = r.GetString("servo_line", "cutoff");
-    try {
-      c.servo_line = ParseServoLine(line);
-    } catch (const std::invalid_argument&) {
-      r.Fail("servo_line", "must be cutoff or dc, got '" + line + "'");
-    }
-  }
-  if (r.Has("servo_solve")) {
-    const std::string solve = r.GetString("servo_solve", "diagonal");
-    try {
-      c.servo_solve = ParseServoSolve(solve);
-    } catch (const std::invalid_argument&) {
-      r.Fail("servo_solve", "must be diagonal or coupled, got '" + solve + "'");
-    }
+// env.servo: per joint, over the joint's default servo.
+void ReadServos(const ConfigReader& env, EnvConfig& c) {
+  if (!env.Has("servo")) return env.Allow("servo");
+  const ConfigReader servo = env.Child("servo");
+  for (const auto& joint : servo.Keys()) {
+    ServoSettings s = DefaultServo(joint);
+    SettingsReader::Read(servo.Child(joint), s);
+    c.servo[joint] = s;
   }
 }
 
-void ParseContact(const ConfigReader& k, ContactSettings& s) {
-  s.stiffness = k.GetDouble("stiffness", s.stiffness);
-  s.damping = k.GetDouble("damping", s.damping);
-  s.mu_static = k.GetDouble("mu_static", s.mu_static);
-  s.mu_dynamic = k.GetDouble("mu_dynamic", s.mu_dynamic);
-  s.transition_velocity = k.GetDouble("transition_velocity", s.transition_velocity);
-  s.friction_model = k.GetString("friction_model", s.friction_model);
-  s.tangential_stiffness = k.GetDouble("tangential_stiffness", s.tangential_stiffness);
-  s.tangential_damping = k.GetDouble("tangential_damping", s.tangential_damping);
-  if (s.friction_model != "anchor" && s.friction_model != "regularized") {
-    k.Fail("friction_model", "must be anchor or regularized");
-  }
-  if (s.tangential_stiffness <= 0) k.Fail("tangential_stiffness", "must be > 0");
-  if (s.tangential_damping < 0) k.Fail("tangential_damping", "must be >= 0");
-  if (s.stiffness <= 0) k.Fail("stiffness", "must be > 0");
-  if (s.damping < 0) k.Fail("damping", "must be >= 0");
-  if (s.mu_static < 0) k.Fail("mu_static", "must be >= 0");
-  if (s.mu_dynamic < 0 || s.mu_dynamic > s.mu_static) {
-    k.Fail("mu_dynamic", "must be in [0, mu_static]");
-  }
-  if (s.transition_velocity <= 0) k.Fail("transition_velocity", "must be > 0");
-  k.CheckNoUnknownKeys();
-}
-
-void ParseIntegrator(const ConfigReader& k, IntegratorSettings& s) {
-  s.method = k.GetString("method", s.method);
-  s.step = k.GetDouble("step", s.step);
-  const std::vector<std::string> methods = {"semi_implicit_euler",
-                                            "semi_explicit_euler",
-                                            "semi_explicit_euler2",
-                                            "explicit_euler",
-                                            "rk2",
-                                            "rk3",
-                                            "rkm"};
-  if (std::find(methods.begin(), methods.end(), s.method) == methods.end()) {
-    const std::string suggestion = SuggestKey(s.method, methods);
-    k.Fail("method", "unknown integrator '" + s.method + "'" +
-                         (suggestion.empty() ? "" : " (did you mean '" + suggestion + "'?)"));
-  }
-  if (s.step <= 0 || s.step > 0.01) k.Fail("step", "must be in (0, 0.01] s");
-  k.CheckNoUnknownKeys();
-}
-
-// The combinations of engine, stepper and servo solve that exist.
-void CheckSolverCombination(const ConfigReader& r, EnvConfig& c) {
-  // The coupled solve lives in walkopt's stepper: Simbody's integrators get the diagonal one
-  // unless the config asks for coupled, which is then an error.
-  if (!r.Has("servo_solve") && c.integrator.method != "semi_implicit_euler") {
-    c.servo_solve = ServoSolve::kDiagonal;
-  }
-  if (c.servo_solve == ServoSolve::kCoupled && c.integrator.method != "semi_implicit_euler") {
-    r.Fail("servo_solve",
-           "coupled needs integrator.method semi_implicit_euler (walkopt's own "
-           "stepper), got '" +
-               c.integrator.method + "'");
-  }
-  // MuJoCo steps with its own semi-implicit Euler and gets the servo torques from the coupled
-  // solve only: the other combinations have no MuJoCo counterpart.
-  if (c.engine == "mujoco" && c.integrator.method != "semi_implicit_euler") {
-    r.Child("integrator")
-        .Fail("method",
-              "engine mujoco needs semi_implicit_euler, got '" + c.integrator.method + "'");
-  }
-  if (c.engine == "mujoco" && c.servo_solve != ServoSolve::kCoupled) {
-    r.Fail("servo_solve", "engine mujoco needs servo_solve coupled");
-  }
-  for (const auto& [joint, servo] : c.servo) {
-    if (servo.law == ServoLaw::kVelocity && c.servo_solve != ServoSolve::kCoupled) {
-      r.Child("servo").Child(joint).Fail("law", "velocity needs servo_solve coupled");
-    }
-  }
-}
-
-void ParseEnvKeys(const ConfigReader& r, EnvConfig& c) {
-  c.profile = ParseRobotProfile(r);
-  RejectProfileOverrides(r, c.profile);
-  c.engine = r.GetString("engine", c.engine);
-  if (c.engine != "simbody" && c.engine != "mujoco" && c.engine != "bullet") {
-    r.Fail("engine", "must be simbody, mujoco or bullet, got '" + c.engine + "'");
-  }
-  c.urdf = r.GetString("urdf", c.urdf);
-  c.actuated = r.GetStringList("actuated", c.actuated);
-  if (r.Has("initial_pose")) {
-    ConfigReader pose = r.Child("initial_pose");
-    c.initial_pose.clear();
-    for (const auto& key : pose.Keys()) c.initial_pose[key] = pose.GetDouble(key, 0);
-  }
-  ParseServoKeys(r, c);
-  c.gravity = r.GetDouble("gravity", c.gravity);
-  if (r.Has("contact")) ParseContact(r.Child("contact"), c.contact);
-  if (r.Has("integrator")) ParseIntegrator(r.Child("integrator"), c.integrator);
-  if (r.Has("mujoco")) c.mujoco = ParseMujocoSettings(r.Child("mujoco"), c.integrator.step);
-  if (r.Has("bullet")) c.bullet = ParseBulletSettings(r.Child("bullet"));
-  CheckSolverCombination(r, c);
+void ReadInitialPose(const ConfigReader& env, EnvConfig& c) {
+  if (!env.Has("initial_pose")) return env.Allow("initial_pose");
+  const ConfigReader pose = env.Child("initial_pose");
+  c.initial_pose.clear();
+  for (const auto& key : pose.Keys()) c.initial_pose[key] = pose.GetDouble(key, 0);
 }
 
 // Course segments are at least this long, so a contact sphere near a kink only ever meets
@@ -261,56 +127,37 @@ void ParseTerrain(const ConfigReader& k, TerrainSettings& t) {
   k.CheckNoUnknownKeys();
 }
 
-// MuJoCo's terrain is planes (env/mujoco/mujoco_model.cc): their union is the uphill ramp's solid,
-// not a downhill or a course's.
-void CheckTerrainEngine(const ConfigReader& k, const EnvConfig& c) {
-  if (c.engine != "mujoco") return;
-  if (c.terrain.type == "course") k.Fail("type", "a course needs engine simbody");
-  if (c.terrain.type == "ramp" && c.terrain.ramp_angle_deg < 0) {
-    k.Fail("ramp_angle_deg", "a downhill ramp needs engine simbody");
-  }
+// Names a failure of CheckEnvCombination by the reader of its section.
+[[noreturn]] void FailCombination(const SettingFailure& f, const ConfigReader& env,
+                                  const ConfigReader& terrain) {
+  const size_t dot = f.key.find('.');
+  const std::string section = f.key.substr(0, dot);
+  (section == "terrain" ? terrain : env).Fail(f.key.substr(dot + 1), f.what);
 }
 
-void ParseEpisode(const ConfigReader& k, EpisodeSettings& e) {
-  e.control_tick = k.GetDouble("control_tick", e.control_tick);
-  e.time_limit = k.GetDouble("time_limit", e.time_limit);
-  e.fall_drop = k.GetDouble("fall_drop", e.fall_drop);
-  e.ramp_max_drift = k.GetDouble("ramp_max_drift", e.ramp_max_drift);
-  e.ramp_backwards = k.GetDouble("ramp_backwards", e.ramp_backwards);
-  e.max_distance = k.GetDouble("max_distance", e.max_distance);
-  e.ramp_backwards_rule = k.GetString("ramp_backwards_rule", e.ramp_backwards_rule);
-  if (e.ramp_backwards_rule != "anywhere" && e.ramp_backwards_rule != "on_ramp" &&
-      e.ramp_backwards_rule != "off") {
-    k.Fail("ramp_backwards_rule",
-           "must be anywhere, on_ramp or off, got '" + e.ramp_backwards_rule + "'");
+// Every env setting, read once: the profile first (so what it fixes is refused by the key the
+// user wrote), then env's table, its servo and pose maps, the terrain, episode and noise
+// sections, what the profile fixes, and the conditions across them.
+EnvConfig ParseSections(const ConfigReader& env, const ConfigReader& terrain,
+                        const ConfigReader& episode, const ConfigReader& noise) {
+  EnvConfig c;
+  c.profile = ParseRobotProfile(env);
+  RejectProfileOverrides(env, episode, c.profile);
+  SettingsReader::ReadFields(env, c);
+  // The coupled solve lives in walkopt's stepper: Simbody's integrators get the diagonal one
+  // unless the config asks for coupled, which is then an error (CheckEnvCombination).
+  if (!env.Has("servo_solve") && c.integrator.method != "semi_implicit_euler") {
+    c.servo_solve = ServoSolve::kDiagonal;
   }
-  if (!(e.ramp_backwards > 0)) k.Fail("ramp_backwards", "must be > 0");
-  if (!(e.ramp_max_drift > 0)) k.Fail("ramp_max_drift", "must be > 0");
-  e.settle_time = k.GetDouble("settle_time", e.settle_time);
-  e.start_pose = k.GetString("start_pose", e.start_pose);
-  if (e.start_pose != "initial" && e.start_pose != "gait") {
-    k.Fail("start_pose", "must be initial or gait, got '" + e.start_pose + "'");
-  }
-  if (e.control_tick < 0.001 || e.control_tick > 0.2) {
-    k.Fail("control_tick", "must be in [0.001, 0.2] s");
-  }
-  if (e.time_limit < 0) k.Fail("time_limit", "must be >= 0 s (0 = no time limit)");
-  if (e.fall_drop <= 0) k.Fail("fall_drop", "must be > 0");
-  if (e.settle_time < 0) k.Fail("settle_time", "must be >= 0");
-  if (e.max_distance < 0) k.Fail("max_distance", "must be >= 0");
-  k.CheckNoUnknownKeys();
-}
-
-void ParseNoise(const ConfigReader& k, NoiseSettings& n) {
-  n.initial_joint_stddev = k.GetDouble("initial_joint_stddev", n.initial_joint_stddev);
-  n.target_stddev = k.GetDouble("target_stddev", n.target_stddev);
-  n.friction_rel_stddev = k.GetDouble("friction_rel_stddev", n.friction_rel_stddev);
-  n.push_stddev = k.GetDouble("push_stddev", n.push_stddev);
-  for (const char* key :
-       {"initial_joint_stddev", "target_stddev", "friction_rel_stddev", "push_stddev"}) {
-    if (k.GetDouble(key, 0) < 0) k.Fail(key, "must be >= 0");
-  }
-  k.CheckNoUnknownKeys();
+  ReadServos(env, c);
+  ReadInitialPose(env, c);
+  ParseTerrain(terrain, c.terrain);
+  SettingsReader::Read(episode, c.episode);
+  SettingsReader::Read(noise, c.noise);
+  ApplyRobotProfile(c);
+  const SettingFailure f = CheckEnvCombination(c);
+  if (f.failed()) FailCombination(f, env, terrain);
+  return c;
 }
 
 }  // namespace
@@ -355,32 +202,101 @@ ServoSettings EnvConfig::ServoFor(const std::string& joint) const {
   return s;
 }
 
-EnvConfig ParseEnvConfig(const ConfigReader& env) {
-  EnvConfig c;
-  ParseEnvKeys(env, c);
-  if (env.Has("terrain")) {
-    ParseTerrain(env.Child("terrain"), c.terrain);
-    CheckTerrainEngine(env.Child("terrain"), c);
+SettingFailure CheckEnvCombination(const EnvConfig& c) {
+  SettingsCheck v;
+  const bool own_stepper = c.integrator.method == "semi_implicit_euler";
+  const bool coupled = c.servo_solve == ServoSolve::kCoupled;
+  v.Require(!coupled || own_stepper, "env.servo_solve",
+            "coupled needs integrator.method semi_implicit_euler (walkopt's own stepper), got '" +
+                c.integrator.method + "'");
+  // MuJoCo steps with its own semi-implicit Euler and gets the servo torques from the coupled
+  // solve only: the other combinations have no MuJoCo counterpart.
+  const bool mujoco = c.engine == "mujoco";
+  v.Require(!mujoco || own_stepper, "env.integrator.method",
+            "engine mujoco needs semi_implicit_euler, got '" + c.integrator.method + "'");
+  v.Require(!mujoco || coupled, "env.servo_solve", "engine mujoco needs servo_solve coupled");
+  for (const auto& [joint, servo] : c.servo) {
+    v.Require(servo.law != ServoLaw::kVelocity || coupled, "env.servo." + joint + ".law",
+              "velocity needs servo_solve coupled");
   }
-  const ConfigReader episode = env.Child("episode");
-  ParseEpisode(episode, c.episode);
-  if (env.Has("noise")) ParseNoise(env.Child("noise"), c.noise);
-  ApplyRobotProfile(env, episode, c);
+  // MuJoCo's terrain is planes (env/mujoco/mujoco_model.cc): their union is the uphill ramp's
+  // solid, not a downhill or a course's.
+  v.Require(!mujoco || c.terrain.type != "course", "terrain.type",
+            "a course needs engine simbody");
+  v.Require(!mujoco || c.terrain.type != "ramp" || c.terrain.ramp_angle_deg >= 0,
+            "terrain.ramp_angle_deg", "a downhill ramp needs engine simbody");
+  v.Require(!c.profile.is_vrep() || (coupled && own_stepper),
+            own_stepper ? "env.servo_solve" : "env.integrator.method",
+            "env.profile vrep_nao needs servo_solve coupled and integrator.method "
+            "semi_implicit_euler (its velocity servos are solved there)");
+  // MuJoCo raises a time constant under two steps to two steps without a word.
+  const double step = c.integrator.step;
+  const std::vector<double>& solref = c.mujoco.solref;
+  v.Require(solref.size() != 2 || !(solref[0] > 0) || solref[0] >= 2 * step, "env.mujoco.solref[0]",
+            "time constant must be >= 2 steps (" + std::to_string(2 * step) + " s)");
+  return v.failure();
+}
+
+template <class Node>
+Node EnvSettingsTable(const EnvConfig& c) {
+  Node out = SettingsWriter<Node>::Write(c);
+  Node profile;
+  if (c.profile.is_vrep()) profile = SettingsWriter<Node>::Write(c.profile.vrep);
+  profile["name"] = c.profile.name;
+  out["profile"] = profile;
+  Node servo;
+  for (const std::string& joint : c.actuated) {
+    servo[joint] = SettingsWriter<Node>::Write(c.ServoFor(joint));
+  }
+  out["servo"] = servo;
+  Node pose;
+  for (const auto& [joint, angle] : c.initial_pose) pose[joint] = angle;
+  out["initial_pose"] = pose;
+  Node terrain;
+  terrain["type"] = c.terrain.type;
+  if (c.terrain.type == "course") {
+    Node segments;
+    for (const TerrainSegment& s : c.terrain.segments) {
+      Node segment;
+      segment["length"] = s.length;
+      segment["angle_deg"] = s.angle_deg;
+      segments.push_back(segment);
+    }
+    terrain["segments"] = segments;
+  } else {
+    terrain["ramp_angle_deg"] = c.terrain.ramp_angle_deg;
+    terrain["ramp_start_x"] = c.terrain.ramp_start_x;
+  }
+  out["terrain"] = terrain;
+  out["episode"] = SettingsWriter<Node>::Write(c.episode);
+  out["noise"] = SettingsWriter<Node>::Write(c.noise);
+  return out;
+}
+
+template nlohmann::json EnvSettingsTable<nlohmann::json>(const EnvConfig&);
+template YAML::Node EnvSettingsTable<YAML::Node>(const EnvConfig&);
+
+YAML::Node WriteEnvConfig(const EnvConfig& c) {
+  YAML::Node env = EnvSettingsTable<YAML::Node>(c);
+  if (c.profile.is_vrep()) {
+    for (const auto& [section, key] : ProfileFixedKeys()) {
+      (std::string(section) == "env" ? env : env[section]).remove(key);
+    }
+  }
+  return env;
+}
+
+EnvConfig ParseEnvConfig(const ConfigReader& env) {
+  EnvConfig c = ParseSections(env, env.Child("terrain"), env.Child("episode"), env.Child("noise"));
   env.CheckNoUnknownKeys();
   return c;
 }
 
 EnvConfig ParseEnvConfigSections(const ConfigReader& problem) {
-  EnvConfig c;
-  ConfigReader env = problem.Child("env");
-  ParseEnvKeys(env, c);
+  const ConfigReader env = problem.Child("env");
+  EnvConfig c = ParseSections(env, problem.Child("terrain"), problem.Child("episode"),
+                              problem.Child("noise"));
   env.CheckNoUnknownKeys();
-  ParseTerrain(problem.Child("terrain"), c.terrain);
-  CheckTerrainEngine(problem.Child("terrain"), c);
-  const ConfigReader episode = problem.Child("episode");
-  ParseEpisode(episode, c.episode);
-  ParseNoise(problem.Child("noise"), c.noise);
-  ApplyRobotProfile(env, episode, c);
   return c;
 }
 

@@ -8,6 +8,7 @@
 #include "base/config_reader.h"
 #include "env/bullet_settings.h"
 #include "env/robot_profile.h"
+#include "env/settings_table.h"
 
 namespace walkopt {
 
@@ -60,6 +61,23 @@ struct ServoSettings {
   ServoLaw law = ServoLaw::kPosition;
   double speed_gain = 0;  // 1/s, velocity law: V-REP's P over its dynamics step
   double max_speed = 0;   // rad/s, velocity law: the commanded speed's cap
+
+  // env.servo.<joint>: the table of docs/environment.md (env/settings_table.h). `line` is
+  // env.servo_line's, for every joint.
+  template <class S, class V>
+  static void Fields(S& s, V& v) {
+    v.OneOf("law", s.law, {{"position", ServoLaw::kPosition}, {"velocity", ServoLaw::kVelocity}});
+    v.Number("kp", s.kp, Bound::AtLeast(0));
+    v.Number("kd", s.kd, Bound::AtLeast(0));
+    v.Number("max_torque", s.max_torque, Bound::Above(0));
+    v.Number("no_load_speed", s.no_load_speed, Bound::Any());
+    v.Number("speed_gain", s.speed_gain, Bound::Any());
+    v.Number("max_speed", s.max_speed, Bound::Any());
+    const bool velocity = s.law == ServoLaw::kVelocity;
+    v.Require(velocity || s.no_load_speed > 0, "no_load_speed", "must be > 0");
+    v.Require(!velocity || s.speed_gain > 0, "speed_gain", "must be > 0 for a velocity servo");
+    v.Require(!velocity || s.max_speed > 0, "max_speed", "must be > 0 for a velocity servo");
+  }
 };
 
 struct ContactSettings {
@@ -80,6 +98,21 @@ struct ContactSettings {
   double tangential_stiffness = 5.0e3;  // N/m per sphere (anchor model)
   double tangential_damping = 5.0;      // N s/m per sphere (anchor model)
   double transition_velocity = 0.05;    // m/s (regularized model)
+
+  template <class S, class V>
+  static void Fields(S& s, V& v) {
+    v.Number("stiffness", s.stiffness, Bound::Above(0));
+    v.Number("damping", s.damping, Bound::AtLeast(0));
+    v.Number("mu_static", s.mu_static, Bound::AtLeast(0));
+    v.Number("mu_dynamic", s.mu_dynamic, Bound::Any());
+    v.Require(s.mu_dynamic >= 0 && s.mu_dynamic <= s.mu_static, "mu_dynamic",
+              "must be in [0, mu_static]");
+    v.OneOf("friction_model", s.friction_model,
+            {{"anchor", std::string("anchor")}, {"regularized", std::string("regularized")}});
+    v.Number("tangential_stiffness", s.tangential_stiffness, Bound::Above(0));
+    v.Number("tangential_damping", s.tangential_damping, Bound::AtLeast(0));
+    v.Number("transition_velocity", s.transition_velocity, Bound::Above(0));
+  }
 };
 
 // One stretch of a course: `length` m measured along its surface, rising at angle_deg along +x
@@ -123,6 +156,19 @@ struct EpisodeSettings {
   // controller (the walking problem) settles the robot in its gait's first targets instead, so
   // the episode does not start with the drop into the gait's crouch.
   std::string start_pose = "initial";
+
+  template <class S, class V>
+  static void Fields(S& e, V& v) {
+    v.Number("control_tick", e.control_tick, Bound::In(0.001, 0.2).Unit("s"));
+    v.Number("time_limit", e.time_limit, Bound::AtLeast(0).Unit("s").Note("(0 = no time limit)"));
+    v.Number("fall_drop", e.fall_drop, Bound::Above(0));
+    v.Number("ramp_max_drift", e.ramp_max_drift, Bound::Above(0));
+    v.Number("ramp_backwards", e.ramp_backwards, Bound::Above(0));
+    v.OneOf("ramp_backwards_rule", e.ramp_backwards_rule, Names({"anywhere", "on_ramp", "off"}));
+    v.Number("max_distance", e.max_distance, Bound::AtLeast(0));
+    v.Number("settle_time", e.settle_time, Bound::AtLeast(0));
+    v.OneOf("start_pose", e.start_pose, Names({"initial", "gait"}));
+  }
 };
 
 struct NoiseSettings {
@@ -134,6 +180,14 @@ struct NoiseSettings {
     return initial_joint_stddev > 0 || target_stddev > 0 || friction_rel_stddev > 0 ||
            push_stddev > 0;
   }
+
+  template <class S, class V>
+  static void Fields(S& n, V& v) {
+    v.Number("initial_joint_stddev", n.initial_joint_stddev, Bound::AtLeast(0));
+    v.Number("target_stddev", n.target_stddev, Bound::AtLeast(0));
+    v.Number("friction_rel_stddev", n.friction_rel_stddev, Bound::AtLeast(0));
+    v.Number("push_stddev", n.push_stddev, Bound::AtLeast(0));
+  }
 };
 
 struct IntegratorSettings {
@@ -144,6 +198,14 @@ struct IntegratorSettings {
   // s: with the coupled solve, 1 ms agrees with 0.25 ms on every committed gait's speed
   // (scripts/step-convergence); the diagonal 2 ms physics uses 2 ms with the diagonal solve.
   double step = 0.001;
+
+  template <class S, class V>
+  static void Fields(S& s, V& v) {
+    v.OneOf("method", s.method,
+            Names({"semi_implicit_euler", "semi_explicit_euler", "semi_explicit_euler2",
+                   "explicit_euler", "rk2", "rk3", "rkm"}));
+    v.Number("step", s.step, Bound::AboveTo(0, 0.01).Unit("s"));
+  }
 };
 
 // MuJoCo's contact solver (engine mujoco only; the Simbody engine ignores it). The defaults are
@@ -157,10 +219,35 @@ struct MujocoSettings {
   std::string cone = "pyramidal";  // pyramidal | elliptic friction cones
   double impratio = 1.0;           // friction-to-normal impedance ratio (elliptic cones)
   int noslip_iterations = 0;       // MuJoCo's post-solve that removes contact slip
+
+  // The time constant's bound (>= 2 steps) depends on integrator.step: CheckEnvCombination.
+  template <class S, class V>
+  static void Fields(S& m, V& v) {
+    v.NumberList("solref", m.solref);
+    const auto& r = m.solref;
+    v.Require(r.size() == 2, "solref",
+              "expected [timeconst, dampratio] or [-stiffness, -damping], got " +
+                  std::to_string(r.size()) + " numbers");
+    v.Require(r.size() != 2 || (r[0] > 0 && r[1] > 0) || (r[0] < 0 && r[1] <= 0), "solref",
+              "expected both > 0 ([timeconst, dampratio]) or stiffness < 0 and damping <= 0");
+    v.NumberList("solimp", m.solimp);
+    v.Complete(m.solimp, 3, {0.5, 2.0});  // MuJoCo's midpoint and power
+    const auto& i = m.solimp;
+    v.Require(i.size() == 5, "solimp",
+              "expected [dmin, dmax, width] or [dmin, dmax, width, midpoint, power]");
+    if (i.size() == 5) {
+      v.Require(i[0] > 0 && i[0] < 1, "solimp[0]", "must be in (0, 1)");
+      v.Require(i[1] > 0 && i[1] < 1, "solimp[1]", "must be in (0, 1)");
+      v.Require(i[2] >= 0, "solimp[2]", "width must be >= 0 m");
+      v.Require(i[3] > 0 && i[3] < 1, "solimp[3]", "midpoint must be in (0, 1)");
+      v.Require(i[4] >= 1, "solimp[4]", "power must be >= 1");
+    }
+    v.OneOf("cone", m.cone, Names({"pyramidal", "elliptic"}));
+    v.Number("impratio", m.impratio, Bound::In(1, 1000));
+    v.Integer("noslip_iterations", m.noslip_iterations, 0, 1000);
+  }
 };
 
-// Reads `mujoco` (a child of env); throws ConfigError naming the key.
-MujocoSettings ParseMujocoSettings(const ConfigReader& mujoco, double step);
 
 struct EnvConfig {
   // The robot: body, servos and contact (env/robot_profile.h). Settings the profile fixes are
@@ -194,7 +281,41 @@ struct EnvConfig {
   std::string ResolvedUrdf() const;
   // Servo settings of a joint: configured, else the default for its motor type.
   ServoSettings ServoFor(const std::string& joint) const;
+
+  // The scalar keys and sections of the `env:` mapping (env.profile, env.servo and
+  // env.initial_pose are maps of their own, read by ParseEnvConfig*).
+  template <class S, class V>
+  static void Fields(S& c, V& v) {
+    v.OneOf("engine", c.engine, Names({"simbody", "mujoco", "bullet"}));
+    v.Text("urdf", c.urdf);
+    v.TextList("actuated", c.actuated);
+    v.Number("servo_kp_scale", c.servo_kp_scale, Bound::Above(0));
+    v.OneOf("servo_line", c.servo_line, {{"cutoff", ServoLine::kCutoff}, {"dc", ServoLine::kDc}});
+    v.OneOf("servo_solve", c.servo_solve,
+            {{"diagonal", ServoSolve::kDiagonal}, {"coupled", ServoSolve::kCoupled}});
+    v.Number("gravity", c.gravity, Bound::Any());
+    v.Section("contact", c.contact);
+    v.Section("integrator", c.integrator);
+    v.Section("mujoco", c.mujoco);
+    v.Section("bullet", c.bullet);
+  }
 };
+
+// The conditions across settings and engines (the servo solve each engine and stepper has, the
+// terrains MuJoCo builds, what a profile needs), the first one failing by key path from the
+// problem ("env.servo_solve", "terrain.type"); checked for env.engine and, by the walking
+// problem, for each of problem.engines.
+SettingFailure CheckEnvCombination(const EnvConfig& config);
+
+// The settings as the table prints and writes them: env's keys, the profile, each actuated
+// joint's servo, the episode, the noise and the terrain's type (`study env info`; a YAML::Node
+// reads back to the same settings through ParseEnvConfig).
+template <class Node>
+Node EnvSettingsTable(const EnvConfig& c);
+
+// An `env:` mapping that ParseEnvConfig reads back to the same settings: the table without
+// what the profile fixes.
+YAML::Node WriteEnvConfig(const EnvConfig& config);
 
 // Reads the `env:` mapping (all keys optional; documented in docs/environment.md).
 EnvConfig ParseEnvConfig(const ConfigReader& env);

@@ -1,6 +1,7 @@
 #include "env/robot_profile.h"
 
-#include <sstream>
+#include <utility>
+#include <vector>
 
 #include "base/config_reader.h"
 #include "base/data_dir.h"
@@ -14,43 +15,15 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-void ParseVrepParameters(const ConfigReader& r, VrepNaoProfile& p) {
-  p.servo_gain = r.GetDouble("servo_gain", p.servo_gain);
-  p.servo_max_speed = r.GetDouble("servo_max_speed", p.servo_max_speed);
-  p.servo_max_torque = r.GetDouble("servo_max_torque", p.servo_max_torque);
-  p.head_servo_gain = r.GetDouble("head_servo_gain", p.head_servo_gain);
-  p.friction = r.GetDouble("friction", p.friction);
-  p.contact_stiffness = r.GetDouble("contact_stiffness", p.contact_stiffness);
-  p.contact_damping = r.GetDouble("contact_damping", p.contact_damping);
-  p.settle_time = r.GetDouble("settle_time", p.settle_time);
-  p.body = r.GetString("body", p.body);
-  p.clamp_targets = r.GetBool("clamp_targets", p.clamp_targets);
-  for (const char* key : {"servo_gain", "servo_max_speed", "servo_max_torque", "head_servo_gain",
-                          "contact_stiffness"}) {
-    if (!(r.GetDouble(key, 1) > 0)) r.Fail(key, "must be > 0");
-  }
-  if (!(p.friction >= 0)) r.Fail("friction", "must be >= 0");
-  if (!(p.contact_damping >= 0)) r.Fail("contact_damping", "must be >= 0");
-  if (!(p.settle_time >= 0)) r.Fail("settle_time", "must be >= 0");
-  if (p.body != "vrep" && p.body != "datasheet") {
-    r.Fail("body", "must be vrep or datasheet, got '" + p.body + "'");
-  }
-  r.CheckNoUnknownKeys();
-}
-
-// The keys of `r` the profile sets itself.
-void RejectOverridden(const ConfigReader& r, const std::vector<std::string>& keys,
-                      const std::string& profile) {
-  for (const auto& key : keys) {
-    if (r.Has(key)) {
-      r.Fail(key, "set by env.profile " + profile +
-                      "; vary the profile's own parameters instead (docs/environment.md, "
-                      "Robot profiles)");
-    }
-  }
-}
+// What env.profile vrep_nao fixes, by section of the problem ("env" or "episode") and key:
+// ApplyRobotProfile sets them, and a config may not.
+const std::vector<std::pair<const char*, const char*>> kVrepFixed = {
+    {"env", "urdf"},       {"env", "servo"},   {"env", "servo_kp_scale"},
+    {"env", "servo_line"}, {"env", "contact"}, {"episode", "settle_time"}};
 
 }  // namespace
+
+const std::vector<std::pair<const char*, const char*>>& ProfileFixedKeys() { return kVrepFixed; }
 
 RobotProfile ParseRobotProfile(const ConfigReader& env) {
   RobotProfile profile;
@@ -63,7 +36,7 @@ RobotProfile ParseRobotProfile(const ConfigReader& env) {
     profile.name = env.GetString("profile", profile.name);
   }
   if (profile.name == "vrep_nao") {
-    ParseVrepParameters(params, profile.vrep);
+    SettingsReader::Read(params, profile.vrep);
   } else if (profile.name == "datasheet") {
     params.CheckNoUnknownKeys();
   } else {
@@ -74,21 +47,22 @@ RobotProfile ParseRobotProfile(const ConfigReader& env) {
   return profile;
 }
 
-void RejectProfileOverrides(const ConfigReader& env, const RobotProfile& profile) {
+void RejectProfileOverrides(const ConfigReader& env, const ConfigReader& episode,
+                            const RobotProfile& profile) {
   if (!profile.is_vrep()) return;
-  RejectOverridden(env, {"urdf", "servo", "servo_kp_scale", "servo_line", "contact"}, "vrep_nao");
+  for (const auto& [section, key] : ProfileFixedKeys()) {
+    const ConfigReader& r = std::string(section) == "env" ? env : episode;
+    if (r.Has(key)) {
+      r.Fail(key, "set by env.profile " + profile.name +
+                      "; vary the profile's own parameters instead (docs/environment.md, "
+                      "Robot profiles)");
+    }
+  }
 }
 
-void ApplyRobotProfile(const ConfigReader& env, const ConfigReader& episode, EnvConfig& c) {
+void ApplyRobotProfile(EnvConfig& c) {
   if (!c.profile.is_vrep()) return;
   const VrepNaoProfile& p = c.profile.vrep;
-  RejectProfileOverrides(env, c.profile);
-  RejectOverridden(episode, {"settle_time"}, "vrep_nao");
-  if (c.servo_solve != ServoSolve::kCoupled || c.integrator.method != "semi_implicit_euler") {
-    env.Fail(env.Has("servo_solve") ? "servo_solve" : "integrator.method",
-             "env.profile vrep_nao needs servo_solve coupled and integrator.method "
-             "semi_implicit_euler (its velocity servos are solved there)");
-  }
   if (p.body == "vrep") c.urdf = DataPath("env/models/nao_h25_vrep.urdf");
   c.contact.stiffness = p.contact_stiffness;
   c.contact.damping = p.contact_damping;
@@ -112,23 +86,14 @@ ServoSettings VrepServo(const VrepNaoProfile& p, const std::string& joint) {
 
 std::string DescribeProfile(const RobotProfile& profile) {
   if (!profile.is_vrep()) return profile.name;
-  const VrepNaoProfile facts;
-  const VrepNaoProfile& p = profile.vrep;
-  std::ostringstream out;
-  auto add = [&](const char* key, double value, double fact) {
-    if (value != fact) out << (out.tellp() > 0 ? ", " : "") << key << "=" << value;
-  };
-  add("servo_gain", p.servo_gain, facts.servo_gain);
-  add("servo_max_speed", p.servo_max_speed, facts.servo_max_speed);
-  add("servo_max_torque", p.servo_max_torque, facts.servo_max_torque);
-  add("head_servo_gain", p.head_servo_gain, facts.head_servo_gain);
-  add("friction", p.friction, facts.friction);
-  add("contact_stiffness", p.contact_stiffness, facts.contact_stiffness);
-  add("contact_damping", p.contact_damping, facts.contact_damping);
-  add("settle_time", p.settle_time, facts.settle_time);
-  if (p.clamp_targets) out << (out.tellp() > 0 ? ", " : "") << "clamp_targets=true";
-  if (p.body != facts.body) out << (out.tellp() > 0 ? ", " : "") << "body=" << p.body;
-  return out.tellp() > 0 ? profile.name + " (" + out.str() + ")" : profile.name;
+  const auto facts = SettingsText::Of(VrepNaoProfile());
+  const auto values = SettingsText::Of(profile.vrep);
+  std::string changed;
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (values[i] == facts[i]) continue;
+    changed += (changed.empty() ? "" : ", ") + values[i].first + "=" + values[i].second;
+  }
+  return changed.empty() ? profile.name : profile.name + " (" + changed + ")";
 }
 
 }  // namespace walkopt

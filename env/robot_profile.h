@@ -2,7 +2,10 @@
 #define WALKOPT_ENV_ROBOT_PROFILE_H_
 
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "env/settings_table.h"
 
 namespace walkopt {
 
@@ -39,6 +42,21 @@ struct VrepNaoProfile {
   // 3.91 rad); the joint limit stops the joint. true: targets clamped to the range first, as
   // the datasheet robot's are.
   bool clamp_targets = false;
+
+  // The profile's parameters, listed once: read, checked, described (DescribeProfile), printed.
+  template <class S, class V>
+  static void Fields(S& p, V& v) {
+    v.Number("servo_gain", p.servo_gain, Bound::Above(0));
+    v.Number("servo_max_speed", p.servo_max_speed, Bound::Above(0));
+    v.Number("servo_max_torque", p.servo_max_torque, Bound::Above(0));
+    v.Number("head_servo_gain", p.head_servo_gain, Bound::Above(0));
+    v.Number("friction", p.friction, Bound::AtLeast(0));
+    v.Number("contact_stiffness", p.contact_stiffness, Bound::Above(0));
+    v.Number("contact_damping", p.contact_damping, Bound::AtLeast(0));
+    v.Number("settle_time", p.settle_time, Bound::AtLeast(0));
+    v.Flag("clamp_targets", p.clamp_targets);
+    v.OneOf("body", p.body, Names({"vrep", "datasheet"}));
+  }
 };
 
 struct RobotProfile {
@@ -49,12 +67,14 @@ struct RobotProfile {
 
 // Reads `env.profile` (absent -> datasheet). Fails on an unknown name or parameter.
 RobotProfile ParseRobotProfile(const ConfigReader& env);
-// Fails, naming the key, when `env` sets what the profile fixes (checked before those keys are
-// read, so the message names the key the user wrote).
-void RejectProfileOverrides(const ConfigReader& env, const RobotProfile& profile);
-// Fills in the settings a non-default profile fixes; fails, naming the key, when `env` or
-// `episode` sets one of them itself.
-void ApplyRobotProfile(const ConfigReader& env, const ConfigReader& episode, EnvConfig& config);
+// Fails, naming the key, when `env` or `episode` sets what the profile fixes (checked before
+// those keys are read, so the message names the key the user wrote).
+void RejectProfileOverrides(const ConfigReader& env, const ConfigReader& episode,
+                            const RobotProfile& profile);
+// What env.profile vrep_nao fixes, by section ("env" or "episode") and key.
+const std::vector<std::pair<const char*, const char*>>& ProfileFixedKeys();
+// Fills in the settings a non-default profile fixes (the keys RejectProfileOverrides refuses).
+void ApplyRobotProfile(EnvConfig& config);
 // The profile's servo for a joint (vrep_nao only).
 ServoSettings VrepServo(const VrepNaoProfile& profile, const std::string& joint);
 // "name" or "name (param=value, ...)" for the parameters that differ from the facts.

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <exception>
+#include <filesystem>
 #include <limits>
 
 #include "env/urdf_model.h"
@@ -24,9 +25,9 @@ std::string ShortestDouble(double v) {
 }
 
 // problem.engines and engines_combine. Each engine must take the problem's env settings as
-// they are (MuJoCo refuses some), so each is parsed here with env.engine set to it.
-void ReadEngines(const ConfigReader& problem, std::vector<std::string>& engines,
-                 EnginesCombine& combine) {
+// they are (MuJoCo refuses some): the settings' conditions are checked with env.engine set to it.
+void ReadEngines(const ConfigReader& problem, const EnvConfig& env,
+                 std::vector<std::string>& engines, EnginesCombine& combine) {
   engines = problem.GetStringList("engines", {});
   const std::string how = problem.GetString("engines_combine", "worst");
   if (how != "worst" && how != "mean") {
@@ -45,14 +46,11 @@ void ReadEngines(const ConfigReader& problem, std::vector<std::string>& engines,
     if (std::find(engines.begin(), engines.begin() + i, engines[i]) != engines.begin() + i) {
       problem.Fail(key, "'" + engines[i] + "' is listed twice");
     }
-    YAML::Node node = YAML::Clone(problem.node());
-    node["env"]["engine"] = engines[i];
-    try {
-      ParseEnvConfigSections(ConfigReader(node, problem.file(), problem.path()));
-    } catch (const ConfigError& e) {
-      std::string what = e.what();
-      if (what.rfind(problem.file() + ": ", 0) == 0) what.erase(0, problem.file().size() + 2);
-      problem.Fail(key, "engine " + engines[i] + ": " + what);
+    EnvConfig on_engine = env;
+    on_engine.engine = engines[i];
+    const SettingFailure f = CheckEnvCombination(on_engine);
+    if (f.failed()) {
+      problem.Fail(key, "engine " + engines[i] + ": " + problem.KeyPath(f.key) + ": " + f.what);
     }
   }
 }
@@ -90,9 +88,12 @@ std::unique_ptr<WalkingProblem> WalkingProblem::FromConfig(const ConfigReader& p
                               : GenomeSpec::PaperDefault();
   std::vector<std::string> engines;
   EnginesCombine combine = EnginesCombine::kWorst;
-  ReadEngines(problem, engines, combine);
+  ReadEngines(problem, env, engines, combine);
   problem.CheckNoUnknownKeys();
   // Check the robot now, naming the config key, rather than in a worker thread later.
+  if (!std::filesystem::exists(env.ResolvedUrdf())) {
+    problem.Child("env").Fail("urdf", "file not found: " + env.ResolvedUrdf());
+  }
   const UrdfModel urdf = LoadUrdf(env.ResolvedUrdf());
   std::vector<std::string> movable;
   for (const auto& j : urdf.joints) {

@@ -28,54 +28,13 @@ std::unique_ptr<WalkingProblem> ProblemFrom(const std::string& config) {
   return WalkingProblem::FromConfig(problem);
 }
 
-// One joint's servo as the profile sets it (the leg pitch joints share it).
-nlohmann::json ServoJson(const EnvConfig& c, const std::string& joint) {
-  const ServoSettings s = c.ServoFor(joint);
-  nlohmann::json j = {
-      {"joint", joint}, {"law", ServoLawName(s.law)}, {"max_torque_nm", s.max_torque}};
-  if (s.law == ServoLaw::kVelocity) {
-    j["speed_gain_per_s"] = s.speed_gain;
-    j["max_speed_rad_s"] = s.max_speed;
-  } else {
-    j["kp"] = s.kp;
-    j["kd"] = s.kd;
-    j["no_load_speed_rad_s"] = s.no_load_speed;
-  }
-  return j;
-}
-
+// The env settings' table (env/settings_table.h), the other engines' sections left out; the
+// profile also as the one line replays report.
 nlohmann::json Settings(const EnvConfig& c) {
-  nlohmann::json j = {
-      {"engine", c.engine},
-      {"profile", DescribeProfile(c.profile)},
-      {"servo", ServoJson(c, "LKneePitch")},
-      {"integrator", c.integrator.method},
-      {"step_s", c.integrator.step},
-      {"control_tick_s", c.episode.control_tick},
-      {"contact_stiffness_n_per_m", c.contact.stiffness},
-      {"contact_damping", c.contact.damping},
-      {"friction_model", c.contact.friction_model},
-      {"mu_static", c.contact.mu_static},
-      {"mu_dynamic", c.contact.mu_dynamic},
-      {"terrain", c.terrain.type},
-      {"servo_line", c.servo_line == ServoLine::kDc ? "dc" : "cutoff"},
-      {"servo_solve", c.servo_solve == ServoSolve::kCoupled ? "coupled" : "diagonal"},
-      {"start_pose", c.episode.start_pose},
-      {"settle_time_s", c.episode.settle_time},
-      {"actuated_joints", c.actuated.size()}};
-  if (c.engine == "bullet") {
-    const BulletSettings& b = c.bullet;
-    j["bullet"] = {{"step_s", b.step},  // 0: by servo law (docs/engines.md)
-                   {"iterations", b.iterations},
-                   {"split_impulse", b.split_impulse},
-                   {"split_impulse_threshold_m", b.split_impulse_threshold},
-                   {"contact_erp", b.contact_erp},
-                   {"deep_contact_erp", b.deep_contact_erp},
-                   {"margin_m", b.margin},
-                   {"joint_stop_erp", b.joint_stop_erp},
-                   {"floor_restitution", b.floor_restitution},
-                   {"self_collision", b.self_collision}};
-  }
+  nlohmann::json j = EnvSettingsTable<nlohmann::json>(c);
+  if (c.engine != "mujoco") j.erase("mujoco");
+  if (c.engine != "bullet") j.erase("bullet");
+  j["robot"] = DescribeProfile(c.profile);
   return j;
 }
 

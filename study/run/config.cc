@@ -7,12 +7,10 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
 #include <sstream>
 #include <thread>
 
 #include "base/config_reader.h"
-#include "env/env_config.h"
 #include "optimizers/registry.h"
 #include "problems/registry.h"
 #include "study/run/results_folder.h"
@@ -72,17 +70,6 @@ void ReadProblem(const ConfigReader& root, StudyConfig& config) {
   if (!root.Has("problem")) root.Fail("problem", "required mapping is missing");
   const ConfigReader problem = root.Child("problem");
   config.problem_node = YAML::Clone(problem.node());
-  if (problem.node()["type"] && problem.node()["type"].IsScalar() &&
-      problem.node()["type"].Scalar() == "walking") {
-    // The walking problem loads its model while it is built, and a missing file would be
-    // reported without the config's name and key: check it here first. Parsed from a copy of
-    // the reader so the problem's own unknown-key check is unaffected.
-    const EnvConfig env =
-        ParseEnvConfigSections(ConfigReader(problem.node(), problem.file(), problem.path()));
-    if (!std::filesystem::exists(env.ResolvedUrdf())) {
-      problem.Child("env").Fail("urdf", "file not found: " + env.ResolvedUrdf());
-    }
-  }
   try {
     config.problem = MakeProblem(problem);
   } catch (const ConfigError&) {

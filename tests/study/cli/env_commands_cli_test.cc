@@ -17,8 +17,12 @@ TEST(EnvInfoCliTest, PrintsTheModelAndTheSettingsOfAConfig) {
   EXPECT_EQ(j["degrees_of_freedom"], 18);
   EXPECT_EQ(j["settings"]["servo_line"], "cutoff");
   EXPECT_EQ(j["settings"]["servo_solve"], "coupled");
-  EXPECT_EQ(j["settings"]["start_pose"], "initial");
-  EXPECT_EQ(j["settings"]["mu_static"], 0.5);
+  EXPECT_EQ(j["settings"]["episode"]["start_pose"], "initial");
+  EXPECT_EQ(j["settings"]["contact"]["mu_static"], 0.5);
+  // Every actuated joint's servo, from the table.
+  EXPECT_EQ(j["settings"]["servo"].size(), j["actuated_joints"]);
+  EXPECT_EQ(j["settings"]["servo"]["LKneePitch"]["law"], "position");
+  EXPECT_FALSE(j["settings"].contains("bullet"));
 
   TempDir tmp;
   const std::string file = (tmp.path() / "s.yaml").string();
@@ -32,8 +36,8 @@ TEST(EnvInfoCliTest, PrintsTheModelAndTheSettingsOfAConfig) {
   const nlohmann::json c = nlohmann::json::parse(configured.out);
   EXPECT_EQ(c["settings"]["servo_line"], "dc");
   EXPECT_EQ(c["settings"]["servo_solve"], "coupled");
-  EXPECT_EQ(c["settings"]["start_pose"], "gait");
-  EXPECT_EQ(c["settings"]["terrain"], "ramp");
+  EXPECT_EQ(c["settings"]["episode"]["start_pose"], "gait");
+  EXPECT_EQ(c["settings"]["terrain"]["type"], "ramp");
 }
 
 }  // namespace
