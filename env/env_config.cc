@@ -194,7 +194,6 @@ std::string ServoSolveName(ServoSolve solve) {
 }
 
 ServoSettings EnvConfig::ServoFor(const std::string& joint) const {
-  if (profile.is_vrep()) return VrepServo(profile.vrep, joint);
   auto it = servo.find(joint);
   ServoSettings s = it != servo.end() ? it->second : DefaultServo(joint);
   if (it == servo.end()) s.kp *= servo_kp_scale;
@@ -215,20 +214,19 @@ SettingFailure CheckEnvCombination(const EnvConfig& c) {
   v.Require(!mujoco || own_stepper, "env.integrator.method",
             "engine mujoco needs semi_implicit_euler, got '" + c.integrator.method + "'");
   v.Require(!mujoco || coupled, "env.servo_solve", "engine mujoco needs servo_solve coupled");
+  v.Require(!c.profile.is_vrep() || (coupled && own_stepper),
+            own_stepper ? "env.servo_solve" : "env.integrator.method",
+            "env.profile vrep_nao needs servo_solve coupled and integrator.method "
+            "semi_implicit_euler (its velocity servos are solved there)");
   for (const auto& [joint, servo] : c.servo) {
     v.Require(servo.law != ServoLaw::kVelocity || coupled, "env.servo." + joint + ".law",
               "velocity needs servo_solve coupled");
   }
   // MuJoCo's terrain is planes (env/mujoco/mujoco_model.cc): their union is the uphill ramp's
   // solid, not a downhill or a course's.
-  v.Require(!mujoco || c.terrain.type != "course", "terrain.type",
-            "a course needs engine simbody");
+  v.Require(!mujoco || c.terrain.type != "course", "terrain.type", "a course needs engine simbody");
   v.Require(!mujoco || c.terrain.type != "ramp" || c.terrain.ramp_angle_deg >= 0,
             "terrain.ramp_angle_deg", "a downhill ramp needs engine simbody");
-  v.Require(!c.profile.is_vrep() || (coupled && own_stepper),
-            own_stepper ? "env.servo_solve" : "env.integrator.method",
-            "env.profile vrep_nao needs servo_solve coupled and integrator.method "
-            "semi_implicit_euler (its velocity servos are solved there)");
   // MuJoCo raises a time constant under two steps to two steps without a word.
   const double step = c.integrator.step;
   const std::vector<double>& solref = c.mujoco.solref;

@@ -248,7 +248,6 @@ struct MujocoSettings {
   }
 };
 
-
 struct EnvConfig {
   // The robot: body, servos and contact (env/robot_profile.h). Settings the profile fixes are
   // filled in by ParseEnvConfig*; the config may not set them itself.
@@ -279,7 +278,7 @@ struct EnvConfig {
   BulletSettings bullet;  // engine bullet only
 
   std::string ResolvedUrdf() const;
-  // Servo settings of a joint: configured, else the default for its motor type.
+  // Servo settings of a joint: configured (or the profile's), else its motor type's default.
   ServoSettings ServoFor(const std::string& joint) const;
 
   // The scalar keys and sections of the `env:` mapping (env.profile, env.servo and

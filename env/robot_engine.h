@@ -5,6 +5,7 @@
 // the URDF and the configuration) and the terrain, and answers the robot's questions from
 // them, so an engine only builds its world from model() and simulates it.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,34 @@ class RobotEngine : public PhysicsEngine {
  private:
   Terrain terrain_;
   RobotModel model_;
+};
+
+// An engine whose world takes the servo targets and the torso push each step from the engine
+// (MuJoCo, Bullet): it holds them between ticks. (Simbody's forces hold their own.)
+class CommandedRobotEngine : public RobotEngine {
+ public:
+  void SetTargets(const std::vector<double>& targets) override { targets_ = targets; }
+  const std::vector<double>& targets() const override { return targets_; }
+  void SetPush(const std::array<double, 3>& force, double until) override {
+    push_ = force;
+    push_until_ = until;
+  }
+
+ protected:
+  using RobotEngine::RobotEngine;
+  // An episode's start: the targets hold `pose`, no push.
+  void ResetCommands(const std::vector<double>& pose) {
+    targets_ = pose;
+    push_ = {0, 0, 0};
+    push_until_ = -1;
+  }
+  bool PushActive(double now) const { return now <= push_until_; }
+  const std::array<double, 3>& push() const { return push_; }
+
+ private:
+  std::vector<double> targets_;
+  std::array<double, 3> push_{0, 0, 0};
+  double push_until_ = -1;
 };
 
 }  // namespace walkopt

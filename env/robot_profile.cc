@@ -72,6 +72,7 @@ void ApplyRobotProfile(EnvConfig& c) {
   c.contact.tangential_stiffness = p.contact_stiffness;
   c.contact.tangential_damping = p.contact_damping / 2;
   c.episode.settle_time = p.settle_time;
+  for (const std::string& joint : c.actuated) c.servo[joint] = VrepServo(p, joint);
 }
 
 ServoSettings VrepServo(const VrepNaoProfile& p, const std::string& joint) {

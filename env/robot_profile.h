@@ -73,7 +73,8 @@ void RejectProfileOverrides(const ConfigReader& env, const ConfigReader& episode
                             const RobotProfile& profile);
 // What env.profile vrep_nao fixes, by section ("env" or "episode") and key.
 const std::vector<std::pair<const char*, const char*>>& ProfileFixedKeys();
-// Fills in the settings a non-default profile fixes (the keys RejectProfileOverrides refuses).
+// Fills in the settings a non-default profile fixes (the keys RejectProfileOverrides refuses),
+// each actuated joint's servo among them.
 void ApplyRobotProfile(EnvConfig& config);
 // The profile's servo for a joint (vrep_nao only).
 ServoSettings VrepServo(const VrepNaoProfile& profile, const std::string& joint);

@@ -45,10 +45,10 @@ double PositionServoTorque(const ServoSettings& s, double target, double q, doub
   return std::clamp(tau, lo * s.max_torque, hi * s.max_torque);
 }
 
-class BulletEngine : public RobotEngine {
+class BulletEngine : public CommandedRobotEngine {
  public:
   BulletEngine(const EnvConfig& config, const UrdfModel& urdf)
-      : RobotEngine(urdf, config), config_(config) {
+      : CommandedRobotEngine(urdf, config), config_(config) {
     spec_ = DescribeRobot(urdf);
     h_ = config.bullet.step;
     if (h_ == 0) {
@@ -68,12 +68,6 @@ class BulletEngine : public RobotEngine {
   int degrees_of_freedom() const override { return 6 + n_; }
 
   void Start(const std::vector<double>& pose, double friction_scale) override;
-  void SetTargets(const std::vector<double>& targets) override { targets_ = targets; }
-  const std::vector<double>& targets() const override { return targets_; }
-  void SetPush(const std::array<double, 3>& f, double until) override {
-    push_ = f;
-    push_until_ = until;
-  }
   void Advance(double t_end) override {
     while (steps_ * h_ < t_end - 0.5 * h_) Step();
     world_->FootForces(h_, foot_force_);
@@ -100,9 +94,7 @@ class BulletEngine : public RobotEngine {
   int n_ = 0;
   std::unique_ptr<BulletWorld> world_;
   int64_t steps_ = 0;
-  std::vector<double> targets_, torques_;
-  std::array<double, 3> push_{0, 0, 0};
-  double push_until_ = -1;
+  std::vector<double> torques_;
   double foot_force_[2] = {0, 0};
   double total_mass_ = 0, zero_pose_height_ = 0;
 };
@@ -145,10 +137,8 @@ void BulletEngine::Start(const std::vector<double>& pose, double friction_scale)
   world_ = std::make_unique<BulletWorld>(spec_, pose, config_.contact.mu_static * friction_scale);
   world_->Lift(-LowestSolePoint());
   steps_ = 0;
-  targets_ = pose;
+  ResetCommands(pose);
   torques_.assign(n_, 0.0);
-  push_ = {0, 0, 0};
-  push_until_ = -1;
   foot_force_[0] = foot_force_[1] = 0;
 }
 
@@ -186,20 +176,20 @@ void BulletEngine::Step() {
     btHingeConstraint& hinge = world_->hinge(i);
     const double q = world_->JointQ(i);
     if (s.law == ServoLaw::kVelocity) {
-      const double v = std::clamp(s.speed_gain * (targets_[i] - q), -s.max_speed, s.max_speed);
+      const double v = std::clamp(s.speed_gain * (targets()[i] - q), -s.max_speed, s.max_speed);
       hinge.enableAngularMotor(true, v, s.max_torque * h_);
       continue;
     }
-    const double tau = PositionServoTorque(s, targets_[i], q, world_->JointU(i));
+    const double tau = PositionServoTorque(s, targets()[i], q, world_->JointU(i));
     const std::array<double, 3> a = world_->JointAxis(i);
     const btVector3 t = tau * btVector3(a[0], a[1], a[2]);
     hinge.getRigidBodyB().applyTorque(t);
     hinge.getRigidBodyA().applyTorque(-t);
     torques_[i] = tau;
   }
-  if (Now() <= push_until_) {
+  if (PushActive(Now())) {
     btRigidBody& torso = world_->body(0);
-    torso.applyForce(btVector3(push_[0], push_[1], push_[2]),
+    torso.applyForce(btVector3(push()[0], push()[1], push()[2]),
                      world_->BodyFrameOrigin(0) - torso.getCenterOfMassPosition());
   }
   if (world_->world().stepSimulation(h_, 1, h_) != 1) {

@@ -40,10 +40,10 @@ mjModel* LoadModel(const std::string& xml, const std::string& source) {
   return model;
 }
 
-class MujocoEngine : public RobotEngine {
+class MujocoEngine : public CommandedRobotEngine {
  public:
   MujocoEngine(const EnvConfig& config, const UrdfModel& urdf)
-      : RobotEngine(urdf, config),
+      : CommandedRobotEngine(urdf, config),
         config_(config),
         model_(LoadModel(MujocoModelXml(model(), config), urdf.file)),
         data_(mj_makeData(model_)),
@@ -66,7 +66,6 @@ class MujocoEngine : public RobotEngine {
       const std::string name = "sphere" + std::to_string(i);
       geom_foot_[mj_name2id(model_, mjOBJ_GEOM, name.c_str())] = spheres[i].foot;
     }
-    targets_.assign(n_, 0.0);
     torques_.assign(n_, 0.0);
     guess_ = Eigen::VectorXd::Zero(n_);
     u_free_.resize(n_);
@@ -86,12 +85,6 @@ class MujocoEngine : public RobotEngine {
   int degrees_of_freedom() const override { return model_->nv; }
 
   void Start(const std::vector<double>& pose, double friction_scale) override;
-  void SetTargets(const std::vector<double>& targets) override { targets_ = targets; }
-  const std::vector<double>& targets() const override { return targets_; }
-  void SetPush(const std::array<double, 3>& f, double until) override {
-    push_ = f;
-    push_until_ = until;
-  }
   void Advance(double t_end) override;
 
   double Now() const override { return data_->time; }
@@ -126,9 +119,7 @@ class MujocoEngine : public RobotEngine {
   int n_;
   std::vector<int> joint_q_, joint_u_, bodies_, geom_foot_;
   int coupled_q_ = -1;  // RHipYawPitch's qpos address, when it is in the tree
-  std::vector<double> targets_, torques_;
-  std::array<double, 3> push_{0, 0, 0};
-  double push_until_ = -1;
+  std::vector<double> torques_;
   double foot_force_[2] = {0, 0};
   double total_mass_ = 0, zero_pose_height_ = 0;
   std::vector<ServoStepJoint> servo_step_;
@@ -162,11 +153,9 @@ void MujocoEngine::Start(const std::vector<double>& pose, double friction_scale)
   mj_kinematics(model_, data_);
   data_->qpos[2] = 1.0 - LowestSolePoint();
   mj_forward(model_, data_);
-  targets_ = pose;
+  ResetCommands(pose);
   torques_.assign(n_, 0.0);
   guess_.setZero();  // the episode must not depend on the one before
-  push_ = {0, 0, 0};
-  push_until_ = -1;
   foot_force_[0] = foot_force_[1] = 0;
 }
 
@@ -195,8 +184,8 @@ void MujocoEngine::Step(bool refresh_inverse_mass) {
   mj_step1(model_, data_);
   mju_zero(data_->qfrc_applied, model_->nv);
   mju_zero(data_->xfrc_applied, 6 * model_->nbody);
-  if (data_->time <= push_until_) {
-    for (int k = 0; k < 3; ++k) data_->xfrc_applied[6 * bodies_[0] + k] = push_[k];
+  if (PushActive(data_->time)) {
+    for (int k = 0; k < 3; ++k) data_->xfrc_applied[6 * bodies_[0] + k] = push()[k];
   }
   if (refresh_inverse_mass) {
     unit_.assign(model_->nv, 0.0);
@@ -214,7 +203,7 @@ void MujocoEngine::Step(bool refresh_inverse_mass) {
   mj_fwdConstraint(model_, data_);
   for (int i = 0; i < n_; ++i) {
     servo_step_[i].q = data_->qpos[joint_q_[i]];
-    servo_step_[i].target = targets_[i];
+    servo_step_[i].target = targets()[i];
     u_free_[i] = data_->qvel[joint_u_[i]] + h * data_->qacc[joint_u_[i]];
   }
   const ServoStepResult r = SolveServoStep(joint_m_inv_, h, u_free_, servo_step_, guess_);

@@ -32,6 +32,12 @@ def source_path(*parts):
     return os.path.join(SOURCE_DIR, *parts)
 
 
+def block(env, obs, name):
+    """The named block of an observation, by the env's declared layout."""
+    start, size = env.observation_layout[name]
+    return obs[start:start + size]
+
+
 @pytest.fixture
 def short_episode():
     """Settings overrides for a 1 s episode under the default physics."""

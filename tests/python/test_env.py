@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import walkopt
-from conftest import source_path
+from conftest import block, source_path
 
 
 def test_spaces_and_reset_shapes(short_episode):
@@ -16,26 +16,33 @@ def test_spaces_and_reset_shapes(short_episode):
     assert env.action_space.shape == (n,)
     assert env.action_space.dtype == np.float64
     assert np.all(env.action_space.low < env.action_space.high)
-    assert env.observation_space.shape == (13 + 2 * n + 2,)
     names = env.observation_names
-    assert len(names) == 13 + 2 * n + 2 and names[3] == "torso_qw"
-    assert names[13] == "q_" + env.actuated_joints[0] and names[-1] == "contact_right_n"
-    assert env.observation_space.low[3] == -1.0 and env.observation_space.high[6] == 1.0
-    assert env.observation_space.low[-1] == 0.0 and np.isinf(env.observation_space.high[-1])
+    assert env.observation_space.shape == (len(names),)
+    layout = env.observation_layout
+    assert layout["joint_angles"][1] == layout["joint_speeds"][1] == n
+    assert list(block(env, names, "torso_quaternion")) == ["torso_qw", "torso_qx", "torso_qy",
+                                                           "torso_qz"]
+    assert block(env, names, "joint_angles")[0] == "q_" + env.actuated_joints[0]
+    assert list(block(env, names, "foot_forces")) == ["contact_left_n", "contact_right_n"]
+    space = env.observation_space
+    assert np.all(block(env, space.low, "torso_quaternion") == -1.0)
+    assert np.all(block(env, space.high, "torso_quaternion") == 1.0)
+    assert np.all(block(env, space.low, "foot_forces") == 0.0)
+    assert np.all(np.isinf(block(env, space.high, "foot_forces")))
     obs, info = env.reset(seed=3)
     assert isinstance(obs, np.ndarray) and obs.dtype == np.float64
     assert obs.shape == env.observation_space.shape
     assert env.observation_space.contains(obs)
     assert isinstance(info, dict) and info["seed"] == 3 and info["ticks"] == 0
     # Standing on the ground, upright: torso height positive, quaternion of unit norm.
-    assert 0.2 < obs[2] < 0.5
-    assert math.isclose(np.linalg.norm(obs[3:7]), 1.0, rel_tol=1e-9)
+    assert 0.2 < block(env, obs, "torso_position")[2] < 0.5
+    assert math.isclose(np.linalg.norm(block(env, obs, "torso_quaternion")), 1.0, rel_tol=1e-9)
 
 
 def test_step_types_rewards_sum_to_score_and_time_limit(short_episode):
     env = walkopt.WalkingEnv(**short_episode)
     obs, _ = env.reset(seed=1)
-    hold = obs[13:25].copy()  # the joint angles: stand still
+    hold = block(env, obs, "joint_angles").copy()  # stand still
     total, steps = 0.0, 0
     while True:
         obs, reward, terminated, truncated, info = env.step(hold)
@@ -75,7 +82,7 @@ def test_reset_seed_is_deterministic():
     def episode(e, seed):
         obs, _ = e.reset(seed=seed)
         trace = [obs]
-        action = obs[13:25].copy()
+        action = block(e, obs, "joint_angles").copy()
         done = False
         while not done:
             obs, _, terminated, truncated, _ = e.step(action)
@@ -122,24 +129,26 @@ def test_python_gait_loop_matches_cpp_episode_with_rate_terms(robust_genes):
     assert run.score != problem.run_episode(robust_genes, 7).score  # the terms act
 
 
-def test_torso_attitude_reads_the_quaternion():
+def test_torso_attitude_reads_the_quaternion(short_episode):
+    env = walkopt.WalkingEnv(**short_episode)
+    start, size = env.observation_layout["torso_quaternion"]  # w, x, y, z
     half = 0.5 * 0.2  # a 0.2 rad rotation about each axis in turn
-    for axis, index in (("roll", 4), ("pitch", 5), ("yaw", 6)):
-        obs = np.zeros(13)
-        obs[3], obs[index] = np.cos(half), np.sin(half)
+    for axis, index in (("roll", start + 1), ("pitch", start + 2), ("yaw", start + 3)):
+        obs = np.zeros(env.observation_space.shape)
+        obs[start], obs[index] = np.cos(half), np.sin(half)
         yaw, pitch, roll = walkopt.torso_attitude(obs)
         got = {"yaw": yaw, "pitch": pitch, "roll": roll}
         for name, value in got.items():
             assert value == pytest.approx(0.2 if name == axis else 0.0, abs=1e-12), (axis, name)
     with pytest.raises(ValueError):
-        walkopt.torso_attitude(np.zeros(5))
+        walkopt.torso_attitude(np.zeros(start + size - 1))
 
 
 def test_render_returns_pose_recording(short_episode):
     env = walkopt.WalkingEnv(render_mode="poses", **short_episode)
     obs, _ = env.reset(seed=2)
     for _ in range(4):
-        env.step(obs[13:25])
+        env.step(block(env, obs, "joint_angles"))
     frames = env.render()
     assert frames["poses"].shape[1:] == (len(frames["bodies"]), 7)
     assert frames["t"].shape[0] == frames["poses"].shape[0] >= 4

@@ -58,7 +58,8 @@ def test_reset_and_step_as_gymnasium_checks():
 def test_accepts_float32_and_lists():
     env = walkopt.WalkingEnv(**SHORT)
     obs, _ = env.reset(seed=4)
-    hold = obs[13:25]
+    start, size = env.observation_layout["joint_angles"]
+    hold = obs[start:start + size]
     a = env.step(hold.astype(np.float32))[0]
     env.reset(seed=4)
     b = env.step(hold.astype(np.float32).astype(np.float64).tolist())[0]
