@@ -14,27 +14,6 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// Joint-side stall torque and no-load speed of the NAO's motors, derived from the NAO6
-// datasheet (motor figure x gear ratio, docs/facts/nao_h25.md section 4.1), and servo gains
-// chosen so the stall torque is reached at ~0.1 rad of error (documented in
-// docs/environment.md).
-ServoSettings DefaultServo(const std::string& joint) {
-  if (EndsWith(joint, "HipPitch") || EndsWith(joint, "KneePitch") ||
-      EndsWith(joint, "AnklePitch")) {
-    return {80.0, 0.15, 8.505, 6.963};  // motor type 5 x 130.85
-  }
-  if (EndsWith(joint, "HipRoll") || EndsWith(joint, "AnkleRoll") ||
-      EndsWith(joint, "HipYawPitch")) {
-    return {120.0, 0.15, 13.085, 4.526};  // motor type 1 x 201.3
-  }
-  if (EndsWith(joint, "ShoulderPitch")) return {30.0, 0.05, 3.366, 7.944};  // type 4 x 150.27
-  if (EndsWith(joint, "WristYaw")) return {5.0, 0.01, 0.476, 17.381};       // type 2 x 50.61
-  if (joint == "HeadYaw" || EndsWith(joint, "ElbowYaw")) {
-    return {20.0, 0.03, 2.149, 7.457};  // type 3 x 150.27
-  }
-  return {20.0, 0.03, 2.477, 6.469};  // type 3 x 173.22: HeadPitch, ShoulderRoll, ElbowRoll
-}
-
 // env.servo: per joint, over the joint's default servo.
 void ReadServos(const ConfigReader& env, EnvConfig& c) {
   if (!env.Has("servo")) return env.Allow("servo");
@@ -150,6 +129,11 @@ EnvConfig ParseSections(const ConfigReader& env, const ConfigReader& terrain,
     c.servo_solve = ServoSolve::kDiagonal;
   }
   ReadServos(env, c);
+  // Every actuated joint's servo resolved once, here: the model only looks it up.
+  for (const std::string& joint : c.actuated) {
+    if (c.servo.count(joint)) continue;
+    c.servo[joint] = DefaultServo(joint, c.servo_kp_scale);
+  }
   ReadInitialPose(env, c);
   ParseTerrain(terrain, c.terrain);
   SettingsReader::Read(episode, c.episode);
@@ -160,7 +144,32 @@ EnvConfig ParseSections(const ConfigReader& env, const ConfigReader& terrain,
   return c;
 }
 
+// The NAO6 datasheet's motors (motor figure x gear ratio, docs/facts/nao_h25.md section 4.1),
+// with gains that reach the stall torque at ~0.1 rad of error (docs/environment.md).
+ServoSettings MotorServo(const std::string& joint) {
+  if (EndsWith(joint, "HipPitch") || EndsWith(joint, "KneePitch") ||
+      EndsWith(joint, "AnklePitch")) {
+    return {80.0, 0.15, 8.505, 6.963};  // motor type 5 x 130.85
+  }
+  if (EndsWith(joint, "HipRoll") || EndsWith(joint, "AnkleRoll") ||
+      EndsWith(joint, "HipYawPitch")) {
+    return {120.0, 0.15, 13.085, 4.526};  // motor type 1 x 201.3
+  }
+  if (EndsWith(joint, "ShoulderPitch")) return {30.0, 0.05, 3.366, 7.944};  // type 4 x 150.27
+  if (EndsWith(joint, "WristYaw")) return {5.0, 0.01, 0.476, 17.381};       // type 2 x 50.61
+  if (joint == "HeadYaw" || EndsWith(joint, "ElbowYaw")) {
+    return {20.0, 0.03, 2.149, 7.457};  // type 3 x 150.27
+  }
+  return {20.0, 0.03, 2.477, 6.469};  // type 3 x 173.22: HeadPitch, ShoulderRoll, ElbowRoll
+}
+
 }  // namespace
+
+ServoSettings DefaultServo(const std::string& joint, double kp_scale) {
+  ServoSettings s = MotorServo(joint);
+  s.kp *= kp_scale;
+  return s;
+}
 
 std::string EnvConfig::ResolvedUrdf() const {
   if (!urdf.empty()) return urdf;
@@ -191,14 +200,6 @@ ServoSolve ParseServoSolve(const std::string& name) {
 
 std::string ServoSolveName(ServoSolve solve) {
   return solve == ServoSolve::kCoupled ? "coupled" : "diagonal";
-}
-
-ServoSettings EnvConfig::ServoFor(const std::string& joint) const {
-  auto it = servo.find(joint);
-  ServoSettings s = it != servo.end() ? it->second : DefaultServo(joint);
-  if (it == servo.end()) s.kp *= servo_kp_scale;
-  s.line = servo_line;
-  return s;
 }
 
 SettingFailure CheckEnvCombination(const EnvConfig& c) {
@@ -237,18 +238,19 @@ SettingFailure CheckEnvCombination(const EnvConfig& c) {
 
 template <class Node>
 Node EnvSettingsTable(const EnvConfig& c) {
-  Node out = SettingsWriter<Node>::Write(c);
+  using Writer = SettingsWriter<Node>;
+  Node out = Writer::Write(c);
   Node profile;
-  if (c.profile.is_vrep()) profile = SettingsWriter<Node>::Write(c.profile.vrep);
+  if (c.profile.is_vrep()) profile = Writer::Write(c.profile.vrep);
   profile["name"] = c.profile.name;
   out["profile"] = profile;
   Node servo;
   for (const std::string& joint : c.actuated) {
-    servo[joint] = SettingsWriter<Node>::Write(c.ServoFor(joint));
+    servo[joint] = Writer::Write(c.ServoFor(joint));
   }
   out["servo"] = servo;
   Node pose;
-  for (const auto& [joint, angle] : c.initial_pose) pose[joint] = angle;
+  for (const auto& [joint, angle] : c.initial_pose) pose[joint] = Writer::NumberNode(angle);
   out["initial_pose"] = pose;
   Node terrain;
   terrain["type"] = c.terrain.type;
@@ -256,18 +258,18 @@ Node EnvSettingsTable(const EnvConfig& c) {
     Node segments;
     for (const TerrainSegment& s : c.terrain.segments) {
       Node segment;
-      segment["length"] = s.length;
-      segment["angle_deg"] = s.angle_deg;
+      segment["length"] = Writer::NumberNode(s.length);
+      segment["angle_deg"] = Writer::NumberNode(s.angle_deg);
       segments.push_back(segment);
     }
     terrain["segments"] = segments;
   } else {
-    terrain["ramp_angle_deg"] = c.terrain.ramp_angle_deg;
-    terrain["ramp_start_x"] = c.terrain.ramp_start_x;
+    terrain["ramp_angle_deg"] = Writer::NumberNode(c.terrain.ramp_angle_deg);
+    terrain["ramp_start_x"] = Writer::NumberNode(c.terrain.ramp_start_x);
   }
   out["terrain"] = terrain;
-  out["episode"] = SettingsWriter<Node>::Write(c.episode);
-  out["noise"] = SettingsWriter<Node>::Write(c.noise);
+  out["episode"] = Writer::Write(c.episode);
+  out["noise"] = Writer::Write(c.noise);
   return out;
 }
 

@@ -248,6 +248,10 @@ struct MujocoSettings {
   }
 };
 
+// Joint-side stall torque and no-load speed of the joint's NAO motor, and its PD gains (kp times
+// kp_scale).
+ServoSettings DefaultServo(const std::string& joint, double kp_scale = 1.0);
+
 struct EnvConfig {
   // The robot: body, servos and contact (env/robot_profile.h). Settings the profile fixes are
   // filled in by ParseEnvConfig*; the config may not set them itself.
@@ -278,8 +282,15 @@ struct EnvConfig {
   BulletSettings bullet;  // engine bullet only
 
   std::string ResolvedUrdf() const;
-  // Servo settings of a joint: configured (or the profile's), else its motor type's default.
-  ServoSettings ServoFor(const std::string& joint) const;
+  // Servo settings of a joint: as loaded (configured, the profile's, or its motor's default
+  // with servo_kp_scale, for every actuated joint), else its motor's default; the line is
+  // servo_line's.
+  ServoSettings ServoFor(const std::string& joint) const {
+    auto it = servo.find(joint);
+    ServoSettings s = it != servo.end() ? it->second : DefaultServo(joint, servo_kp_scale);
+    s.line = servo_line;
+    return s;
+  }
 
   // The scalar keys and sections of the `env:` mapping (env.profile, env.servo and
   // env.initial_pose are maps of their own, read by ParseEnvConfig*).

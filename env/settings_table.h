@@ -220,7 +220,7 @@ class SettingsWriter {
     return w.out_;
   }
 
-  void Number(const char* key, double value, const Bound&) { out_[key] = Number(value); }
+  void Number(const char* key, double value, const Bound&) { out_[key] = NumberNode(value); }
   template <class Int>
   void Integer(const char* key, Int value, int64_t, int64_t) {
     out_[key] = static_cast<int64_t>(value);
@@ -230,7 +230,7 @@ class SettingsWriter {
   void TextList(const char* key, const std::vector<std::string>& value) { out_[key] = value; }
   void NumberList(const char* key, const std::vector<double>& value) {
     Node list;
-    for (double v : value) list.push_back(Number(v));
+    for (double v : value) list.push_back(NumberNode(v));
     out_[key] = list;
   }
   void Complete(const std::vector<double>&, size_t, const std::vector<double>&) {}
@@ -246,8 +246,8 @@ class SettingsWriter {
   }
   void Require(bool, const std::string&, const std::string&) {}
 
- private:
-  static Node Number(double value) {
+  // A number as a node (in YAML the shortest text that reads back the same).
+  static Node NumberNode(double value) {
     Node n;
     if constexpr (std::is_same_v<Node, YAML::Node>) {
       n = ShortestNumber(value);
@@ -257,6 +257,7 @@ class SettingsWriter {
     return n;
   }
 
+ private:
   Node out_;
 };
 

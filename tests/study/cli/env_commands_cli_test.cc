@@ -20,7 +20,7 @@ TEST(EnvInfoCliTest, PrintsTheModelAndTheSettingsOfAConfig) {
   EXPECT_EQ(j["settings"]["episode"]["start_pose"], "initial");
   EXPECT_EQ(j["settings"]["contact"]["mu_static"], 0.5);
   // Every actuated joint's servo, from the table.
-  EXPECT_EQ(j["settings"]["servo"].size(), j["actuated_joints"]);
+  EXPECT_EQ(j["settings"]["servo"].size(), j["actuated_joints"].size());
   EXPECT_EQ(j["settings"]["servo"]["LKneePitch"]["law"], "position");
   EXPECT_FALSE(j["settings"].contains("bullet"));
 
