@@ -62,6 +62,8 @@ class PhysicsEngine {
   // Pose of body b (body_names order): x, y, z, qw, qx, qy, qz.
   virtual std::array<double, 7> BodyPose(int b) const = 0;
   virtual const std::vector<double>& LastTorques() const = 0;
+  // The servos' work since Start (env/servo_work.h).
+  virtual ServoWork servo_work() const = 0;
 };
 
 // `config.engine`: "simbody", "mujoco" or "bullet".

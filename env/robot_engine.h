@@ -10,6 +10,7 @@
 
 #include "env/physics_engine.h"
 #include "env/robot_model.h"
+#include "env/servo_work.h"
 #include "env/terrain.h"
 
 namespace walkopt {
@@ -23,15 +24,19 @@ class RobotEngine : public PhysicsEngine {
   const std::vector<std::string>& body_names() const override { return model_.body_names(); }
   const ModelGeometry& Geometry() const override { return model_.Geometry(); }
   const Terrain& terrain() const override { return terrain_; }
+  ServoWork servo_work() const override { return work_.work(); }
 
  protected:
   RobotEngine(const UrdfModel& urdf, const EnvConfig& config)
       : terrain_(config.terrain), model_(urdf, config) {}
   const RobotModel& model() const { return model_; }
+  // Every engine meters its servos' work here, step by step; Start resets it.
+  ServoWorkMeter& work_meter() { return work_; }
 
  private:
   Terrain terrain_;
   RobotModel model_;
+  ServoWorkMeter work_;
 };
 
 }  // namespace walkopt

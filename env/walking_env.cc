@@ -98,6 +98,7 @@ class WalkingEnv::Impl {
                                       ? std::max(0.1, 1.0 + ns.friction_rel_stddev * noise.Normal())
                                       : 1.0;
     info_ = {};
+    work0_ = {};
     done_ = false;
     torso_.clear();
     bodies_.clear();
@@ -109,6 +110,7 @@ class WalkingEnv::Impl {
       return BlowUp();
     }
     t0_ = Now();
+    work0_ = nao_.servo_work();  // the settling's work is not the episode's
     const Vec3 p = TorsoP();
     x0_ = p[0];
     y0_ = p[1];
@@ -318,6 +320,7 @@ class WalkingEnv::Impl {
   BoxSpace observation_space_;
   BoxSpace action_space_;
   bool done_ = true;
+  ServoWork work0_;
   double t0_ = 0, x0_ = 0, y0_ = 0, z_max_ = 0, x_best_ = 0, dx_ = 0, dy_ = 0, along_ = 0;
   bool record_bodies_ = false;
   std::vector<TorsoSample> torso_;
@@ -352,6 +355,11 @@ int WalkingEnv::ticks() const { return impl_->info_.ticks; }
 double WalkingEnv::dx() const { return impl_->dx_; }
 double WalkingEnv::dy() const { return impl_->dy_; }
 const StepResult::Info& WalkingEnv::info() const { return impl_->info_; }
+ServoWork WalkingEnv::servo_work() const {
+  const ServoWork now = impl_->nao_.servo_work();
+  return {now.positive - impl_->work0_.positive, now.negative - impl_->work0_.negative};
+}
+double WalkingEnv::weight() const { return impl_->nao_.total_mass() * impl_->config_.gravity; }
 void WalkingEnv::set_record_bodies(bool on) { impl_->record_bodies_ = on; }
 const std::vector<TorsoSample>& WalkingEnv::torso_trajectory() const { return impl_->torso_; }
 const std::vector<BodyPoses>& WalkingEnv::body_trajectory() const { return impl_->bodies_; }

@@ -46,6 +46,13 @@ struct ResetResult {
   StepResult::Info info;
 };
 
+// The servos' mechanical work (J), split by sign (negative work as a magnitude): per step and
+// actuated joint, the servo torque times the angle turned (env/servo_work.h).
+struct ServoWork {
+  double positive = 0;
+  double negative = 0;
+};
+
 struct TorsoSample {
   double t, x, y, z;
 };
@@ -138,6 +145,10 @@ class WalkingEnv {
   int ticks() const;
   double dx() const;  // torso displacement since Reset
   double dy() const;
+  // The servos' work since Reset (settling excluded).
+  ServoWork servo_work() const;
+  // The robot's weight, total mass times gravity (N).
+  double weight() const;
   const StepResult::Info& info() const;
 
   void set_record_bodies(bool on);

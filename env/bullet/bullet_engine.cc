@@ -19,6 +19,7 @@ namespace walkopt {
 namespace {
 
 constexpr double kSoleBoxHeight = 0.015;  // m: V-REP's NAO sole boxes are 15 mm tall
+constexpr double kPi = 3.14159265358979323846;
 
 bool HasSoleBoxes(const UrdfModel& urdf) {
   for (const UrdfLink& link : urdf.links) {
@@ -101,6 +102,7 @@ class BulletEngine : public RobotEngine {
   std::unique_ptr<BulletWorld> world_;
   int64_t steps_ = 0;
   std::vector<double> targets_, torques_;
+  std::vector<double> q_before_;  // the joints' angles before a step, for its work
   std::array<double, 3> push_{0, 0, 0};
   double push_until_ = -1;
   double foot_force_[2] = {0, 0};
@@ -147,6 +149,8 @@ void BulletEngine::Start(const std::vector<double>& pose, double friction_scale)
   steps_ = 0;
   targets_ = pose;
   torques_.assign(n_, 0.0);
+  q_before_.assign(n_, 0.0);
+  work_meter().Reset();
   push_ = {0, 0, 0};
   push_until_ = -1;
   foot_force_[0] = foot_force_[1] = 0;
@@ -185,6 +189,7 @@ void BulletEngine::Step() {
     const ServoSettings& s = spec_.joints[i].servo;
     btHingeConstraint& hinge = world_->hinge(i);
     const double q = world_->JointQ(i);
+    q_before_[i] = q;
     if (s.law == ServoLaw::kVelocity) {
       const double v = std::clamp(s.speed_gain * (targets_[i] - q), -s.max_speed, s.max_speed);
       hinge.enableAngularMotor(true, v, s.max_torque * h_);
@@ -211,6 +216,11 @@ void BulletEngine::Step() {
     if (spec_.joints[i].servo.law == ServoLaw::kVelocity) {
       torques_[i] = world_->hinge(i).getAppliedImpulse() / h_;
     }
+    // Bullet reports hinge angles in (-pi, pi]: a step never turns a joint by half a turn.
+    double dq = world_->JointQ(i) - q_before_[i];
+    if (dq > kPi) dq -= 2 * kPi;
+    if (dq < -kPi) dq += 2 * kPi;
+    work_meter().Add(torques_[i], dq);
   }
 }
 

@@ -68,6 +68,7 @@ class MujocoEngine : public RobotEngine {
     }
     targets_.assign(n_, 0.0);
     torques_.assign(n_, 0.0);
+    q_before_.assign(n_, 0.0);
     guess_ = Eigen::VectorXd::Zero(n_);
     u_free_.resize(n_);
     total_mass_ = mj_getTotalmass(model_);
@@ -127,6 +128,7 @@ class MujocoEngine : public RobotEngine {
   std::vector<int> joint_q_, joint_u_, bodies_, geom_foot_;
   int coupled_q_ = -1;  // RHipYawPitch's qpos address, when it is in the tree
   std::vector<double> targets_, torques_;
+  std::vector<double> q_before_;  // the joints' angles before a step, for its work
   std::array<double, 3> push_{0, 0, 0};
   double push_until_ = -1;
   double foot_force_[2] = {0, 0};
@@ -168,6 +170,7 @@ void MujocoEngine::Start(const std::vector<double>& pose, double friction_scale)
   push_ = {0, 0, 0};
   push_until_ = -1;
   foot_force_[0] = foot_force_[1] = 0;
+  work_meter().Reset();
 }
 
 void MujocoEngine::Advance(double t_end) {
@@ -222,8 +225,11 @@ void MujocoEngine::Step(bool refresh_inverse_mass) {
   for (int i = 0; i < n_; ++i) {
     torques_[i] = r.torque[i];
     data_->qfrc_applied[joint_u_[i]] = r.torque[i] + r.stop[i];
+    q_before_[i] = data_->qpos[joint_q_[i]];
   }
   mj_step2(model_, data_);
+  for (int i = 0; i < n_; ++i)
+    work_meter().Add(torques_[i], data_->qpos[joint_q_[i]] - q_before_[i]);
 }
 
 // The vertical force on each sole from the last step's contacts.

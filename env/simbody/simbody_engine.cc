@@ -19,7 +19,9 @@ using SimTK::Vec3;
 class SimbodyEngine : public RobotEngine {
  public:
   SimbodyEngine(const EnvConfig& config, const UrdfModel& urdf)
-      : RobotEngine(urdf, config), nao_(model(), terrain(), config), stepper_(config, nao_) {}
+      : RobotEngine(urdf, config),
+        nao_(model(), terrain(), config),
+        stepper_(config, nao_, work_meter()) {}
 
   double total_mass() const override { return model().total_mass(); }
   double zero_pose_torso_height() const override { return nao().zero_pose_torso_height(); }

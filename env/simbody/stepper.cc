@@ -34,7 +34,8 @@ std::unique_ptr<SimTK::Integrator> MakeIntegrator(const IntegratorSettings& s,
 
 }  // namespace
 
-Stepper::Stepper(const EnvConfig& config, NaoSystem& nao) : config_(config), nao_(nao) {
+Stepper::Stepper(const EnvConfig& config, NaoSystem& nao, ServoWorkMeter& work)
+    : config_(config), nao_(nao), work_(work) {
   own_stepper_ = config_.integrator.method == "semi_implicit_euler";
   if (!own_stepper_) integ_ = MakeIntegrator(config_.integrator, nao_.system());
   has_constraints_ = nao_.matter().getNumConstraints() > 0;
@@ -47,6 +48,7 @@ Stepper::Stepper(const EnvConfig& config, NaoSystem& nao) : config_(config), nao
 void Stepper::Initialize(const SimTK::State& state) {
   nao_.contact().ResetAnchors();
   servo_guess_.setZero();  // the episode must not depend on the one before
+  work_.Reset();
   if (own_stepper_) {
     state_ = state;
     nao_.system().realize(state_, SimTK::Stage::Position);
@@ -97,6 +99,9 @@ void Stepper::Advance(double t_end) {
     StepOwn(t_end);
     return;
   }
+  // Simbody's integrators evaluate the servo torque at several stages of a step: their work
+  // is sampled once per Advance (a control tick), the last torque times the tick's turn.
+  const std::vector<double> q_before = ActuatedQ();
   // stepTo() returns early at the start of a continuous interval (after (re)initialize).
   int guard = 0;
   while (integ_->getTime() < t_end - 1e-12) {
@@ -106,6 +111,23 @@ void Stepper::Advance(double t_end) {
                                integ_->getTerminationReasonString(integ_->getTerminationReason()));
     }
   }
+  AddWork(q_before);
+}
+
+std::vector<double> Stepper::ActuatedQ() const {
+  std::vector<double> q(n_);
+  for (int i = 0; i < n_; ++i) {
+    q[i] = nao_.matter()
+               .getMobilizedBody(nao_.actuated_body(i))
+               .getOneQ(state(), SimTK::MobilizerQIndex(0));
+  }
+  return q;
+}
+
+void Stepper::AddWork(const std::vector<double>& q_before) {
+  const std::vector<double>& torques = nao_.servos().last_torques();
+  const std::vector<double> q = ActuatedQ();
+  for (int i = 0; i < n_; ++i) work_.Add(torques[i], q[i] - q_before[i]);
 }
 
 // Semi-implicit (symplectic) Euler with one realization per step: u += h udot(q, u),
@@ -127,6 +149,8 @@ void Stepper::StepOwn(double t_end) {
     if (coupled_) AddCoupledServoTorques(dt, udot);
     state_.updU() += dt * udot;
     matter.multiplyByN(state_, false, state_.getU(), qdot);
+    const std::vector<double>& torques = nao_.servos().last_torques();
+    for (int i = 0; i < n_; ++i) work_.Add(torques[i], dt * qdot[joint_q_[i]]);
     state_.updQ() += dt * qdot;
     state_.setTime(state_.getTime() + dt);
     // The torso quaternion is the only one; Simbody's normalizeQuaternions() costs a sixth of a

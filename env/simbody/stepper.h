@@ -13,13 +13,15 @@
 
 #include "env/env_config.h"
 #include "env/servo_solver.h"
+#include "env/servo_work.h"
 #include "env/simbody/nao_system.h"
 
 namespace walkopt {
 
 class Stepper {
  public:
-  Stepper(const EnvConfig& config, NaoSystem& nao);
+  // `work` meters the servos' work of every step (Initialize resets it).
+  Stepper(const EnvConfig& config, NaoSystem& nao, ServoWorkMeter& work);
 
   // Starts an episode from `state` (posed, not yet realized).
   void Initialize(const SimTK::State& state);
@@ -34,9 +36,12 @@ class Stepper {
   void UpdateJointInertias();
   void StepOwn(double t_end);
   void AddCoupledServoTorques(double dt, SimTK::Vector& udot);
+  std::vector<double> ActuatedQ() const;
+  void AddWork(const std::vector<double>& q_before);
 
   const EnvConfig& config_;
   NaoSystem& nao_;
+  ServoWorkMeter& work_;
   std::unique_ptr<SimTK::Integrator> integ_;
   SimTK::State state_;
   bool own_stepper_ = true;
