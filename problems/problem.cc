@@ -31,10 +31,20 @@ std::vector<std::string> Problem::ObjectiveNames() const {
   return names;
 }
 
-double Problem::WorstFitness() const {
-  // The walking score is >= 1 for any episode, so 0 is below every real result.
-  return sense() == Sense::kMaximize ? 0.0 : std::numeric_limits<double>::max();
+std::vector<Sense> Problem::ObjectiveSenses() const {
+  return std::vector<Sense>(static_cast<size_t>(NumObjectives()), sense());
 }
+
+namespace {
+
+double WorstIn(Sense sense) {
+  // The walking score is >= 1 for any episode, so 0 is below every real result.
+  return sense == Sense::kMaximize ? 0.0 : std::numeric_limits<double>::max();
+}
+
+}  // namespace
+
+double Problem::WorstFitness() const { return WorstIn(sense()); }
 
 EvaluationRecord Problem::Evaluate(const std::vector<double>& x, uint64_t seed) {
   if (static_cast<int>(x.size()) != Dimension()) {
@@ -80,12 +90,14 @@ void Problem::CompleteObjectives(EvaluationRecord& r) const {
   const int m = NumObjectives();
   if (m < 2) return;
   // A failed evaluation is the worst in every objective; a non-finite one in that objective.
+  const std::vector<Sense> senses = ObjectiveSenses();
   if (!r.error.empty() || static_cast<int>(r.objectives.size()) != m) {
-    r.objectives.assign(static_cast<size_t>(m), WorstFitness());
+    r.objectives.resize(static_cast<size_t>(m));
+    for (int i = 0; i < m; ++i) r.objectives[i] = WorstIn(senses[i]);
     if (r.error.empty()) r.error = "evaluation gave the wrong number of objectives";
   }
-  for (double& v : r.objectives) {
-    if (!std::isfinite(v)) v = WorstFitness();
+  for (int i = 0; i < m; ++i) {
+    if (!std::isfinite(r.objectives[i])) r.objectives[i] = WorstIn(senses[i]);
   }
   r.fitness = r.objectives.front();
 }
@@ -96,6 +108,20 @@ double MinimizedObjective(Sense sense, double fitness) {
 
 double FitnessFromObjective(Sense sense, double objective) {
   return sense == Sense::kMaximize ? -objective : objective;
+}
+
+}  // namespace walkopt
+
+namespace walkopt {
+
+std::vector<double> MinimizedObjectives(const std::vector<Sense>& senses,
+                                        const EvaluationRecord& record) {
+  std::vector<double> f =
+      record.objectives.empty() ? std::vector<double>{record.fitness} : record.objectives;
+  for (size_t i = 0; i < f.size(); ++i) {
+    f[i] = MinimizedObjective(i < senses.size() ? senses[i] : senses.front(), f[i]);
+  }
+  return f;
 }
 
 }  // namespace walkopt

@@ -35,6 +35,11 @@ struct RunRecord {
   double along = 0;        // course: distance covered along its surface (m)
   bool completed = false;  // course: the torso passed the finish
   std::vector<GaitSwitch> switches;  // gait library only
+  // The servos' mechanical work over the run (J), positive and negative (as a magnitude),
+  // and the robot's weight (N): what a cost of transport is made of.
+  double work_positive = 0;
+  double work_negative = 0;
+  double weight = 0;
 };
 
 // The result of one Evaluate(): fitness in the problem's own sense plus what produced it.
@@ -66,10 +71,14 @@ class Problem {
   virtual std::vector<double> KnownMinimizer() const { return {}; }
   virtual std::unique_ptr<Problem> Clone() const = 0;
 
-  // Objectives per evaluation, all in sense(); 2 or more make EvaluationRecord::objectives
-  // hold them all (multi-objective optimizers get them all, the others the first).
+  // Objectives per evaluation, each in its ObjectiveSenses() entry; 2 or more make
+  // EvaluationRecord::objectives hold them all (multi-objective optimizers get them all, the others
+  // the first).
   virtual int NumObjectives() const { return 1; }
   virtual std::vector<std::string> ObjectiveNames() const;  // default f1, f2, ...
+  // Each objective's own sense (the first is sense()); default: all sense(). Files record
+  // objectives in these senses; the front and hypervolume see them minimised.
+  virtual std::vector<Sense> ObjectiveSenses() const;
   // The declared point a front's hypervolume is measured against (minimised objectives);
   // empty when the problem has one objective.
   virtual std::vector<double> ReferencePoint() const { return {}; }
@@ -109,6 +118,9 @@ class Problem {
 // objective: maximised fitness is negated.
 double MinimizedObjective(Sense sense, double fitness);
 double FitnessFromObjective(Sense sense, double objective);
+// A record's objectives (its fitness alone when it has none), each minimised by its sense.
+std::vector<double> MinimizedObjectives(const std::vector<Sense>& senses,
+                                        const EvaluationRecord& record);
 
 }  // namespace walkopt
 

@@ -12,6 +12,7 @@
 #include "problems/individual.h"
 #include "problems/sinusoid_gait.h"
 #include "problems/torso_attitude.h"
+#include "problems/walking_objectives.h"
 
 namespace walkopt {
 namespace {
@@ -91,6 +92,8 @@ std::unique_ptr<WalkingProblem> WalkingProblem::FromConfig(const ConfigReader& p
   std::vector<std::string> engines;
   EnginesCombine combine = EnginesCombine::kWorst;
   ReadEngines(problem, engines, combine);
+  std::vector<double> reference;
+  std::vector<std::string> objectives = ReadWalkingObjectives(problem, &reference);
   problem.CheckNoUnknownKeys();
   // Check the robot now, naming the config key, rather than in a worker thread later.
   const UrdfModel urdf = LoadUrdf(env.ResolvedUrdf());
@@ -124,8 +127,11 @@ std::unique_ptr<WalkingProblem> WalkingProblem::FromConfig(const ConfigReader& p
   if (!engines.empty()) {
     settings["engines_combine"] = combine == EnginesCombine::kMean ? "mean" : "worst";
   }
-  return std::make_unique<WalkingProblem>(std::move(env), std::move(genome), static_cast<int>(runs),
-                                          settings, std::move(engines), combine);
+  auto walking =
+      std::make_unique<WalkingProblem>(std::move(env), std::move(genome), static_cast<int>(runs),
+                                       settings, std::move(engines), combine);
+  walking->set_objectives(std::move(objectives), std::move(reference));
+  return walking;
 }
 
 int WalkingProblem::Dimension() const { return genome_.FreeCount(); }
@@ -137,8 +143,10 @@ std::unique_ptr<Problem> WalkingProblem::Clone() const { return CloneWalking(); 
 
 std::unique_ptr<WalkingProblem> WalkingProblem::CloneWalking() const {
   // The environment is not copied: each clone builds its own Simbody system on first use.
-  return std::make_unique<WalkingProblem>(env_, genome_, runs_, YAML::Clone(settings_), engines_,
-                                          combine_);
+  auto clone = std::make_unique<WalkingProblem>(env_, genome_, runs_, YAML::Clone(settings_),
+                                                engines_, combine_);
+  clone->set_objectives(objectives_, reference_);
+  return clone;
 }
 
 uint64_t WalkingProblem::RunSeed(uint64_t seed, int run) {
@@ -305,6 +313,10 @@ RunRecord EpisodeRecord(const WalkingEnv& env, uint64_t seed) {
   r.score = env.Score();
   r.along = env.along();
   r.completed = env.completed();
+  const ServoWork work = env.servo_work();
+  r.work_positive = work.positive;
+  r.work_negative = work.negative;
+  r.weight = env.weight();
   return r;
 }
 
@@ -347,7 +359,11 @@ EvaluationRecord WalkingProblem::DoEvaluate(const std::vector<double>& x, uint64
   EvaluationRecord record;
   try {
     const std::map<std::string, double> genes = genome_.Expand(x);
-    if (!engines_.empty()) return EvaluateOnEngines(genes, seed);
+    if (!engines_.empty()) {
+      record = EvaluateOnEngines(genes, seed);
+      SetObjectives(record);
+      return record;
+    }
     double sum = 0;
     for (int r = 0; r < runs_; ++r) {
       record.runs.push_back(RunEpisode(genes, RunSeed(seed, r)));
@@ -358,6 +374,7 @@ EvaluationRecord WalkingProblem::DoEvaluate(const std::vector<double>& x, uint64
     // generous ceiling (a 0.8 m/s, 15 s walk scores ~376), so minimising their squares
     // maximises the scores.
     for (const RunRecord& run : record.runs) record.residuals.push_back(400.0 - run.score);
+    SetObjectives(record);
   } catch (const std::exception& e) {
     record = EvaluationRecord();
     record.fitness = WorstFitness();

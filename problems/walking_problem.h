@@ -46,7 +46,8 @@ class WalkingProblem : public Problem {
 
   // problem: {type: walking, runs: 3, env: {...}, terrain: {...}, episode: {...},
   //           noise: {...}, genome: [...], engines: [simbody, mujoco],
-  //           engines_combine: worst | mean}
+  //           engines_combine: worst | mean, objectives: [speed, cost_of_transport],
+  //           reference_point: [0, 5]}
   static std::unique_ptr<WalkingProblem> FromConfig(const ConfigReader& problem);
 
   std::string Name() const override { return "walking"; }
@@ -54,7 +55,18 @@ class WalkingProblem : public Problem {
   std::vector<double> Lower() const override;
   std::vector<double> Upper() const override;
   std::vector<std::string> VariableNames() const override;
-  Sense sense() const override { return Sense::kMaximize; }
+  // The first of problem.objectives' senses; the score's (maximised) without objectives.
+  Sense sense() const override;
+  // problem.objectives (problems/walking_objectives.h): with two or more, every evaluation
+  // records them all; the fitness is the first.
+  int NumObjectives() const override;
+  std::vector<std::string> ObjectiveNames() const override;
+  std::vector<Sense> ObjectiveSenses() const override;
+  std::vector<double> ReferencePoint() const override;
+  // Declares the objectives and the reference point (one per objective, in its own units);
+  // empty names: the paper score alone, as without problem.objectives.
+  void set_objectives(std::vector<std::string> names, std::vector<double> reference);
+  const std::vector<std::string>& objectives() const { return objectives_; }
   std::unique_ptr<Problem> Clone() const override;
   std::unique_ptr<WalkingProblem> CloneWalking() const;
 
@@ -102,6 +114,7 @@ class WalkingProblem : public Problem {
   // The environment of engine `engine`: Env() for env.engine, else one of its own.
   WalkingEnv& EngineEnv(const std::string& engine);
   EvaluationRecord EvaluateOnEngines(const std::map<std::string, double>& genes, uint64_t seed);
+  void SetObjectives(EvaluationRecord& record) const;
 
   EnvConfig env_;
   GenomeSpec genome_;
@@ -109,6 +122,8 @@ class WalkingProblem : public Problem {
   YAML::Node settings_;
   std::vector<std::string> engines_;
   EnginesCombine combine_;
+  std::vector<std::string> objectives_;
+  std::vector<double> reference_;  // in the objectives' own units
   std::unique_ptr<WalkingEnv> walking_env_;
   std::map<std::string, std::unique_ptr<WalkingEnv>> engine_envs_;
 };

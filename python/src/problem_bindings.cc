@@ -51,6 +51,10 @@ void BindRecords(py::module_& m) {
       .def_readonly("score", &RunRecord::score)
       .def_readonly("along", &RunRecord::along)  // on a course: metres along its surface
       .def_readonly("completed", &RunRecord::completed)
+      // The servos' mechanical work (J; negative work as a magnitude) and the robot's weight (N).
+      .def_readonly("work_positive", &RunRecord::work_positive)
+      .def_readonly("work_negative", &RunRecord::work_negative)
+      .def_readonly("weight", &RunRecord::weight)
       .def("__repr__", [](const RunRecord& r) {
         return "RunRecord(seed=" + std::to_string(r.seed) +
                ", duration_s=" + std::to_string(r.duration_s) + ", dx=" + std::to_string(r.dx) +
@@ -62,6 +66,10 @@ void BindRecords(py::module_& m) {
       .def_readonly("runs", &EvaluationRecord::runs)
       .def_property_readonly("residuals",
                              [](const EvaluationRecord& r) { return ToArray(r.residuals); })
+      // Every objective of a multi-objective problem, each in its own sense (fitness is the
+      // first); empty for a problem with one objective.
+      .def_property_readonly("objectives",
+                             [](const EvaluationRecord& r) { return ToArray(r.objectives); })
       .def_readonly("error", &EvaluationRecord::error)
       .def("__repr__", [](const EvaluationRecord& r) {
         return "EvaluationRecord(fitness=" + std::to_string(r.fitness) +
@@ -88,6 +96,15 @@ void BindProblemClasses(py::module_& m) {
       .def_property_readonly(
           "sense",
           [](const Problem& p) { return p.sense() == Sense::kMaximize ? "maximize" : "minimize"; })
+      .def_property_readonly("objective_names", &Problem::ObjectiveNames)
+      .def_property_readonly("objective_senses",
+                             [](const Problem& p) {
+                               std::vector<std::string> senses;
+                               for (Sense s : p.ObjectiveSenses()) {
+                                 senses.push_back(s == Sense::kMaximize ? "maximize" : "minimize");
+                               }
+                               return senses;
+                             })
       .def_property_readonly("known_optimum", &Problem::KnownOptimum)
       .def_property_readonly("known_minimizer",
                              [](const Problem& p) { return ToArray(p.KnownMinimizer()); });

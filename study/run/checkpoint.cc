@@ -35,6 +35,11 @@ nlohmann::json RunToJson(const RunRecord& r) {
     j["along"] = Num(r.along);
     j["completed"] = r.completed;
   }
+  if (r.weight != 0) {  // walking runs: the servos' work, for a cost of transport
+    j["work_positive"] = Num(r.work_positive);
+    j["work_negative"] = Num(r.work_negative);
+    j["weight"] = Num(r.weight);
+  }
   if (!r.switches.empty()) {  // gait library runs only; also what a rank sends back
     nlohmann::json switches = nlohmann::json::array();
     for (const GaitSwitch& s : r.switches) {
@@ -59,6 +64,11 @@ RunRecord RunFromJson(const nlohmann::json& j) {
   r.score = NumFrom(j.at("score"));
   if (j.contains("along")) r.along = NumFrom(j.at("along"));
   if (j.contains("completed")) r.completed = j.at("completed").get<bool>();
+  if (j.contains("weight")) {
+    r.work_positive = NumFrom(j.at("work_positive"));
+    r.work_negative = NumFrom(j.at("work_negative"));
+    r.weight = NumFrom(j.at("weight"));
+  }
   if (j.contains("switches")) {
     for (const auto& s : j.at("switches")) {
       r.switches.push_back({s.at("time").get<double>(), s.at("x").get<double>(),

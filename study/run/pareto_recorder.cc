@@ -17,12 +17,6 @@ std::string JoinCells(const std::vector<std::string>& cells) {
   return out + "\n";
 }
 
-Vector Minimized(Sense sense, const EvaluationRecord& record) {
-  Vector f = record.objectives.empty() ? Vector{record.fitness} : record.objectives;
-  for (double& v : f) v = MinimizedObjective(sense, v);
-  return f;
-}
-
 void OpenAppend(std::ofstream& out, const fs::path& path) {
   out.open(path, std::ios::binary | std::ios::app);
   if (!out) throw std::runtime_error("cannot append to " + path.string());
@@ -31,24 +25,25 @@ void OpenAppend(std::ofstream& out, const fs::path& path) {
 }  // namespace
 
 void StudyFront::Offer(const EvaluatedPoint& point) {
-  const Vector f = Minimized(sense_, point.record);
+  const Vector f = MinimizedObjectives(senses_, point.record);
   for (const auto& m : members_) {
-    const Vector g = Minimized(sense_, m.record);
+    const Vector g = MinimizedObjectives(senses_, m.record);
     if (g == f || Dominates(g, f)) return;
   }
-  std::erase_if(members_,
-                [&](const EvaluatedPoint& m) { return Dominates(f, Minimized(sense_, m.record)); });
+  std::erase_if(members_, [&](const EvaluatedPoint& m) {
+    return Dominates(f, MinimizedObjectives(senses_, m.record));
+  });
   members_.push_back(point);
 }
 
 double StudyFront::Hypervolume(const std::vector<double>& reference) const {
   std::vector<Vector> objectives;
-  for (const auto& m : members_) objectives.push_back(Minimized(sense_, m.record));
+  for (const auto& m : members_) objectives.push_back(MinimizedObjectives(senses_, m.record));
   return objectives.empty() ? 0.0 : walkopt::Hypervolume(objectives, reference);
 }
 
 ParetoRecorder::ParetoRecorder(const Problem& problem)
-    : problem_(problem), front_(problem.sense()) {}
+    : problem_(problem), front_(problem.ObjectiveSenses()) {}
 
 std::vector<std::string> ParetoRecorder::ParetoHeader() const {
   std::vector<std::string> h = {"generation", "index"};

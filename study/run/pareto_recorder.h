@@ -15,17 +15,18 @@
 namespace walkopt {
 
 // The non-dominated set of every evaluation so far, in the order its members arrived; a point
-// equal in every objective to a kept one is not kept. Objectives in the problem's sense.
+// equal in every objective to a kept one is not kept. Objectives each in its own sense
+// (Problem::ObjectiveSenses()).
 class StudyFront {
  public:
-  explicit StudyFront(Sense sense) : sense_(sense) {}
+  explicit StudyFront(std::vector<Sense> senses) : senses_(std::move(senses)) {}
   void Offer(const EvaluatedPoint& point);
   const std::vector<EvaluatedPoint>& members() const { return members_; }
   // Against `reference` (minimised objectives, as Problem::ReferencePoint()).
   double Hypervolume(const std::vector<double>& reference) const;
 
  private:
-  Sense sense_;
+  std::vector<Sense> senses_;
   std::vector<EvaluatedPoint> members_;
 };
 

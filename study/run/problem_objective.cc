@@ -75,11 +75,8 @@ int ProblemObjective::NumObjectives() const { return evaluator_.prototype().NumO
 
 std::vector<Vector> ProblemObjective::EvaluateObjectivesBatch(const std::vector<Vector>& xs) {
   std::vector<Vector> out;
-  for (const auto& p : EvaluatePoints(xs)) {
-    Vector f = p.record.objectives.empty() ? Vector{p.record.fitness} : p.record.objectives;
-    for (double& v : f) v = MinimizedObjective(sense_, v);
-    out.push_back(std::move(f));
-  }
+  const std::vector<Sense> senses = evaluator_.prototype().ObjectiveSenses();
+  for (const auto& p : EvaluatePoints(xs)) out.push_back(MinimizedObjectives(senses, p.record));
   return out;
 }
 

@@ -1,0 +1,52 @@
+#ifndef WALKOPT_PROBLEMS_WALKING_OBJECTIVES_H_
+#define WALKOPT_PROBLEMS_WALKING_OBJECTIVES_H_
+
+#include <string>
+#include <vector>
+
+#include "base/config_reader.h"
+#include "problems/problem.h"
+
+namespace walkopt {
+
+// What a walking evaluation can be judged by (problem.objectives), each over all the runs of
+// one evaluation (docs/optimizers.md, "Walking objectives"):
+//   score              the problem's fitness: the mean paper score (equation 5), as without
+//                      objectives (with problem.engines, combined as engines_combine says). max
+//   distance           mean straight-line displacement of the torso (m). max
+//   speed              mean forward speed (m/s), dx over the run's time, where a run that stopped
+//                      (a fall or any other stop) counts its whole time limit: it stood still
+//                      after the fall, so a lunge that falls is not fast. max
+//   cost_of_transport  the servos' mechanical work per weight and forward distance: the sum over
+//                      runs of |positive| + |negative| work over (weight x the sum of forward
+//                      displacements, at least 0.1 m per run). Braking counts like driving:
+//                      the NAO's geared DC servos recover nothing when braking. min
+//   drift              mean |dy|, the lateral displacement (m). min
+//   fall_share         the share of runs that fell or stopped. min
+struct WalkingObjective {
+  std::string name;
+  Sense sense;
+  double reference;  // the default reference point value (hypervolume), in the objective's units
+};
+
+const std::vector<WalkingObjective>& WalkingObjectives();
+// The objective of that name, or null.
+const WalkingObjective* FindWalkingObjective(const std::string& name);
+
+// problem.objectives (a list of names, at least one, none twice) and problem.reference_point
+// (one value per objective, in its own units; the defaults of WalkingObjectives() when absent).
+// Fails with the key path for a bad name or length. Empty when problem.objectives is absent.
+std::vector<std::string> ReadWalkingObjectives(const ConfigReader& problem,
+                                               std::vector<double>* reference);
+
+// The value of one objective for the runs of an evaluation whose fitness (its score) is
+// `fitness`; `time_limit` is the episode's (s).
+double WalkingObjectiveValue(const std::string& name, const std::vector<RunRecord>& runs,
+                             double fitness, double time_limit);
+
+// Mechanical work per weight and metre of the runs (the cost_of_transport objective).
+double CostOfTransport(const std::vector<RunRecord>& runs);
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_PROBLEMS_WALKING_OBJECTIVES_H_
