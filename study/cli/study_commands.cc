@@ -12,6 +12,7 @@
 #include "study/walking/best_view.h"
 #include "study/walking/check.h"
 #include "study/walking/course_report.h"
+#include "study/walking/front_rescore.h"
 #include "study/walking/replay.h"
 #include "study/walking/rescore.h"
 #include "study/walking/trajectory_recorder.h"
@@ -230,6 +231,26 @@ void RegisterRescore(CLI::App& app, int& exit_code) {
   });
 }
 
+void RegisterFrontRescore(CLI::App& app, int& exit_code) {
+  auto dir = std::make_shared<std::string>();
+  auto options = std::make_shared<FrontRescoreOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "front-rescore",
+      "Re-walk a multi-objective study's front on unseen seeds (and gaits beside it)");
+  cmd->add_option("results", *dir, "Results folder of a multi-objective walking study")->required();
+  cmd->add_option("--runs", options->runs, "Episodes per member (default 10)");
+  cmd->add_option("--threads", options->threads, "Episodes in parallel (0 = all cores)");
+  cmd->add_option("--gait", options->gaits,
+                  "An individual file walked with the study's problem beside the front "
+                  "(repeatable)");
+  cmd->callback([dir, options, &exit_code] {
+    const FrontRescoreReport report = RunFrontRescore(*dir, *options);
+    WriteFrontRescoreFiles(report, *dir);
+    std::cout << FrontRescoreMarkdown(report);
+    exit_code = 0;
+  });
+}
+
 }  // namespace
 
 void RegisterStudyCommands(CLI::App& app, int& exit_code) {
@@ -238,6 +259,7 @@ void RegisterStudyCommands(CLI::App& app, int& exit_code) {
   RegisterReplay(app, exit_code);
   RegisterCheck(app, exit_code);
   RegisterRescore(app, exit_code);
+  RegisterFrontRescore(app, exit_code);
 }
 
 }  // namespace walkopt

@@ -8,6 +8,7 @@
 #include "base/config_reader.h"
 #include "study/cli/commands.h"
 #include "study/run/results_writer.h"
+#include "study/walking/front_rescore.h"
 #include "study/walking/view.h"
 
 namespace walkopt {
@@ -18,6 +19,7 @@ namespace fs = std::filesystem;
 struct ViewFlags {
   std::string input;
   std::vector<std::string> compare;
+  std::vector<int64_t> front;  // evaluation indices of a multi-objective study's front
   std::string out, data, title;
   ViewOptions options;
 };
@@ -29,6 +31,7 @@ bool IsRecording(const std::string& input) {
 // A results folder's page goes into it; the others into results/views/, beside the studies'
 // own outputs.
 std::string DefaultOut(const ViewFlags& f) {
+  if (!f.front.empty()) return (fs::path(f.input) / "front_view.html").string();
   if (f.compare.empty() && fs::is_directory(f.input)) {
     return (fs::path(f.input) / "view.html").string();
   }
@@ -55,6 +58,10 @@ std::vector<ViewEpisode> Episodes(const ViewFlags& f) {
     return RecordEpisodes(jobs, options);
   }
   if (f.input.empty()) throw ConfigError("view: give RESULTS_OR_INDIVIDUAL or --compare A B");
+  if (!f.front.empty()) {
+    if (!fs::is_directory(f.input)) throw ConfigError("--front: needs a results folder");
+    return RecordEpisodes(FrontViewJobs(f.input, f.front, f.options), f.options);
+  }
   if (IsRecording(f.input)) {
     if (f.options.runs || f.options.seed || !f.options.settings.empty()) {
       throw ConfigError(f.input + ": a recording is shown as recorded (no --runs, --seed, --set)");
@@ -77,6 +84,10 @@ void RegisterViewCommand(CLI::App& app, int& exit_code) {
                    "Two individuals (or results folders' best) to show "
                    "side by side")
       ->expected(2);
+  view->add_option("--front", f->front,
+                   "Evaluation indices of members of a multi-objective study's last front "
+                   "(pareto.csv), shown side by side (comma-separated)")
+      ->delimiter(',');
   view->add_option("--runs", f->options.runs,
                    "Episodes per individual (default: an individual's runs; 1 per generation "
                    "and with --compare)");
@@ -92,7 +103,7 @@ void RegisterViewCommand(CLI::App& app, int& exit_code) {
   view->add_option("--threads", f->options.threads, "Episodes in parallel (0 = all cores)");
   view->add_option("--out", f->out,
                    "Page to write (default: FOLDER/view.html, else results/views/NAME.html or "
-                   "A_vs_B.html)");
+                   "A_vs_B.html; with --front FOLDER/front_view.html)");
   view->add_option("--data", f->data, "Also write the recording as JSON (input of a later view)");
   view->add_option("--title", f->title, "Page title (default: the input)");
   view->callback([f, &exit_code] {

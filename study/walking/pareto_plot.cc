@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "base/config_reader.h"
+#include "study/run/csv_table.h"
 #include "study/run/gnuplot.h"
 #include "study/run/results_writer.h"
 
@@ -85,6 +86,26 @@ void LoadHypervolume(const fs::path& file, FrontFigureData& d) {
   }
 }
 
+// pareto_rescored.csv: label, index, the objectives rescored, ...; index -1 marks a gait.
+void LoadRescored(const fs::path& file, FrontFigureData& d) {
+  const CsvTable t = ReadCsv(file.string());
+  const int label = t.Column("label"), index = t.Column("index");
+  if (label < 0 || index < 0 || d.objectives.size() != 2) return;
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    std::vector<double> f;
+    for (const std::string& o : d.objectives) {
+      const int c = t.Column(o);
+      if (c < 0) throw ConfigError(file.string() + ": no column " + o);
+      f.push_back(t.Number(r, c));
+    }
+    if (t.Number(r, index) >= 0) {
+      d.rescored.push_back(f);
+    } else {
+      d.gaits.emplace_back(t.rows[r][static_cast<size_t>(label)], f);
+    }
+  }
+}
+
 std::string Points(const std::vector<std::vector<double>>& front) {
   std::ostringstream out;
   for (const auto& f : front) out << FormatDouble(f[0]) << " " << FormatDouble(f[1]) << "\n";
@@ -103,6 +124,7 @@ FrontFigureData LoadFrontFigureData(const fs::path& dir) {
   FrontFigureData d;
   if (fs::exists(dir / "pareto.csv")) LoadFronts(dir / "pareto.csv", d);
   if (fs::exists(dir / "hypervolume.csv")) LoadHypervolume(dir / "hypervolume.csv", d);
+  if (fs::exists(dir / "pareto_rescored.csv")) LoadRescored(dir / "pareto_rescored.csv", d);
   return d;
 }
 
@@ -119,7 +141,19 @@ std::vector<std::string> PlotFrontFigures(const fs::path& out, const FrontFigure
        << "plot 'pareto_first.dat' using 1:2 with points pt 6 ps 1 title "
        << GnuplotString("generation " + std::to_string(d.first_generation)) << ", \\\n"
        << "     'pareto_last.dat' using 1:2 with points pt 7 ps 1 title "
-       << GnuplotString("generation " + std::to_string(d.last_generation)) << "\n";
+       << GnuplotString("generation " + std::to_string(d.last_generation));
+    if (!d.rescored.empty()) {
+      WriteFileAtomic(out / "pareto_rescored.dat", Points(d.rescored));
+      gp << ", \\\n     'pareto_rescored.dat' using 1:2 with points pt 4 ps 1.2 title "
+         << GnuplotString("last front rescored on unseen runs");
+    }
+    for (size_t g = 0; g < d.gaits.size(); ++g) {
+      const std::string file = "pareto_gait" + std::to_string(g + 1) + ".dat";
+      WriteFileAtomic(out / file, Points({d.gaits[g].second}));
+      gp << ", \\\n     '" << file << "' using 1:2 with points pt " << 9 + 2 * static_cast<int>(g)
+         << " ps 2 title " << GnuplotString(d.gaits[g].first + " (unseen runs)");
+    }
+    gp << "\n";
     written.push_back(Render(out, "pareto_front", gp.str()));
   }
   if (!d.hypervolume.empty()) {

@@ -1,0 +1,69 @@
+#ifndef WALKOPT_STUDY_WALKING_FRONT_RESCORE_H_
+#define WALKOPT_STUDY_WALKING_FRONT_RESCORE_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "problems/individual.h"
+#include "study/walking/replay.h"
+#include "study/walking/view.h"
+
+namespace walkopt {
+
+// `study front-rescore`: a multi-objective walking study's final non-dominated set was judged on
+// the very runs that put it there, as optimistic as a single best. This walks every member
+// `runs` times again under seeds the study never used (one seed for all: common random
+// numbers), with the study's problem, and scores the same objectives; `gaits` (individual
+// files) are walked the same way, with the study's problem and physics and their own genes,
+// to place them against the front.
+struct FrontRescoreOptions {
+  int runs = 10;
+  int threads = 0;
+  std::vector<std::string> gaits;
+};
+
+struct FrontRescoreEntry {
+  std::string label;             // "front" or the gait's name
+  int64_t index = -1;            // evaluation index of a front member; -1 for a gait
+  std::vector<double> study;     // the objectives on the study's own runs (members only)
+  std::vector<double> rescored;  // on the unseen runs
+  int stopped = 0;               // runs that fell or stopped
+  bool non_dominated = false;    // among the rescored front members and gaits
+  Individual individual;
+};
+
+struct FrontRescoreReport {
+  std::string results_dir;
+  uint64_t seed = 0;
+  int runs = 0;
+  std::vector<std::string> objectives;
+  std::vector<double> reference;           // minimised, as Problem::ReferencePoint()
+  double study_hypervolume = 0;            // of the members on their study runs
+  double rescored_hypervolume = 0;         // of the members (not the gaits) on the unseen runs
+  std::vector<FrontRescoreEntry> entries;  // members in pareto.csv order, then the gaits
+};
+
+// The seed of the unseen runs, distinct from the study's, rescore's and check's.
+uint64_t FrontRescoreSeed(uint64_t study_seed);
+
+// Reads <dir>/best.yaml (the problem), <dir>/pareto.csv (its last generation) and
+// <dir>/summary.json (the seed). Throws ConfigError for a folder that is not a multi-objective
+// walking study's or a gait file that cannot be read.
+FrontRescoreReport RunFrontRescore(const std::string& results_dir,
+                                   const FrontRescoreOptions& options);
+// pareto_rescored.csv (label, index, each objective rescored, then study_<objective>, stopped,
+// non_dominated) and front_rescore.md, each atomically.
+void WriteFrontRescoreFiles(const FrontRescoreReport& report, const std::string& dir);
+std::string FrontRescoreMarkdown(const FrontRescoreReport& report);
+
+// `study view RESULTS --front I,J,...`: one job per front member named by its evaluation index
+// (each in the last generation of pareto.csv), labelled with its objectives, one run each under
+// FrontRescoreSeed unless options.seed or options.runs say otherwise. Throws ConfigError for an
+// index that is not in the front.
+std::vector<ViewJob> FrontViewJobs(const std::string& results_dir,
+                                   const std::vector<int64_t>& indices, const ViewOptions& options);
+
+}  // namespace walkopt
+
+#endif  // WALKOPT_STUDY_WALKING_FRONT_RESCORE_H_
