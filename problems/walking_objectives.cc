@@ -10,8 +10,8 @@ namespace walkopt {
 
 namespace {
 
-// A run that walks less than this still divides its work by it: a gait that stands still has
-// a finite (and high) cost, not an infinite one.
+// The speed a cost of transport divides by is at least this distance per time limit: a gait
+// that stands still has a finite cost, not an infinite one.
 constexpr double kMinDistancePerRun = 0.1;  // m
 
 double Mean(const std::vector<RunRecord>& runs, double (*of)(const RunRecord&, double),
@@ -81,13 +81,28 @@ std::vector<std::string> ReadWalkingObjectives(const ConfigReader& problem,
   return names;
 }
 
-double CostOfTransport(const std::vector<RunRecord>& runs) {
-  double work = 0, metres_newtons = 0;
+double WalkingSpeed(const std::vector<RunRecord>& runs, double time_limit) {
+  return Mean(
+      runs,
+      [](const RunRecord& r, double limit) {
+        const double t = r.fell && limit > 0 ? std::max(limit, r.duration_s) : r.duration_s;
+        return t > 0 ? r.dx / t : 0.0;
+      },
+      time_limit);
+}
+
+double CostOfTransport(const std::vector<RunRecord>& runs, double time_limit) {
+  double work = 0, time = 0, weight = 0;
   for (const RunRecord& r : runs) {
     work += r.work_positive + r.work_negative;
-    metres_newtons += r.weight * std::max(r.dx, kMinDistancePerRun);
+    time += r.duration_s;
+    weight += r.weight;
   }
-  return metres_newtons > 0 ? work / metres_newtons : 0.0;
+  if (runs.empty() || time <= 0 || weight <= 0) return 0.0;
+  weight /= static_cast<double>(runs.size());
+  const double horizon = time_limit > 0 ? time_limit : time / static_cast<double>(runs.size());
+  const double speed = std::max(WalkingSpeed(runs, time_limit), kMinDistancePerRun / horizon);
+  return work / time / (weight * speed);
 }
 
 double WalkingObjectiveValue(const std::string& name, const std::vector<RunRecord>& runs,
@@ -97,16 +112,8 @@ double WalkingObjectiveValue(const std::string& name, const std::vector<RunRecor
     return Mean(
         runs, [](const RunRecord& r, double) { return r.distance; }, time_limit);
   }
-  if (name == "speed") {
-    return Mean(
-        runs,
-        [](const RunRecord& r, double limit) {
-          const double t = r.fell && limit > 0 ? std::max(limit, r.duration_s) : r.duration_s;
-          return t > 0 ? r.dx / t : 0.0;
-        },
-        time_limit);
-  }
-  if (name == "cost_of_transport") return CostOfTransport(runs);
+  if (name == "speed") return WalkingSpeed(runs, time_limit);
+  if (name == "cost_of_transport") return CostOfTransport(runs, time_limit);
   if (name == "drift") {
     return Mean(
         runs, [](const RunRecord& r, double) { return std::abs(r.dy); }, time_limit);

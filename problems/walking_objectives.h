@@ -17,10 +17,14 @@ namespace walkopt {
 //   speed              mean forward speed (m/s), dx over the run's time, where a run that stopped
 //                      (a fall or any other stop) counts its whole time limit: it stood still
 //                      after the fall, so a lunge that falls is not fast. max
-//   cost_of_transport  the servos' mechanical work per weight and forward distance: the sum over
-//                      runs of |positive| + |negative| work over (weight x the sum of forward
-//                      displacements, at least 0.1 m per run). Braking counts like driving:
-//                      the NAO's geared DC servos recover nothing when braking. min
+//   cost_of_transport  the servos' mechanical power over weight times speed: the runs' positive
+//                      + negative work over their time, over (weight x `speed` above, at least
+//                      0.1 m per time limit). For runs that all last the time limit this is
+//                      the work over weight times the forward distance; a run that stopped is
+//                      costed at its rate while it lasted over the speed its whole time limit
+//                      gave, as `speed` counts it, so a gait that falls early is not cheap.
+//                      Braking counts like driving: the NAO's geared DC servos recover nothing
+//                      when braking. min
 //   drift              mean |dy|, the lateral displacement (m). min
 //   fall_share         the share of runs that fell or stopped. min
 struct WalkingObjective {
@@ -44,8 +48,9 @@ std::vector<std::string> ReadWalkingObjectives(const ConfigReader& problem,
 double WalkingObjectiveValue(const std::string& name, const std::vector<RunRecord>& runs,
                              double fitness, double time_limit);
 
-// Mechanical work per weight and metre of the runs (the cost_of_transport objective).
-double CostOfTransport(const std::vector<RunRecord>& runs);
+// The speed and cost_of_transport objectives of the runs.
+double WalkingSpeed(const std::vector<RunRecord>& runs, double time_limit);
+double CostOfTransport(const std::vector<RunRecord>& runs, double time_limit);
 
 }  // namespace walkopt
 

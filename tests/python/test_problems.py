@@ -40,6 +40,24 @@ def test_walking_problem_record():
     assert problem(x, 9).fitness == record.fitness
 
 
+def test_walking_problem_objectives():
+    problem = walkopt.WalkingProblem(
+        runs=2, episode={"time_limit": 1.0}, objectives=["speed", "cost_of_transport", "fall_share"]
+    )
+    assert problem.objective_names == ["speed", "cost_of_transport", "fall_share"]
+    assert problem.objective_senses == ["maximize", "minimize", "minimize"]
+    assert problem.sense == "maximize"
+    x = (problem.lower + problem.upper) / 2
+    record = problem(x, 9)
+    assert record.objectives.shape == (3,) and record.fitness == record.objectives[0]
+    assert all(r.weight > 40 and r.work_positive > 0 and r.work_negative >= 0 for r in record.runs)
+    assert record.objectives[2] == pytest.approx(np.mean([r.fell for r in record.runs]))
+    assert problem(x, 9).objectives.tolist() == record.objectives.tolist()
+    assert walkopt.test_function("sphere", 2)([0.0, 0.0]).objectives.shape == (0,)
+    with pytest.raises(ValueError, match=r"objectives\[1\]: unknown objective 'energy'"):
+        walkopt.WalkingProblem(objectives=["speed", "energy"])
+
+
 def test_walking_problem_from_an_individual_file():
     problem = walkopt.WalkingProblem(source_path("configs", "gaits", "cmaes_flat_robust.yaml"))
     assert problem.runs == 3
