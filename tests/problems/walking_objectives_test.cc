@@ -28,16 +28,24 @@ std::string ErrorOf(const std::string& yaml) {
   return "";
 }
 
-std::vector<double> PaperFlatX(const WalkingProblem& p) {
-  const Individual ind =
-      LoadIndividual(std::string(WALKOPT_SOURCE_DIR) + "/configs/gaits/paper_table4_flat.yaml");
-  return p.genome().Compress(ind.genes);
+// The flat record (its physics, noise and genome), 2 runs of 2 s, scored by `objectives`.
+const char* kRecord = "/configs/gaits/cmaes_flat_coupled_many.yaml";
+
+std::unique_ptr<WalkingProblem> RecordProblem(const std::string& objectives,
+                                              std::vector<double>& x) {
+  const Individual ind = LoadIndividual(std::string(WALKOPT_SOURCE_DIR) + kRecord);
+  YAML::Node node = YAML::Clone(ind.problem);
+  node["runs"] = 2;
+  node["episode"]["time_limit"] = 2.0;
+  node["objectives"] = YAML::Load(objectives);
+  auto p = WalkingProblem::FromConfig(ConfigReader(node, "s.yaml", "problem"));
+  x = p->genome().Compress(ind.genes);
+  return p;
 }
 
 TEST(WalkingObjectivesTest, EveryObjectiveFromTheRunsInItsOwnSense) {
-  auto p = FromYaml(
-      "{type: walking, runs: 2, episode: {time_limit: 2.0}, noise: {target_stddev: 0.01}, "
-      "objectives: [speed, cost_of_transport, score, distance, drift, fall_share]}");
+  std::vector<double> x;
+  auto p = RecordProblem("[speed, cost_of_transport, score, distance, drift, fall_share]", x);
   ASSERT_EQ(p->NumObjectives(), 6);
   EXPECT_EQ(p->sense(), Sense::kMaximize);
   const std::vector<Sense> senses = p->ObjectiveSenses();
@@ -46,7 +54,7 @@ TEST(WalkingObjectivesTest, EveryObjectiveFromTheRunsInItsOwnSense) {
   // Defaults in the objectives' units, minimised: -0 speed, 5 cost, -0 score, ...
   EXPECT_EQ(p->ReferencePoint(), (std::vector<double>{-0.0, 5.0, -0.0, -0.0, 1.0, 1.0}));
 
-  const EvaluationRecord r = p->Evaluate(PaperFlatX(*p), 7);
+  const EvaluationRecord r = p->Evaluate(x, 7);
   ASSERT_EQ(r.objectives.size(), 6u);
   ASSERT_EQ(r.runs.size(), 2u);
   EXPECT_EQ(r.fitness, r.objectives[0]);
@@ -55,7 +63,7 @@ TEST(WalkingObjectivesTest, EveryObjectiveFromTheRunsInItsOwnSense) {
     EXPECT_GT(run.work_positive, 0.5);  // a walking gait's servos work
     EXPECT_GT(run.work_negative, 0.0);
     EXPECT_GT(run.weight, 40.0);
-    ASSERT_FALSE(run.fell);  // Table 4 walks 2 s without falling
+    ASSERT_FALSE(run.fell);  // the record walks 2 s without falling
     speed += run.dx / run.duration_s / 2;
     score += run.score / 2;
     distance += run.distance / 2;
@@ -71,7 +79,7 @@ TEST(WalkingObjectivesTest, EveryObjectiveFromTheRunsInItsOwnSense) {
   EXPECT_DOUBLE_EQ(r.objectives[3], distance);
   EXPECT_DOUBLE_EQ(r.objectives[4], drift);
   EXPECT_DOUBLE_EQ(r.objectives[5], falls);
-  const EvaluationRecord again = p->CloneWalking()->Evaluate(PaperFlatX(*p), 7);
+  const EvaluationRecord again = p->CloneWalking()->Evaluate(x, 7);
   EXPECT_EQ(again.objectives, r.objectives);  // a clone scores the same, bit for bit
 }
 
@@ -98,12 +106,13 @@ TEST(WalkingObjectivesTest, AFallCostsItsWholeTimeLimit) {
 }
 
 TEST(WalkingObjectivesTest, OneObjectiveScoresByIt) {
-  auto p = FromYaml("{type: walking, runs: 1, episode: {time_limit: 1.0}, objectives: [drift]}");
+  std::vector<double> x;
+  auto p = RecordProblem("[drift]", x);
   EXPECT_EQ(p->NumObjectives(), 1);
   EXPECT_EQ(p->sense(), Sense::kMinimize);
-  const EvaluationRecord r = p->Evaluate(PaperFlatX(*p), 1);
+  const EvaluationRecord r = p->Evaluate(x, 1);
   EXPECT_TRUE(r.objectives.empty());
-  EXPECT_DOUBLE_EQ(r.fitness, std::abs(r.runs[0].dy));
+  EXPECT_DOUBLE_EQ(r.fitness, (std::abs(r.runs[0].dy) + std::abs(r.runs[1].dy)) / 2);
   EXPECT_TRUE(r.residuals.empty());  // the score's residuals do not describe drift
 }
 
