@@ -243,6 +243,9 @@ void RegisterFrontRescore(CLI::App& app, int& exit_code) {
   cmd->add_option("--gait", options->gaits,
                   "An individual file walked with the study's problem beside the front "
                   "(repeatable)");
+  cmd->add_option("--gait-own", options->gaits_own_problem,
+                  "An individual file walked with the problem it records (its own physics), "
+                  "scored by the study's objectives (repeatable)");
   cmd->callback([dir, options, &exit_code] {
     const FrontRescoreReport report = RunFrontRescore(*dir, *options);
     WriteFrontRescoreFiles(report, *dir);

@@ -69,8 +69,8 @@ std::vector<double> Minimised(const std::vector<std::string>& names,
 }
 
 // Walks `entry.individual` and fills its rescored objectives.
-void Walk(FrontRescoreEntry& entry, const FrontRescoreReport& report, int threads,
-          double time_limit) {
+void Walk(FrontRescoreEntry& entry, const FrontRescoreReport& report, int threads) {
+  const double time_limit = ReplayProblem(entry.individual, {})->env_config().episode.time_limit;
   ReplayOptions replay;
   replay.runs = report.runs;
   replay.seed = report.seed;
@@ -110,7 +110,6 @@ FrontRescoreReport RunFrontRescore(const std::string& results_dir,
   report.runs = options.runs;
   report.objectives = problem->objectives();
   report.reference = problem->ReferencePoint();
-  const double time_limit = problem->env_config().episode.time_limit;
   for (FrontRow& row : LastFront(dir / "pareto.csv", report.objectives)) {
     FrontRescoreEntry e;
     e.label = "front";
@@ -129,7 +128,13 @@ FrontRescoreReport RunFrontRescore(const std::string& results_dir,
     e.individual.problem = YAML::Clone(best.problem);  // the study's physics and objectives
     report.entries.push_back(std::move(e));
   }
-  for (FrontRescoreEntry& e : report.entries) Walk(e, report, options.threads, time_limit);
+  for (const std::string& file : options.gaits_own_problem) {
+    FrontRescoreEntry e;
+    e.individual = LoadReplayIndividual(file);
+    e.label = e.individual.name + " (own problem)";
+    report.entries.push_back(std::move(e));
+  }
+  for (FrontRescoreEntry& e : report.entries) Walk(e, report, options.threads);
   std::vector<Vector> study, rescored, all;
   for (const FrontRescoreEntry& e : report.entries) {
     all.push_back(Minimised(report.objectives, e.rescored));

@@ -21,6 +21,10 @@ struct FrontRescoreOptions {
   int runs = 10;
   int threads = 0;
   std::vector<std::string> gaits;
+  // Individual files walked with the problem they record (their own physics, noise and time
+  // limit), scored by the study's objectives: a published gait under the physics it was
+  // published for.
+  std::vector<std::string> gaits_own_problem;
 };
 
 struct FrontRescoreEntry {

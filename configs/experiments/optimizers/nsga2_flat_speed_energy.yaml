@@ -33,4 +33,4 @@ optimizer:
   start: configs/gaits/cmaes_flat_coupled_many.yaml
   params: {population: 24}
 budget:
-  max_evaluations: 1200
+  max_evaluations: 360
