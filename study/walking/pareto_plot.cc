@@ -1,5 +1,7 @@
 #include "study/walking/pareto_plot.h"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -7,6 +9,7 @@
 #include "study/run/csv_table.h"
 #include "study/run/gnuplot.h"
 #include "study/run/results_writer.h"
+#include "study/run/text_format.h"
 
 namespace walkopt {
 namespace {
@@ -112,6 +115,46 @@ std::string Points(const std::vector<std::vector<double>>& front) {
   return out.str();
 }
 
+// The box around the fronts (first, last, rescored) with a margin; gaits far from the front
+// are drawn on its edge, their values in the legend, so they do not squash the front.
+struct Box {
+  double lo[2], hi[2];
+  bool Inside(const std::vector<double>& f) const {
+    return f[0] >= lo[0] && f[0] <= hi[0] && f[1] >= lo[1] && f[1] <= hi[1];
+  }
+  std::vector<double> Clamp(const std::vector<double>& f) const {
+    return {std::clamp(f[0], lo[0], hi[0]), std::clamp(f[1], lo[1], hi[1])};
+  }
+};
+
+Box FrontBox(const FrontFigureData& d);
+
+// With gaits beside the front, the axes hold the front's box (gaits outside sit on its edge).
+std::string RangeLines(const FrontFigureData& d) {
+  if (d.gaits.empty()) return "";
+  const Box b = FrontBox(d);
+  return "set xrange [" + FormatDouble(b.lo[0]) + ":" + FormatDouble(b.hi[0]) + "]\nset yrange [" +
+         FormatDouble(b.lo[1]) + ":" + FormatDouble(b.hi[1]) + "]\n";
+}
+
+Box FrontBox(const FrontFigureData& d) {
+  Box b{{1e300, 1e300}, {-1e300, -1e300}};
+  for (const auto* set : {&d.first, &d.last, &d.rescored}) {
+    for (const auto& f : *set) {
+      for (int k = 0; k < 2; ++k) {
+        b.lo[k] = std::min(b.lo[k], f[k]);
+        b.hi[k] = std::max(b.hi[k], f[k]);
+      }
+    }
+  }
+  for (int k = 0; k < 2; ++k) {
+    const double margin = std::max(0.25 * (b.hi[k] - b.lo[k]), 0.05 * std::abs(b.hi[k]) + 1e-3);
+    b.lo[k] -= margin;
+    b.hi[k] += margin;
+  }
+  return b;
+}
+
 std::string Render(const fs::path& out, const std::string& stem, const std::string& script) {
   WriteFileAtomic(out / (stem + ".gp"), script);
   RunGnuplot((out / (stem + ".gp")).string());
@@ -136,9 +179,9 @@ std::vector<std::string> PlotFrontFigures(const fs::path& out, const FrontFigure
     std::ostringstream gp;
     gp << GnuplotTerminal(800, 640) << "\nset output 'pareto_front.png'\nset title "
        << GnuplotString("Non-dominated set after the first and the last generation") << "\n"
-       << "set grid\nset key top right\nset xlabel " << GnuplotString(d.objectives[0])
+       << "set grid\nset key outside below\nset xlabel " << GnuplotString(d.objectives[0])
        << "\nset ylabel " << GnuplotString(d.objectives[1]) << "\n"
-       << "plot 'pareto_first.dat' using 1:2 with points pt 6 ps 1 title "
+       << RangeLines(d) << "plot 'pareto_first.dat' using 1:2 with points pt 6 ps 1 title "
        << GnuplotString("generation " + std::to_string(d.first_generation)) << ", \\\n"
        << "     'pareto_last.dat' using 1:2 with points pt 7 ps 1 title "
        << GnuplotString("generation " + std::to_string(d.last_generation));
@@ -147,11 +190,17 @@ std::vector<std::string> PlotFrontFigures(const fs::path& out, const FrontFigure
       gp << ", \\\n     'pareto_rescored.dat' using 1:2 with points pt 4 ps 1.2 title "
          << GnuplotString("last front rescored on unseen runs");
     }
+    const Box box = FrontBox(d);
     for (size_t g = 0; g < d.gaits.size(); ++g) {
       const std::string file = "pareto_gait" + std::to_string(g + 1) + ".dat";
-      WriteFileAtomic(out / file, Points({d.gaits[g].second}));
+      const std::vector<double>& f = d.gaits[g].second;
+      std::string title = d.gaits[g].first + " (unseen runs)";
+      if (!box.Inside(f)) {
+        title += ", off the chart at " + FormatFixed(f[0], 3) + ", " + FormatFixed(f[1], 3);
+      }
+      WriteFileAtomic(out / file, Points({box.Clamp(f)}));
       gp << ", \\\n     '" << file << "' using 1:2 with points pt " << 9 + 2 * static_cast<int>(g)
-         << " ps 2 title " << GnuplotString(d.gaits[g].first + " (unseen runs)");
+         << " ps 2 title " << GnuplotString(title);
     }
     gp << "\n";
     written.push_back(Render(out, "pareto_front", gp.str()));
