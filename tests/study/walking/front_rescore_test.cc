@@ -1,0 +1,84 @@
+// A multi-objective walking study through the real binary (2 s episodes): its front rescored on
+// unseen runs with a gait beside it (`study front-rescore`), chosen members viewed side by side
+// (`study view --front`), and the one-line errors of both.
+#include <gtest/gtest.h>
+
+#include "study/run/csv_table.h"
+#include "tests/study/study_test_util.h"
+
+namespace walkopt::study_test {
+namespace {
+
+TEST(FrontRescoreCliTest, RescoresTheFrontAndPlacesAGaitBesideIt) {
+  TempDir tmp;
+  const std::string config = tmp / "mo.yaml";
+  WriteFile(config,
+            "study: tiny_front\nseed: 3\nthreads: 2\n"
+            "problem:\n  type: walking\n  runs: 1\n  episode: {time_limit: 2.0}\n"
+            "  objectives: [speed, cost_of_transport]\n  reference_point: [0, 20]\n"
+            "optimizer: {name: 'pagmo:nsga2', params: {population: 8}}\n"
+            "budget: {max_evaluations: 8}\n");
+  const std::string out = tmp / "out";
+  const CliResult run = RunStudyCli("run " + Quote(config) + " --out " + Quote(out));
+  ASSERT_EQ(run.code, 0) << run.err;
+
+  const std::string gait = SourcePath("configs/gaits/cmaes_flat_coupled_many.yaml");
+  const CliResult r = RunStudyCli("front-rescore " + Quote(out) + " --runs 2 --gait " +
+                                  Quote(gait) + " --gait-own " + Quote(gait));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const CsvTable front = ReadCsv(out + "/pareto.csv");
+  const CsvTable t = ReadCsv(out + "/pareto_rescored.csv");
+  EXPECT_EQ(t.header,
+            (std::vector<std::string>{"label", "index", "speed", "cost_of_transport", "study_speed",
+                                      "study_cost_of_transport", "stopped", "non_dominated"}));
+  size_t members = 0;
+  for (size_t i = 0; i < front.rows.size(); ++i) {
+    members += front.rows[i][0] == front.rows.back()[0] ? 1 : 0;
+  }
+  ASSERT_EQ(t.rows.size(), members + 2);
+  EXPECT_EQ(t.rows[members][0], "cmaes_flat_coupled_many");
+  EXPECT_EQ(t.rows[members + 1][0], "cmaes_flat_coupled_many (own problem)");
+  // The record walks its 2 s under either problem: faster than 0.3 m/s, a finite cost.
+  for (size_t g = members; g < t.rows.size(); ++g) {
+    EXPECT_GT(t.Number(g, 2), 0.3);
+    EXPECT_GT(t.Number(g, 3), 0.1);
+    EXPECT_EQ(t.rows[g][1], "-1");
+  }
+  EXPECT_NE(ReadFile(out + "/front_rescore.md").find("| cmaes_flat_coupled_many |"),
+            std::string::npos);
+  // The same folder rescored again: the same file, bit for bit.
+  const std::string first = ReadFile(out + "/pareto_rescored.csv");
+  ASSERT_EQ(RunStudyCli("front-rescore " + Quote(out) + " --runs 2 --threads 1 --gait " +
+                        Quote(gait) + " --gait-own " + Quote(gait))
+                .code,
+            0);
+  EXPECT_EQ(ReadFile(out + "/pareto_rescored.csv"), first);
+
+  const std::string member = t.rows[0][1];
+  const CliResult view = RunStudyCli("view " + Quote(out) + " --front " + member);
+  ASSERT_EQ(view.code, 0) << view.err;
+  EXPECT_TRUE(fs::exists(out + "/front_view.html"));
+  const CliResult bad = RunStudyCli("view " + Quote(out) + " --front 99999");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--front: evaluation 99999 is not in"), std::string::npos) << bad.err;
+  EXPECT_EQ(NewlineCount(bad.err), 1);
+}
+
+TEST(FrontRescoreCliTest, RefusesASingleObjectiveStudy) {
+  TempDir tmp;
+  const std::string config = tmp / "so.yaml";
+  WriteFile(config,
+            "study: tiny_so\nseed: 3\nproblem:\n  type: walking\n  runs: 1\n"
+            "  episode: {time_limit: 0.5}\noptimizer: {name: random, params: {batch_size: 2}}\n"
+            "budget: {max_evaluations: 2}\n");
+  const std::string out = tmp / "out";
+  ASSERT_EQ(RunStudyCli("run " + Quote(config) + " --out " + Quote(out)).code, 0);
+  const CliResult r = RunStudyCli("front-rescore " + Quote(out));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("problem.objectives: front-rescore needs a study of two or more"),
+            std::string::npos)
+      << r.err;
+}
+
+}  // namespace
+}  // namespace walkopt::study_test
