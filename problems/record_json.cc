@@ -66,6 +66,9 @@ json CompleteJson(const RunRecord& r) {
           {"score", Num(r.score)},
           {"along", Num(r.along)},
           {"completed", r.completed},
+          {"work_positive", Num(r.work_positive)},
+          {"work_negative", Num(r.work_negative)},
+          {"weight", Num(r.weight)},
           {"switches", r.switches}};
 }
 
@@ -95,6 +98,9 @@ void to_json(json& j, const RunRecord& r) {
     j.erase("along");
     j.erase("completed");
   }
+  if (r.weight == 0) {  // only walking runs meter the servos' work (a cost of transport)
+    for (const char* key : {"work_positive", "work_negative", "weight"}) j.erase(key);
+  }
   if (r.switches.empty()) j.erase("switches");
 }
 
@@ -116,6 +122,11 @@ void from_json(const json& j, RunRecord& r) {
   r.score = Number(j, "score");
   if (j.contains("along")) r.along = Number(j, "along");
   if (j.contains("completed")) r.completed = Bool(j, "completed");
+  if (j.contains("weight")) {
+    r.work_positive = Number(j, "work_positive");
+    r.work_negative = Number(j, "work_negative");
+    r.weight = Number(j, "weight");
+  }
   if (!j.contains("switches")) return;
   const json& switches = Array(j, "switches");
   for (size_t i = 0; i < switches.size(); ++i) {

@@ -67,6 +67,7 @@ class MujocoEngine : public CommandedRobotEngine {
       geom_foot_[mj_name2id(model_, mjOBJ_GEOM, name.c_str())] = spheres[i].foot;
     }
     torques_.assign(n_, 0.0);
+    q_before_.assign(n_, 0.0);
     guess_ = Eigen::VectorXd::Zero(n_);
     u_free_.resize(n_);
     total_mass_ = mj_getTotalmass(model_);
@@ -120,6 +121,7 @@ class MujocoEngine : public CommandedRobotEngine {
   std::vector<int> joint_q_, joint_u_, bodies_, geom_foot_;
   int coupled_q_ = -1;  // RHipYawPitch's qpos address, when it is in the tree
   std::vector<double> torques_;
+  std::vector<double> q_before_;  // the joints' angles before a step, for its work
   double foot_force_[2] = {0, 0};
   double total_mass_ = 0, zero_pose_height_ = 0;
   std::vector<ServoStepJoint> servo_step_;
@@ -157,6 +159,7 @@ void MujocoEngine::Start(const std::vector<double>& pose, double friction_scale)
   torques_.assign(n_, 0.0);
   guess_.setZero();  // the episode must not depend on the one before
   foot_force_[0] = foot_force_[1] = 0;
+  work_meter().Reset();
 }
 
 void MujocoEngine::Advance(double t_end) {
@@ -211,8 +214,11 @@ void MujocoEngine::Step(bool refresh_inverse_mass) {
   for (int i = 0; i < n_; ++i) {
     torques_[i] = r.torque[i];
     data_->qfrc_applied[joint_u_[i]] = r.torque[i] + r.stop[i];
+    q_before_[i] = data_->qpos[joint_q_[i]];
   }
   mj_step2(model_, data_);
+  for (int i = 0; i < n_; ++i)
+    work_meter().Add(torques_[i], data_->qpos[joint_q_[i]] - q_before_[i]);
 }
 
 // The vertical force on each sole from the last step's contacts.

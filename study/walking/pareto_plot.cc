@@ -1,11 +1,15 @@
 #include "study/walking/pareto_plot.h"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "base/config_reader.h"
+#include "study/run/csv_table.h"
 #include "study/run/gnuplot.h"
 #include "study/run/results_writer.h"
+#include "study/run/text_format.h"
 
 namespace walkopt {
 namespace {
@@ -85,10 +89,70 @@ void LoadHypervolume(const fs::path& file, FrontFigureData& d) {
   }
 }
 
+// pareto_rescored.csv: label, index, the objectives rescored, ...; index -1 marks a gait.
+void LoadRescored(const fs::path& file, FrontFigureData& d) {
+  const CsvTable t = ReadCsv(file.string());
+  const int label = t.Column("label"), index = t.Column("index");
+  if (label < 0 || index < 0 || d.objectives.size() != 2) return;
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    std::vector<double> f;
+    for (const std::string& o : d.objectives) {
+      const int c = t.Column(o);
+      if (c < 0) throw ConfigError(file.string() + ": no column " + o);
+      f.push_back(t.Number(r, c));
+    }
+    if (t.Number(r, index) >= 0) {
+      d.rescored.push_back(f);
+    } else {
+      d.gaits.emplace_back(t.rows[r][static_cast<size_t>(label)], f);
+    }
+  }
+}
+
 std::string Points(const std::vector<std::vector<double>>& front) {
   std::ostringstream out;
   for (const auto& f : front) out << FormatDouble(f[0]) << " " << FormatDouble(f[1]) << "\n";
   return out.str();
+}
+
+// The box around the fronts (first, last, rescored) with a margin; gaits far from the front
+// are drawn on its edge, their values in the legend, so they do not squash the front.
+struct Box {
+  double lo[2], hi[2];
+  bool Inside(const std::vector<double>& f) const {
+    return f[0] >= lo[0] && f[0] <= hi[0] && f[1] >= lo[1] && f[1] <= hi[1];
+  }
+  std::vector<double> Clamp(const std::vector<double>& f) const {
+    return {std::clamp(f[0], lo[0], hi[0]), std::clamp(f[1], lo[1], hi[1])};
+  }
+};
+
+Box FrontBox(const FrontFigureData& d);
+
+// With gaits beside the front, the axes hold the front's box (gaits outside sit on its edge).
+std::string RangeLines(const FrontFigureData& d) {
+  if (d.gaits.empty()) return "";
+  const Box b = FrontBox(d);
+  return "set xrange [" + FormatDouble(b.lo[0]) + ":" + FormatDouble(b.hi[0]) + "]\nset yrange [" +
+         FormatDouble(b.lo[1]) + ":" + FormatDouble(b.hi[1]) + "]\n";
+}
+
+Box FrontBox(const FrontFigureData& d) {
+  Box b{{1e300, 1e300}, {-1e300, -1e300}};
+  for (const auto* set : {&d.first, &d.last, &d.rescored}) {
+    for (const auto& f : *set) {
+      for (int k = 0; k < 2; ++k) {
+        b.lo[k] = std::min(b.lo[k], f[k]);
+        b.hi[k] = std::max(b.hi[k], f[k]);
+      }
+    }
+  }
+  for (int k = 0; k < 2; ++k) {
+    const double margin = std::max(0.25 * (b.hi[k] - b.lo[k]), 0.05 * std::abs(b.hi[k]) + 1e-3);
+    b.lo[k] -= margin;
+    b.hi[k] += margin;
+  }
+  return b;
 }
 
 std::string Render(const fs::path& out, const std::string& stem, const std::string& script) {
@@ -103,6 +167,7 @@ FrontFigureData LoadFrontFigureData(const fs::path& dir) {
   FrontFigureData d;
   if (fs::exists(dir / "pareto.csv")) LoadFronts(dir / "pareto.csv", d);
   if (fs::exists(dir / "hypervolume.csv")) LoadHypervolume(dir / "hypervolume.csv", d);
+  if (fs::exists(dir / "pareto_rescored.csv")) LoadRescored(dir / "pareto_rescored.csv", d);
   return d;
 }
 
@@ -114,12 +179,30 @@ std::vector<std::string> PlotFrontFigures(const fs::path& out, const FrontFigure
     std::ostringstream gp;
     gp << GnuplotTerminal(800, 640) << "\nset output 'pareto_front.png'\nset title "
        << GnuplotString("Non-dominated set after the first and the last generation") << "\n"
-       << "set grid\nset key top right\nset xlabel " << GnuplotString(d.objectives[0])
+       << "set grid\nset key outside below\nset xlabel " << GnuplotString(d.objectives[0])
        << "\nset ylabel " << GnuplotString(d.objectives[1]) << "\n"
-       << "plot 'pareto_first.dat' using 1:2 with points pt 6 ps 1 title "
+       << RangeLines(d) << "plot 'pareto_first.dat' using 1:2 with points pt 6 ps 1 title "
        << GnuplotString("generation " + std::to_string(d.first_generation)) << ", \\\n"
        << "     'pareto_last.dat' using 1:2 with points pt 7 ps 1 title "
-       << GnuplotString("generation " + std::to_string(d.last_generation)) << "\n";
+       << GnuplotString("generation " + std::to_string(d.last_generation));
+    if (!d.rescored.empty()) {
+      WriteFileAtomic(out / "pareto_rescored.dat", Points(d.rescored));
+      gp << ", \\\n     'pareto_rescored.dat' using 1:2 with points pt 4 ps 1.2 title "
+         << GnuplotString("last front rescored on unseen runs");
+    }
+    const Box box = FrontBox(d);
+    for (size_t g = 0; g < d.gaits.size(); ++g) {
+      const std::string file = "pareto_gait" + std::to_string(g + 1) + ".dat";
+      const std::vector<double>& f = d.gaits[g].second;
+      std::string title = d.gaits[g].first + " (unseen runs)";
+      if (!box.Inside(f)) {
+        title += ", off the chart at " + FormatFixed(f[0], 3) + ", " + FormatFixed(f[1], 3);
+      }
+      WriteFileAtomic(out / file, Points({box.Clamp(f)}));
+      gp << ", \\\n     '" << file << "' using 1:2 with points pt " << 9 + 2 * static_cast<int>(g)
+         << " ps 2 title " << GnuplotString(title);
+    }
+    gp << "\n";
     written.push_back(Render(out, "pareto_front", gp.str()));
   }
   if (!d.hypervolume.empty()) {
