@@ -9,6 +9,7 @@
 #include "base/data_dir.h"
 #include "env/walking_env.h"
 #include "problems/individual.h"
+#include "problems/record_json.h"
 #include "problems/walking_problem.h"
 #include "study/cli/commands.h"
 
@@ -88,7 +89,7 @@ int EnvBench(const std::string& config, const std::string& individual, int rando
     for (int e = 0; e < 3; ++e) {
       const RunRecord r = problem->RunEpisode(ind.genes, WalkingProblem::RunSeed(seed, e));
       simulated += r.duration_s + c.episode.settle_time;
-      runs.push_back({{"duration_s", r.duration_s}, {"dx", r.dx}, {"fell", r.fell}});
+      runs.push_back(RunJson(r, {"duration_s", "dx", "fell"}));
     }
     out["rtf_gait"] = simulated / WallSince(t0);
     out["gait_individual"] = individual;

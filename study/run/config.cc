@@ -1,19 +1,17 @@
 #include "study/run/config.h"
 
-#include <sched.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
-#include <thread>
 
 #include "base/config_reader.h"
 #include "optimizers/registry.h"
 #include "problems/registry.h"
 #include "study/run/results_folder.h"
+#include "study/tasks/task_scheduler.h"
 
 namespace walkopt {
 namespace {
@@ -260,13 +258,7 @@ std::string EmitYaml(const YAML::Node& node) {
   return std::string(out.c_str()) + "\n";
 }
 
-int ResolveThreads(int configured) {
-  if (configured > 0) return configured;
-  // The cores this process may run on: under mpirun, each rank is bound to its own.
-  cpu_set_t cpus;
-  if (sched_getaffinity(0, sizeof cpus, &cpus) == 0) return std::max(1, CPU_COUNT(&cpus));
-  return std::max(1u, std::thread::hardware_concurrency());
-}
+int ResolveThreads(int configured) { return configured > 0 ? configured : UsableCores(); }
 
 // One `--set KEY=VALUE` on a problem node: creates the maps on KEY's path as needed.
 void ApplyProblemSetting(YAML::Node& problem, const std::string& setting) {
