@@ -16,7 +16,7 @@
 #      bin/study view results/nsga2_flat_speed_energy --front 245,274
 study: nsga2_flat_speed_energy
 seed: 1
-threads: 1
+threads: 2                # results do not depend on it
 checkpoint_every: 1
 problem:
   type: walking
