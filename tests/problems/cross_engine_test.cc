@@ -10,6 +10,7 @@
 #include "base/config_reader.h"
 #include "problems/individual.h"
 #include "problems/walking_problem.h"
+#include "tests/problems/config_error_of.h"
 
 namespace walkopt {
 namespace {
@@ -24,12 +25,7 @@ std::unique_ptr<WalkingProblem> Parse(const std::string& extra) {
 }
 
 std::string ErrorOf(const std::string& extra) {
-  try {
-    Parse(extra);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return ConfigErrorOf([&] { Parse(extra); });
 }
 
 std::vector<double> FlatRecord(const WalkingProblem& p) {

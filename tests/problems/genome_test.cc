@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/problems/config_error_of.h"
+
 namespace walkopt {
 namespace {
 
@@ -16,12 +18,7 @@ GenomeSpec FromYaml(const std::string& yaml) {
 
 // The one-line ConfigError message FromConfig gives for `yaml`, or "" if it does not throw.
 std::string ErrorOf(const std::string& yaml) {
-  try {
-    FromYaml(yaml);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return ConfigErrorOf([&] { FromYaml(yaml); });
 }
 
 const GeneSpec& Gene(const GenomeSpec& spec, const std::string& name) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "problems/noisy_problem.h"
+#include "tests/problems/config_error_of.h"
 
 namespace walkopt {
 namespace {
@@ -18,12 +19,7 @@ std::unique_ptr<Problem> FromYaml(const std::string& yaml) {
 }
 
 std::string ErrorOf(const std::string& yaml) {
-  try {
-    FromYaml(yaml);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return ConfigErrorOf([&] { FromYaml(yaml); });
 }
 
 TEST(RegistryTest, TestProblemNames) {

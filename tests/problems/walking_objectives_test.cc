@@ -11,6 +11,7 @@
 
 #include "problems/individual.h"
 #include "problems/walking_problem.h"
+#include "tests/problems/config_error_of.h"
 
 namespace walkopt {
 namespace {
@@ -20,12 +21,7 @@ std::unique_ptr<WalkingProblem> FromYaml(const std::string& yaml) {
 }
 
 std::string ErrorOf(const std::string& yaml) {
-  try {
-    FromYaml(yaml);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return ConfigErrorOf([&] { FromYaml(yaml); });
 }
 
 // The flat record (its physics, noise and genome), 2 runs of 2 s, scored by `objectives`.
