@@ -29,24 +29,6 @@ uint64_t StudySeed(const fs::path& dir) {
   }
 }
 
-int CountStopped(const std::vector<RunRecord>& runs) {
-  int n = 0;
-  for (const auto& r : runs) n += r.fell ? 1 : 0;
-  return n;
-}
-
-double MeanVx(const std::vector<RunRecord>& runs) {
-  double s = 0;
-  for (const auto& r : runs) s += r.vx;
-  return runs.empty() ? 0 : s / static_cast<double>(runs.size());
-}
-
-std::string Num(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
-
 // The recorded study's problem type, "" when config.yaml is absent or unreadable (the
 // individual checks that follow then name the problem).
 std::string StudyProblemType(const fs::path& dir) {
@@ -109,6 +91,30 @@ uint64_t RescoreValidationSeed(uint64_t study_seed) {
   return DeriveSeed(study_seed, 0x726573636f7232ULL);
 }
 
+std::vector<ReplayResult> ReplayOnEngines(const Individual& individual,
+                                          const std::vector<std::string>& engines,
+                                          const ReplayOptions& options) {
+  if (engines.empty()) return {Replay(individual, options)};
+  std::vector<ReplayResult> out;
+  for (const std::string& engine : engines) {
+    // Through the settings, so MPI ranks rebuild the problem on this engine too.
+    ReplayOptions on_engine = options;
+    on_engine.settings.push_back("env.engine=" + engine);
+    out.push_back(Replay(individual, on_engine));
+  }
+  return out;
+}
+
+double CombineEngineScores(const std::vector<ReplayResult>& replays, EnginesCombine combine) {
+  double worst = replays.front().fitness;
+  double total = 0;
+  for (const ReplayResult& r : replays) {
+    worst = std::min(worst, r.fitness);
+    total += r.fitness;
+  }
+  return combine == EnginesCombine::kMean ? total / static_cast<double>(replays.size()) : worst;
+}
+
 RescoreReport RunRescore(const std::string& results_dir, const RescoreOptions& options) {
   if (options.top < 1) throw ConfigError("--top: must be >= 1");
   if (options.runs < 1) throw ConfigError("--runs: must be >= 1");
@@ -128,6 +134,11 @@ RescoreReport RunRescore(const std::string& results_dir, const RescoreOptions& o
   report.results_dir = results_dir;
   report.selection_seed = RescoreSelectionSeed(study_seed);
   report.validation_seed = RescoreValidationSeed(study_seed);
+  {
+    const std::unique_ptr<WalkingProblem> problem = ReplayProblem(best, ReplayOptions());
+    report.engines = problem->engines();
+    report.combine = problem->engines_combine();
+  }
   ReplayOptions replay;
   replay.runs = options.runs;
   replay.threads = options.threads;
@@ -142,79 +153,22 @@ RescoreReport RunRescore(const std::string& results_dir, const RescoreOptions& o
     for (size_t g = 0; g < gene_names.size(); ++g) c.individual.genes[gene_names[g]] = row.genes[g];
     c.individual.name = best.name + "_eval" + std::to_string(row.index);
     c.individual.fitness.reset();
-    // Common random numbers: every candidate walks under the same seeds, a fairer comparison.
+    // Common random numbers: every candidate walks under the same seeds (on every engine), a
+    // fairer comparison.
     replay.seed = report.selection_seed;
-    c.selection = Replay(c.individual, replay);
+    c.selection = ReplayOnEngines(c.individual, report.engines, replay);
+    c.score = CombineEngineScores(c.selection, report.combine);
     report.candidates.push_back(std::move(c));
   }
   if (report.candidates.empty()) throw ConfigError(table.file + ": no evaluated individual");
   for (size_t i = 1; i < report.candidates.size(); ++i) {
-    if (report.candidates[i].selection.fitness >
-        report.candidates[report.chosen].selection.fitness) {
-      report.chosen = i;
-    }
+    if (report.candidates[i].score > report.candidates[report.chosen].score) report.chosen = i;
   }
   replay.seed = report.validation_seed;
-  report.validation = Replay(report.candidates[report.chosen].individual, replay);
+  report.validation =
+      ReplayOnEngines(report.candidates[report.chosen].individual, report.engines, replay);
+  report.validation_score = CombineEngineScores(report.validation, report.combine);
   return report;
-}
-
-std::string RescoreMarkdown(const RescoreReport& r) {
-  const RescoreCandidate& chosen = r.candidates[r.chosen];
-  const size_t n = chosen.selection.runs.size();
-  std::string md = "# Rescore: " + r.results_dir + "\n\n";
-  md += "The study's " + std::to_string(r.candidates.size()) +
-        " best distinct evaluations, each walked " + std::to_string(n) +
-        " times under seeds the study never used (selection seed " +
-        std::to_string(r.selection_seed) +
-        "); the best mean score there is chosen, then validated on other seeds.\n\n";
-  md += "| rank | evaluation | study fitness | rescored mean score | stopped | vx (m/s) |\n";
-  md += "|---|---|---|---|---|---|\n";
-  for (size_t i = 0; i < r.candidates.size(); ++i) {
-    const RescoreCandidate& c = r.candidates[i];
-    md += "| " + std::to_string(i + 1) + (i == r.chosen ? " **chosen**" : "") + " | " +
-          std::to_string(c.index) + " | " + Num(c.study_fitness, 1) + " | " +
-          Num(c.selection.fitness, 1) + " | " + std::to_string(CountStopped(c.selection.runs)) +
-          "/" + std::to_string(c.selection.runs.size()) + " | " + Num(MeanVx(c.selection.runs), 3) +
-          " |\n";
-  }
-  md += "\n## Validation of evaluation " + std::to_string(chosen.index) + " (seed " +
-        std::to_string(r.validation_seed) + ")\n\n```\n" + FormatRunTable(r.validation.runs) +
-        "```\n\n" +
-        (MeanVx(r.validation.runs) < 0 ? "**The chosen gait walks backwards.**\n\n" : "") +
-        "Written: best_rescored.yaml (replay it with `study replay`).\n";
-  return md;
-}
-
-std::string RescoreSummaryLine(const RescoreReport& r) {
-  const RescoreCandidate& first = r.candidates.front();
-  const RescoreCandidate& chosen = r.candidates[r.chosen];
-  const size_t n = r.validation.runs.size();
-  return "rescore: study best (evaluation " + std::to_string(first.index) + ", " +
-         Num(first.study_fitness, 1) + ") scores " + Num(first.selection.fitness, 1) + " on " +
-         std::to_string(first.selection.runs.size()) + " unseen runs; chosen evaluation " +
-         std::to_string(chosen.index) + " validates at " + Num(r.validation.fitness, 1) + ", " +
-         std::to_string(CountStopped(r.validation.runs)) + "/" + std::to_string(n) + " stopped, " +
-         Num(MeanVx(r.validation.runs), 3) + " m/s" +
-         (MeanVx(r.validation.runs) < 0 ? " (WALKS BACKWARDS)" : "") + " -> best_rescored.yaml";
-}
-
-nlohmann::json RescoreJson(const RescoreReport& r) {
-  nlohmann::json j;
-  j["results_dir"] = r.results_dir;
-  j["selection_seed"] = r.selection_seed;
-  j["validation_seed"] = r.validation_seed;
-  j["chosen"] = r.candidates[r.chosen].index;
-  j["candidates"] = nlohmann::json::array();
-  for (const auto& c : r.candidates) {
-    j["candidates"].push_back({{"index", c.index},
-                               {"study_fitness", c.study_fitness},
-                               {"rescored_fitness", c.selection.fitness},
-                               {"stopped", CountStopped(c.selection.runs)},
-                               {"vx_mean", MeanVx(c.selection.runs)}});
-  }
-  j["validation"] = ReplayJson(r.validation);
-  return j;
 }
 
 void WriteRescoreFiles(const RescoreReport& report, const std::string& dir) {
@@ -222,10 +176,17 @@ void WriteRescoreFiles(const RescoreReport& report, const std::string& dir) {
   const RescoreCandidate& chosen = report.candidates[report.chosen];
   Individual out = chosen.individual;
   out.name = LoadReplayIndividual(dir).name + "_rescored";
-  out.source = "study rescore of " + dir + ": evaluation " + std::to_string(chosen.index) +
-               ", validated mean score " + FormatDouble(report.validation.fitness) + " over " +
-               std::to_string(report.validation.runs.size()) + " runs";
-  out.fitness = report.validation.fitness;
+  const std::string runs = std::to_string(report.validation.front().runs.size()) + " runs";
+  std::string validated =
+      "validated mean score " + FormatDouble(report.validation_score) + " over " + runs;
+  if (!report.engines.empty()) {
+    validated = "validated " + EnginesCombineLabel(report.combine) + " score " +
+                FormatDouble(report.validation_score) + " over " + runs + " on each of " +
+                JoinEngines(report.engines);
+  }
+  out.source =
+      "study rescore of " + dir + ": evaluation " + std::to_string(chosen.index) + ", " + validated;
+  out.fitness = report.validation_score;
   SaveIndividual(out, (folder / "best_rescored.yaml").string());
   WriteFileAtomic(folder / "rescore.md", RescoreMarkdown(report));
   WriteFileAtomic(folder / "rescore.json", RescoreJson(report).dump(2) + "\n");

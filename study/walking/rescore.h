@@ -15,6 +15,9 @@ namespace walkopt {
 // scored it). Rescoring walks the study's top evaluations again under noise seeds the study never
 // used, picks the one with the best mean score there, and then validates that pick on a second,
 // independent set of seeds (so the reported numbers are not the selection's own luck either).
+// A cross-engine study (problem.engines) is rescored as it was optimised: every candidate walks
+// the same seeds on each listed engine, and the engines' mean scores combine as
+// problem.engines_combine says.
 struct RescoreOptions {
   int top = 10;   // distinct genomes taken from evaluations.csv, best study fitness first
   int runs = 10;  // episodes per candidate (selection) and for the validation
@@ -25,27 +28,46 @@ struct RescoreCandidate {
   int64_t index = 0;         // evaluation index in the study
   double study_fitness = 0;  // as recorded by the study
   Individual individual;
-  ReplayResult selection;  // runs under the selection seeds
+  // Runs under the selection seeds: one replay per engine of RescoreReport::engines, or one
+  // replay on env.engine when that is empty.
+  std::vector<ReplayResult> selection;
+  double score = 0;  // the selection's mean score, combined over the engines
 };
 
 struct RescoreReport {
   std::string results_dir;
   uint64_t selection_seed = 0;
   uint64_t validation_seed = 0;
+  std::vector<std::string> engines;  // the study's problem.engines (empty: env.engine alone)
+  EnginesCombine combine = EnginesCombine::kWorst;
   std::vector<RescoreCandidate> candidates;  // in study-fitness order
   size_t chosen = 0;                         // index into candidates
-  ReplayResult validation;                   // the chosen one under the validation seeds
+  // The chosen one under the validation seeds, per engine as RescoreCandidate::selection.
+  std::vector<ReplayResult> validation;
+  double validation_score = 0;  // combined over the engines
 };
 
 // Seeds derived from the study's, distinct from its evaluations' and from `check`'s fresh test.
 uint64_t RescoreSelectionSeed(uint64_t study_seed);
 uint64_t RescoreValidationSeed(uint64_t study_seed);
 
+// The individual's runs under options.seed on each of `engines` (the same seeds on each), or
+// on its env.engine alone when `engines` is empty.
+std::vector<ReplayResult> ReplayOnEngines(const Individual& individual,
+                                          const std::vector<std::string>& engines,
+                                          const ReplayOptions& options);
+// The replays' mean scores combined as a cross-engine evaluation combines them: the worst
+// engine's, or their mean. One replay: its mean score.
+double CombineEngineScores(const std::vector<ReplayResult>& replays, EnginesCombine combine);
+
 // Reads <dir>/best.yaml (settings, fixed genes), <dir>/evaluations.csv and <dir>/summary.json.
 // Throws ConfigError for a folder that is not a walking study's.
 RescoreReport RunRescore(const std::string& results_dir, const RescoreOptions& options);
 std::string RescoreMarkdown(const RescoreReport& report);
 nlohmann::json RescoreJson(const RescoreReport& report);
+// "worst-engine mean" or "engines' mean", how report text names a combined score.
+std::string EnginesCombineLabel(EnginesCombine combine);
+std::string JoinEngines(const std::vector<std::string>& engines);  // "simbody, mujoco"
 // One line for the end of `study run`: the study best's rescored score and the validated choice.
 std::string RescoreSummaryLine(const RescoreReport& report);
 // rescore.md, rescore.json and best_rescored.yaml (an individual file), each atomically.
