@@ -242,7 +242,7 @@ std::string CheckMarkdown(const CheckReport& r) {
   if (r.has_fresh) {
     md += "\n## Fresh seeds: " + std::to_string(r.fresh.runs.size()) +
           " runs of 15 s under noise the study never used (seed " + std::to_string(r.fresh_seed) +
-          ")\n\n```\n" + FormatRunTable(r.fresh.runs) + "```\n";
+          ")\n\n```\n" + FormatRunTable(r.fresh.runs) + "```\n" + FreshEnginesMarkdown(r);
   }
   if (r.has_long) {
     md += "\n## Long test: " + std::to_string(r.long_test.runs.size()) +
@@ -282,6 +282,7 @@ nlohmann::json CheckJson(const CheckReport& r) {
   }
   j["main"] = ReplayJson(r.main);
   if (r.has_fresh) j["fresh"] = ReplayJson(r.fresh);
+  if (!r.fresh_engines.empty()) j["fresh_engines"] = FreshEnginesJson(r);
   if (r.has_long) j["long"] = ReplayJson(r.long_test);
   if (r.has_transfer) j["transfer"] = ReplayJson(r.transfer);
   return j;

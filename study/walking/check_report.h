@@ -68,6 +68,9 @@ struct CheckReport {
   bool has_fresh = false;
   ReplayResult fresh;  // fresh_runs runs of 15 s on the study's terrain, new noise seeds
   uint64_t fresh_seed = 0;
+  // A cross-engine study's (problem.engines): the fresh runs, the same seeds, on each listed
+  // engine in order (the paper's rows judge `fresh`, on env.engine). Empty for one engine.
+  std::vector<ReplayResult> fresh_engines;
   bool has_long = false;
   ReplayResult long_test;  // flat only
   bool has_transfer = false;
@@ -81,11 +84,15 @@ struct CheckReport {
 // of the study's evaluation seeds' run streams.
 uint64_t FreshSeed(uint64_t study_seed);
 // The fresh test of a check whose main test is `main`: `runs` runs (none for 0) of the same
-// length under FreshSeed(main.seed), into report.fresh.
+// length under FreshSeed(main.seed), into report.fresh, and on each of the problem's engines
+// into report.fresh_engines.
 void RunFreshTest(const Individual& best, const ReplayOptions& main, int runs, CheckReport& report);
 // The report's link to its 3-D replay and its `--set` edits, as Markdown paragraphs (check.md
 // and the course report share them).
 std::string ViewAndSettingsMarkdown(const CheckReport& report);
+// report.fresh_engines as a Markdown section ("" without) and as JSON (an array).
+std::string FreshEnginesMarkdown(const CheckReport& report);
+nlohmann::json FreshEnginesJson(const CheckReport& report);
 
 }  // namespace walkopt
 

@@ -41,7 +41,8 @@ std::string CourseCheckMarkdown(const CheckReport& r) {
   if (r.has_fresh) {
     md += "\n## Fresh seeds: " + std::to_string(r.fresh.runs.size()) +
           " runs under noise the study never used (seed " + std::to_string(r.fresh_seed) +
-          ")\n\n```\n" + FormatCourseTable(r.fresh.runs, r.fresh.terrain_settings) + "```\n";
+          ")\n\n```\n" + FormatCourseTable(r.fresh.runs, r.fresh.terrain_settings) + "```\n" +
+          FreshEnginesMarkdown(r);
   }
   return md;
 }
@@ -55,6 +56,7 @@ nlohmann::json CourseCheckJson(const CheckReport& r) {
   j["settings"] = r.settings;
   j["main"] = ReplayJson(r.main);
   if (r.has_fresh) j["fresh"] = ReplayJson(r.fresh);
+  if (!r.fresh_engines.empty()) j["fresh_engines"] = FreshEnginesJson(r);
   if (!r.view_page.empty()) j["view"] = r.view_page;
   return j;
 }

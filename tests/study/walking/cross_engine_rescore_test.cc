@@ -1,10 +1,12 @@
 // `study rescore` of a cross-engine study (problem.engines: Simbody and MuJoCo, 2 s episodes)
 // through the real binary: every candidate walks the same seeds on both engines, the pick is
-// the best combined score, and each engine's numbers are what `study replay` walks there.
+// the best combined score, and each engine's numbers are what `study replay` walks there;
+// `study check` walks its fresh runs on both engines.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "problems/individual.h"
 #include "tests/study/study_test_util.h"
@@ -19,10 +21,12 @@ constexpr char kStudy[] =
     "optimizer: {name: random, params: {batch_size: 4}}\n"
     "budget: {max_evaluations: 8}\n";
 
-// The mean score of `study replay` of `individual` on one engine, seed `seed`, 2 runs.
-double ReplayScore(const std::string& individual, const std::string& engine, uint64_t seed) {
-  const CliResult r = RunStudyCli("replay " + Quote(individual) + " --runs 2 --seed " +
-                                  std::to_string(seed) + " --set env.engine=" + engine + " --json");
+// The mean score of `study replay` of `individual` on one engine, seed `seed`, `runs` runs.
+double ReplayScore(const std::string& individual, const std::string& engine, uint64_t seed,
+                   int runs = 2, const std::string& more = "") {
+  const CliResult r =
+      RunStudyCli("replay " + Quote(individual) + " --runs " + std::to_string(runs) + " --seed " +
+                  std::to_string(seed) + " --set env.engine=" + engine + more + " --json");
   EXPECT_EQ(r.code, 0) << r.err;
   return nlohmann::json::parse(r.out)["fitness"].get<double>();
 }
@@ -107,7 +111,7 @@ TEST(CrossEngineRescoreTest, PicksTheBestCombinedScoreAndValidatesOnEveryEngine)
   EXPECT_EQ(m["chosen"].get<int64_t>(), BestCombined(m, average));
 }
 
-TEST(CrossEngineRescoreTest, AnUnknownEngineInTheBestIsOneLineAndExitTwo) {
+TEST(CrossEngineRescoreTest, TheRescoreStepAndCheckWalkEveryEngineAndBadEnginesAreOneLine) {
   TempDir tmp;
   const std::string config = tmp / "walk.yaml";
   WriteFile(config, std::string(kStudy).replace(std::string(kStudy).find("budget"), 0,
@@ -120,6 +124,23 @@ TEST(CrossEngineRescoreTest, AnUnknownEngineInTheBestIsOneLineAndExitTwo) {
       << run.err;
   EXPECT_NE(run.err.find("simbody "), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("mujoco "), std::string::npos) << run.err;
+
+  // `study check` walks its fresh runs on both engines too, under the same seeds.
+  const CliResult check = RunStudyCli("check " + Quote(out.string()) +
+                                      " --long-runs 0 --fresh-runs 1 --no-view --json");
+  ASSERT_EQ(check.code, 0) << check.err;
+  const nlohmann::json c = nlohmann::json::parse(check.out);
+  ASSERT_EQ(c["fresh_engines"].size(), 2u);
+  EXPECT_EQ(c["fresh_engines"][0]["engine"], "simbody");
+  EXPECT_EQ(c["fresh_engines"][0]["runs"], c["fresh"]["runs"]);  // env.engine's fresh runs
+  EXPECT_EQ(c["fresh_engines"][1]["engine"], "mujoco");
+  const std::string md = ReadFile(out / "check.md");
+  const std::string mark = "Fresh seeds on every engine of the problem (seed ";
+  ASSERT_NE(md.find(mark), std::string::npos) << md;
+  const uint64_t fresh_seed = std::stoull(md.substr(md.find(mark) + mark.size()));
+  EXPECT_DOUBLE_EQ(
+      ReplayScore(out.string(), "mujoco", fresh_seed, 1, " --set episode.time_limit=15"),
+      c["fresh_engines"][1]["fitness"].get<double>());
 
   const std::string best = ReadFile(out / "best.yaml");
   const size_t at = best.find("mujoco]");
