@@ -1,5 +1,6 @@
 # The MPI tests' cross-engine study (problem.engines): every evaluation walks Simbody and
-# MuJoCo; ranks rebuild it from the resolved settings and must give the threads' files.
+# MuJoCo; ranks rebuild it from the resolved settings and must give the threads' files, the
+# rescore's (every candidate walked on both engines) included.
 study: mpi_engines
 seed: 5
 threads: 1
@@ -15,3 +16,4 @@ optimizer:
   params: {popsize: 6}
 budget:
   max_evaluations: 18
+rescore: {top: 2, runs: 2}
