@@ -30,10 +30,9 @@ bool HasSoleBoxes(const UrdfModel& urdf) {
   return false;
 }
 
-// The datasheet servo's torque: its PD law bounded by the motor's torque-speed line
-// (ServoSettings::line), at the start-of-step state.
-double PositionServoTorque(const ServoSettings& s, double target, double q, double u) {
-  const double tau = s.kp * (target - q) - s.kd * u;
+// The datasheet servo's torque bounds (N m): its motor's torque-speed line
+// (ServoSettings::line) at the start-of-step speed u.
+std::array<double, 2> PositionServoBounds(const ServoSettings& s, double u) {
   const double w = u / s.no_load_speed;
   double hi = std::min(1.0, 1.0 - w), lo = std::max(-1.0, -1.0 - w);
   if (s.line == ServoLine::kDc) {
@@ -43,8 +42,11 @@ double PositionServoTorque(const ServoSettings& s, double target, double q, doub
     hi = std::max(hi, 0.0);
     lo = std::min(lo, 0.0);
   }
-  return std::clamp(tau, lo * s.max_torque, hi * s.max_torque);
+  return {lo * s.max_torque, hi * s.max_torque};
 }
+
+// Below this constraint-force mixing a servo's row converges (BulletServoRow).
+constexpr double kImplicitRowMixing = 0.5;
 
 class BulletEngine : public CommandedRobotEngine {
  public:
@@ -173,23 +175,33 @@ double BulletEngine::LowestSolePoint() const {
 
 // One Bullet step. A velocity-law joint gets V-REP's position loop as its hinge motor:
 // speed clamp(gain e, +-max_speed) held with an impulse up to max_torque x step. A position-law
-// joint (the datasheet servo) gets its PD torque under the motor line as a torque pair.
+// joint (the datasheet servo) gets its PD law at the end-of-step speed under the motor line:
+// stiff against its two bodies' inertia (the light ankle links, where the law taken at the
+// start-of-step speed is unstable at a millisecond), as a row solved with the contacts;
+// otherwise as a torque pair, its end-of-step speed predicted from those two bodies.
 void BulletEngine::Step() {
   for (int i = 0; i < n_; ++i) {
     const ServoSettings& s = spec_.joints[i].servo;
-    btHingeConstraint& hinge = world_->hinge(i);
     const double q = world_->JointQ(i);
     q_before_[i] = q;
     if (s.law == ServoLaw::kVelocity) {
       const double v = std::clamp(s.speed_gain * (targets()[i] - q), -s.max_speed, s.max_speed);
-      hinge.enableAngularMotor(true, v, s.max_torque * h_);
+      world_->hinge(i).enableAngularMotor(true, v, s.max_torque * h_);
       continue;
     }
-    const double tau = PositionServoTorque(s, targets()[i], q, world_->JointU(i));
+    const double u = world_->JointU(i), e = targets()[i] - q;
+    const std::array<double, 2> bounds = PositionServoBounds(s, u);
+    const double gain = s.kp * h_ + s.kd, inverse_inertia = world_->JointInverseInertia(i);
+    const bool implicit = h_ * gain * inverse_inertia * kImplicitRowMixing > 1.0;
+    world_->servo_row(i)->Set(s.kp, s.kd, e, h_, bounds[0], bounds[1], implicit);
+    torques_[i] = 0;
+    if (implicit) continue;
+    const double tau = std::clamp((s.kp * e - gain * u) / (1.0 + h_ * gain * inverse_inertia),
+                                  bounds[0], bounds[1]);
     const std::array<double, 3> a = world_->JointAxis(i);
     const btVector3 t = tau * btVector3(a[0], a[1], a[2]);
-    hinge.getRigidBodyB().applyTorque(t);
-    hinge.getRigidBodyA().applyTorque(-t);
+    world_->hinge(i).getRigidBodyB().applyTorque(t);
+    world_->hinge(i).getRigidBodyA().applyTorque(-t);
     torques_[i] = tau;
   }
   if (PushActive(Now())) {
@@ -205,6 +217,8 @@ void BulletEngine::Step() {
     // The motor (and limit) row's impulse over the step: the joint torque V-REP reports.
     if (spec_.joints[i].servo.law == ServoLaw::kVelocity) {
       torques_[i] = world_->hinge(i).getAppliedImpulse() / h_;
+    } else {
+      torques_[i] += world_->servo_row(i)->Torque();
     }
     // Bullet reports hinge angles in (-pi, pi]: a step never turns a joint by half a turn.
     double dq = world_->JointQ(i) - q_before_[i];

@@ -156,6 +156,9 @@ void BulletWorld::BuildFarFloor() {
 }
 
 BulletWorld::~BulletWorld() {
+  for (auto& r : servo_rows_) {
+    if (r) world_->removeConstraint(r.get());
+  }
   for (auto& h : hinges_) world_->removeConstraint(h.get());
   for (auto& b : bodies_) world_->removeRigidBody(b.get());
   for (auto& b : terrain_) world_->removeRigidBody(b.get());
@@ -312,6 +315,12 @@ void BulletWorld::BuildHinges(const BulletWorldSpec& spec) {
     offset_.push_back(offset);
     axis_in_child_.push_back(inertia_frame_[c].getBasis().transpose() * axis);
     hinges_.push_back(std::move(hinge));
+    std::unique_ptr<BulletServoRow> row;
+    if (j.servo.law != ServoLaw::kVelocity) {
+      row = std::make_unique<BulletServoRow>(*bodies_[p], *bodies_[c], axis_in_child_.back());
+      world_->addConstraint(row.get(), false);
+    }
+    servo_rows_.push_back(std::move(row));
   }
 }
 
@@ -338,6 +347,13 @@ double BulletWorld::JointU(int i) const {
                       bodies_[hinge_parent_[i]]->getAngularVelocity();
   const std::array<double, 3> a = JointAxis(i);
   return w.x() * a[0] + w.y() * a[1] + w.z() * a[2];
+}
+
+double BulletWorld::JointInverseInertia(int i) const {
+  const std::array<double, 3> a = JointAxis(i);
+  const btVector3 axis(a[0], a[1], a[2]);
+  return axis.dot(bodies_[hinge_parent_[i]]->getInvInertiaTensorWorld() * axis) +
+         axis.dot(bodies_[hinge_child_[i]]->getInvInertiaTensorWorld() * axis);
 }
 
 btVector3 BulletWorld::BodyFrameOrigin(int b) const {

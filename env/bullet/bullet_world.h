@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "env/bullet/bullet_servo_row.h"
 #include "env/bullet_settings.h"
 #include "env/env_config.h"
 #include "env/terrain.h"
@@ -72,9 +73,13 @@ class BulletWorld {
   int body_count() const { return static_cast<int>(bodies_.size()); }
   btHingeConstraint& hinge(int i) { return *hinges_[i]; }
   const btHingeConstraint& hinge(int i) const { return *hinges_[i]; }
+  // The implicit PD row of a position-law joint (the datasheet servo); null for V-REP's loop.
+  BulletServoRow* servo_row(int i) { return servo_rows_[i].get(); }
   // Joint angle in the model's convention: Bullet's hinge angle less V-REP's limit offset.
   double JointQ(int i) const;
-  double JointU(int i) const;                    // rad/s, child relative to parent
+  double JointU(int i) const;  // rad/s, child relative to parent
+  // The joint's inverse inertia (1/(kg m^2)) between its two bodies alone, about its axis.
+  double JointInverseInertia(int i) const;
   std::array<double, 3> JointAxis(int i) const;  // world frame, the model's positive sense
   // The body frame (the merged body's, not its inertia frame): x y z qw qx qy qz.
   std::array<double, 7> BodyFramePose(int b) const;
@@ -105,6 +110,7 @@ class BulletWorld {
   std::vector<std::unique_ptr<btRigidBody>> bodies_;
   std::vector<btTransform> inertia_frame_;  // each body's inertia frame in its body frame
   std::vector<std::unique_ptr<btHingeConstraint>> hinges_;
+  std::vector<std::unique_ptr<BulletServoRow>> servo_rows_;  // per joint, null for a motor
   std::vector<int> hinge_parent_, hinge_child_;
   std::vector<double> offset_;                 // V-REP's -min - range/2
   std::vector<btVector3> axis_in_child_;       // the joint axis, child inertia frame

@@ -98,6 +98,30 @@ TEST(BulletEngineTest, StandsStillFor5SecondsOnItsEightSoleBoxes) {
   EXPECT_NEAR(engine->FootForce(0), engine->FootForce(1), 0.3 * 5.142 * 9.81);
 }
 
+// The datasheet's PD servos on the light ankle links: taken at the start-of-step speed they
+// shook the robot over within a second at a millisecond; at the end-of-step speed (rows for
+// the stiff ones) it stands at any of Bullet's steps, its joints nearly still.
+TEST(BulletEngineTest, TheDatasheetRobotStandsStillAtEveryStep) {
+  for (const std::string step : {"0.0005", "0.001", "0.005"}) {
+    WalkingEnv env(Parse("{engine: bullet, bullet: {step: " + step + "}}"));
+    env.Reset(0);
+    const auto start = env.TorsoPosition();
+    const std::vector<double> hold = env.JointAngles();
+    const int n = static_cast<int>(env.ActuatedJoints().size());
+    double fastest = 0;
+    std::vector<double> obs;
+    for (int k = 0; k < 200 && !env.done(); ++k) {
+      obs = env.Step(hold).observation;
+      for (int j = 0; j < n; ++j) fastest = std::max(fastest, std::abs(obs[13 + n + j]));
+    }
+    const auto end = env.TorsoPosition();
+    EXPECT_FALSE(env.done()) << step;
+    EXPECT_LT(std::hypot(end[0] - start[0], end[1] - start[1], end[2] - start[2]), 0.01) << step;
+    EXPECT_LT(fastest, 1.0) << step;  // rad/s; the start-of-step law passed 5 before falling
+    EXPECT_NEAR(obs[13 + 2 * n] + obs[14 + 2 * n], 5.305 * 9.81, 0.05 * 5.305 * 9.81) << step;
+  }
+}
+
 TEST(BulletEngineTest, AJointInTheAirRunsAtTheSpeedCap) {
   for (const double cap : {3.0, 5.0}) {
     WalkingEnv env(Vrep(", servo_max_speed: " + std::to_string(cap)));
