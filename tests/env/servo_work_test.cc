@@ -47,8 +47,9 @@ TEST_P(ServoWorkTest, ZeroAtResetAndGrowingWithMotion) {
   EXPECT_GT(env.weight(), 40.0);  // the NAO weighs about 53 N
   const ServoWork still = Swing(env, 40, 0.0);
   const ServoWork swing = Swing(env, 40, 0.6);
-  // Measured: the swing costs ~1.5 J on every engine; standing ~0.002 J on Simbody and MuJoCo,
-  // ~1.3 J on Bullet, whose explicit servo torques chatter on the standing robot.
+  // Measured: the swing costs ~1.5 J on every engine, standing 0.001-0.005 J (Bullet's servo
+  // torques taken at the start-of-step speed chattered there for ~1.3 J).
+  EXPECT_LT(still.positive + still.negative, 0.02) << GetParam();
   EXPECT_GT(swing.positive - still.positive, 0.5) << GetParam();
   EXPECT_GT(swing.negative, 0.0) << GetParam();
   // The same episode meters the same work.
