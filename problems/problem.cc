@@ -99,7 +99,14 @@ void Problem::CompleteObjectives(EvaluationRecord& r) const {
   for (int i = 0; i < m; ++i) {
     if (!std::isfinite(r.objectives[i])) r.objectives[i] = WorstIn(senses[i]);
   }
-  r.fitness = r.objectives.front();
+  const std::vector<double> weights = ObjectiveWeights();
+  if (weights.empty()) {
+    r.fitness = r.objectives.front();
+    return;
+  }
+  // A worst objective (the largest double) weighs in as the worst fitness, not as infinity.
+  r.fitness = r.error.empty() ? WeightedObjective(senses, weights, r.objectives) : WorstFitness();
+  if (!std::isfinite(r.fitness)) r.fitness = WorstFitness();
 }
 
 double MinimizedObjective(Sense sense, double fitness) {
@@ -113,6 +120,17 @@ double FitnessFromObjective(Sense sense, double objective) {
 }  // namespace walkopt
 
 namespace walkopt {
+
+double WeightedObjective(const std::vector<Sense>& senses, const std::vector<double>& weights,
+                         const std::vector<double>& objectives) {
+  double sum = 0;
+  for (size_t i = 0; i < objectives.size() && i < weights.size(); ++i) {
+    if (weights[i] == 0) continue;  // an unweighted objective cannot spoil the sum
+    sum += weights[i] *
+           MinimizedObjective(i < senses.size() ? senses[i] : senses.front(), objectives[i]);
+  }
+  return sum;
+}
 
 std::vector<double> MinimizedObjectives(const std::vector<Sense>& senses,
                                         const EvaluationRecord& record) {

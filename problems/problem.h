@@ -82,6 +82,10 @@ class Problem {
   // The declared point a front's hypervolume is measured against (minimised objectives);
   // empty when the problem has one objective.
   virtual std::vector<double> ReferencePoint() const { return {}; }
+  // With two or more objectives, weights (one per objective) make the fitness, and so what a
+  // single-objective optimizer minimises, WeightedObjective() of the objectives; sense() must
+  // then be kMinimize. Empty (default): the fitness is the first objective.
+  virtual std::vector<double> ObjectiveWeights() const { return {}; }
   // The hypervolume of the true front against ReferencePoint(), when known (test problems).
   virtual std::optional<double> KnownFrontHypervolume() const { return std::nullopt; }
 
@@ -110,7 +114,8 @@ class Problem {
   virtual EvaluationRecord DoEvaluate(const std::vector<double>& x, uint64_t seed) = 0;
 
  private:
-  // Multi-objective problems: every objective present and finite, fitness the first.
+  // Multi-objective problems: every objective present and finite, fitness the first (or the
+  // weighted sum, ObjectiveWeights()).
   void CompleteObjectives(EvaluationRecord& r) const;
 };
 
@@ -118,6 +123,9 @@ class Problem {
 // objective: maximised fitness is negated.
 double MinimizedObjective(Sense sense, double fitness);
 double FitnessFromObjective(Sense sense, double objective);
+// sum_i weights[i] * objectives[i] minimised by senses[i] (a maximised objective negated).
+double WeightedObjective(const std::vector<Sense>& senses, const std::vector<double>& weights,
+                         const std::vector<double>& objectives);
 // A record's objectives (its fitness alone when it has none), each minimised by its sense.
 std::vector<double> MinimizedObjectives(const std::vector<Sense>& senses,
                                         const EvaluationRecord& record);

@@ -26,9 +26,10 @@ double Mean(const std::vector<RunRecord>& runs, double (*of)(const RunRecord&, d
 
 const std::vector<WalkingObjective>& WalkingObjectives() {
   static const std::vector<WalkingObjective> objectives = {
-      {"score", Sense::kMaximize, 0.0}, {"distance", Sense::kMaximize, 0.0},
-      {"speed", Sense::kMaximize, 0.0}, {"cost_of_transport", Sense::kMinimize, 5.0},
-      {"drift", Sense::kMinimize, 1.0}, {"fall_share", Sense::kMinimize, 1.0},
+      {"score", Sense::kMaximize, 0.0},     {"distance", Sense::kMaximize, 0.0},
+      {"speed", Sense::kMaximize, 0.0},     {"cost_of_transport", Sense::kMinimize, 5.0},
+      {"drift", Sense::kMinimize, 1.0},     {"fall_share", Sense::kMinimize, 1.0},
+      {"speed_gap", Sense::kMinimize, 1.0},
   };
   return objectives;
 }
@@ -40,23 +41,16 @@ const WalkingObjective* FindWalkingObjective(const std::string& name) {
   return nullptr;
 }
 
-std::vector<std::string> ReadWalkingObjectives(const ConfigReader& problem,
-                                               std::vector<double>* reference) {
-  if (!problem.Has("objectives")) {
-    if (problem.Has("reference_point")) {
-      problem.Fail("reference_point", "needs `objectives`, a list of objective names");
-    }
-    return {};
-  }
+namespace {
+
+std::vector<std::string> ReadNames(const ConfigReader& problem) {
   const std::vector<std::string> names = problem.GetStringList("objectives", {});
   if (names.empty()) problem.Fail("objectives", "must list at least one objective");
   std::vector<std::string> known;
   for (const WalkingObjective& o : WalkingObjectives()) known.push_back(o.name);
-  std::vector<double> defaults;
   for (size_t i = 0; i < names.size(); ++i) {
     const std::string key = "objectives[" + std::to_string(i) + "]";
-    const WalkingObjective* o = FindWalkingObjective(names[i]);
-    if (!o) {
+    if (!FindWalkingObjective(names[i])) {
       const std::string hint = SuggestKey(names[i], known);
       std::string list;
       for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
@@ -67,18 +61,68 @@ std::vector<std::string> ReadWalkingObjectives(const ConfigReader& problem,
     if (std::find(names.begin(), names.begin() + i, names[i]) != names.begin() + i) {
       problem.Fail(key, "'" + names[i] + "' is listed twice");
     }
-    defaults.push_back(o->reference);
   }
-  const std::vector<double> ref = problem.GetDoubleList("reference_point", defaults);
-  if (ref.size() != names.size()) {
-    problem.Fail("reference_point", "has " + std::to_string(ref.size()) + " values; " +
-                                        std::to_string(names.size()) + " objectives are listed");
-  }
-  for (double v : ref) {
-    if (!std::isfinite(v)) problem.Fail("reference_point", "holds a value that is not finite");
-  }
-  if (reference) *reference = ref;
   return names;
+}
+
+// A list of one finite value per objective; `fallback` when absent.
+std::vector<double> ReadPerObjective(const ConfigReader& problem, const std::string& key,
+                                     size_t objectives, const std::vector<double>& fallback) {
+  const std::vector<double> values = problem.GetDoubleList(key, fallback);
+  if (values.size() != objectives) {
+    problem.Fail(key, "has " + std::to_string(values.size()) + " values; " +
+                          std::to_string(objectives) + " objectives are listed");
+  }
+  for (double v : values) {
+    if (!std::isfinite(v)) problem.Fail(key, "holds a value that is not finite");
+  }
+  return values;
+}
+
+std::vector<double> ReadWeights(const ConfigReader& problem, size_t objectives) {
+  if (!problem.Has("objective_weights")) return {};
+  if (objectives < 2) {
+    problem.Fail("objective_weights", "needs two or more objectives (one is scored as it is)");
+  }
+  const std::vector<double> w = ReadPerObjective(problem, "objective_weights", objectives, {});
+  for (double v : w) {
+    if (v < 0) problem.Fail("objective_weights", "holds a negative weight");
+  }
+  if (std::all_of(w.begin(), w.end(), [](double v) { return v == 0; })) {
+    problem.Fail("objective_weights", "are all 0");
+  }
+  return w;
+}
+
+double ReadTargetSpeed(const ConfigReader& problem, const std::vector<std::string>& names) {
+  const bool gap = std::find(names.begin(), names.end(), "speed_gap") != names.end();
+  if (!problem.Has("target_speed")) {
+    if (gap) problem.Fail("target_speed", "is required by the objective speed_gap (m/s)");
+    return 0;
+  }
+  if (!gap) problem.Fail("target_speed", "needs the objective speed_gap in `objectives`");
+  const double v = problem.GetDouble("target_speed", 0);
+  if (!(v > 0 && v <= 10)) problem.Fail("target_speed", "must be in (0, 10] m/s");
+  return v;
+}
+
+}  // namespace
+
+WalkingObjectiveSpec ReadWalkingObjectives(const ConfigReader& problem) {
+  WalkingObjectiveSpec spec;
+  if (!problem.Has("objectives")) {
+    for (const char* key : {"reference_point", "objective_weights", "target_speed"}) {
+      if (problem.Has(key)) problem.Fail(key, "needs `objectives`, a list of objective names");
+    }
+    return spec;
+  }
+  spec.names = ReadNames(problem);
+  std::vector<double> defaults;
+  for (const std::string& n : spec.names) defaults.push_back(FindWalkingObjective(n)->reference);
+  spec.reference = ReadPerObjective(problem, "reference_point", spec.names.size(), defaults);
+  spec.weights = ReadWeights(problem, spec.names.size());
+  spec.target_speed = ReadTargetSpeed(problem, spec.names);
+  return spec;
 }
 
 double WalkingSpeed(const std::vector<RunRecord>& runs, double time_limit) {
@@ -106,13 +150,14 @@ double CostOfTransport(const std::vector<RunRecord>& runs, double time_limit) {
 }
 
 double WalkingObjectiveValue(const std::string& name, const std::vector<RunRecord>& runs,
-                             double fitness, double time_limit) {
+                             double fitness, double time_limit, double target_speed) {
   if (name == "score") return fitness;
   if (name == "distance") {
     return Mean(
         runs, [](const RunRecord& r, double) { return r.distance; }, time_limit);
   }
   if (name == "speed") return WalkingSpeed(runs, time_limit);
+  if (name == "speed_gap") return std::abs(WalkingSpeed(runs, time_limit) - target_speed);
   if (name == "cost_of_transport") return CostOfTransport(runs, time_limit);
   if (name == "drift") {
     return Mean(
@@ -127,28 +172,33 @@ double WalkingObjectiveValue(const std::string& name, const std::vector<RunRecor
 
 // WalkingProblem's objectives (problems/walking_problem.h).
 
-void WalkingProblem::set_objectives(std::vector<std::string> names, std::vector<double> reference) {
-  for (const std::string& n : names) {
+void WalkingProblem::set_objectives(WalkingObjectiveSpec spec) {
+  for (const std::string& n : spec.names) {
     if (!FindWalkingObjective(n)) throw std::invalid_argument("unknown walking objective " + n);
   }
-  if (reference.size() != names.size()) {
-    reference.clear();
-    for (const std::string& n : names) reference.push_back(FindWalkingObjective(n)->reference);
+  if (spec.reference.size() != spec.names.size()) {
+    spec.reference.clear();
+    for (const std::string& n : spec.names) {
+      spec.reference.push_back(FindWalkingObjective(n)->reference);
+    }
   }
-  objectives_ = std::move(names);
-  reference_ = std::move(reference);
+  if (!spec.weights.empty() && spec.weights.size() != spec.names.size()) {
+    throw std::invalid_argument("objective weights: one per objective");
+  }
+  spec_ = std::move(spec);
 }
 
 Sense WalkingProblem::sense() const {
-  return objectives_.empty() ? Sense::kMaximize : FindWalkingObjective(objectives_[0])->sense;
+  if (!spec_.weights.empty()) return Sense::kMinimize;
+  return spec_.names.empty() ? Sense::kMaximize : FindWalkingObjective(spec_.names[0])->sense;
 }
 
 int WalkingProblem::NumObjectives() const {
-  return std::max<int>(1, static_cast<int>(objectives_.size()));
+  return std::max<int>(1, static_cast<int>(spec_.names.size()));
 }
 
 std::vector<std::string> WalkingProblem::ObjectiveNames() const {
-  return objectives_.empty() ? std::vector<std::string>{"score"} : objectives_;
+  return spec_.names.empty() ? std::vector<std::string>{"score"} : spec_.names;
 }
 
 std::vector<Sense> WalkingProblem::ObjectiveSenses() const {
@@ -158,26 +208,29 @@ std::vector<Sense> WalkingProblem::ObjectiveSenses() const {
 }
 
 std::vector<double> WalkingProblem::ReferencePoint() const {
-  if (objectives_.size() < 2) return {};
+  if (spec_.names.size() < 2) return {};
   std::vector<double> minimised;
-  for (size_t i = 0; i < objectives_.size(); ++i) {
+  for (size_t i = 0; i < spec_.names.size(); ++i) {
     minimised.push_back(
-        MinimizedObjective(FindWalkingObjective(objectives_[i])->sense, reference_[i]));
+        MinimizedObjective(FindWalkingObjective(spec_.names[i])->sense, spec_.reference[i]));
   }
   return minimised;
 }
 
 // The declared objectives of an evaluation scored by its mean paper score: the fitness
-// becomes the first; residuals (the score's shortfalls) only stay when that is the score.
+// becomes the first (or the weighted sum); residuals (the score's shortfalls) only stay when
+// that is the score.
 void WalkingProblem::SetObjectives(EvaluationRecord& record) const {
-  if (objectives_.empty() || !record.error.empty()) return;
+  if (spec_.names.empty() || !record.error.empty()) return;
   std::vector<double> values;
-  for (const std::string& n : objectives_) {
-    values.push_back(
-        WalkingObjectiveValue(n, record.runs, record.fitness, env_.episode.time_limit));
+  for (const std::string& n : spec_.names) {
+    values.push_back(WalkingObjectiveValue(n, record.runs, record.fitness, env_.episode.time_limit,
+                                           spec_.target_speed));
   }
-  record.fitness = values.front();
-  if (objectives_.front() != "score") record.residuals.clear();
+  record.fitness = spec_.weights.empty()
+                       ? values.front()
+                       : WeightedObjective(ObjectiveSenses(), spec_.weights, values);
+  if (spec_.names.front() != "score" || !spec_.weights.empty()) record.residuals.clear();
   if (values.size() >= 2) record.objectives = std::move(values);
 }
 

@@ -27,6 +27,8 @@ namespace walkopt {
 //                      when braking. min
 //   drift              mean |dy|, the lateral displacement (m). min
 //   fall_share         the share of runs that fell or stopped. min
+//   speed_gap          |speed - problem.target_speed| (m/s), `speed` as above: how far the
+//                      gait misses a declared speed, so a study can ask what a speed costs. min
 struct WalkingObjective {
   std::string name;
   Sense sense;
@@ -37,16 +39,28 @@ const std::vector<WalkingObjective>& WalkingObjectives();
 // The objective of that name, or null.
 const WalkingObjective* FindWalkingObjective(const std::string& name);
 
-// problem.objectives (a list of names, at least one, none twice) and problem.reference_point
-// (one value per objective, in its own units; the defaults of WalkingObjectives() when absent).
-// Fails with the key path for a bad name or length. Empty when problem.objectives is absent.
-std::vector<std::string> ReadWalkingObjectives(const ConfigReader& problem,
-                                               std::vector<double>* reference);
+// What problem.objectives declares, with the keys that go with it.
+struct WalkingObjectiveSpec {
+  std::vector<std::string> names;  // empty: the paper score alone
+  std::vector<double> reference;   // one per name, in its own units
+  // problem.objective_weights, one per name (>= 0, not all 0): single-objective optimizers
+  // minimise sum_i w_i m_i, m_i objective i minimised (a maximised one negated). Empty:
+  // they take the first objective.
+  std::vector<double> weights;
+  double target_speed = 0;  // problem.target_speed (m/s), what speed_gap measures against
+};
+
+// problem.objectives (a list of names, at least one, none twice), problem.reference_point (one
+// value per objective, in its own units; the defaults of WalkingObjectives() when absent),
+// problem.objective_weights (one per objective, with two or more) and problem.target_speed
+// (required by speed_gap, refused without it). Fails with the key path for a bad name, length
+// or value. Empty names when problem.objectives is absent.
+WalkingObjectiveSpec ReadWalkingObjectives(const ConfigReader& problem);
 
 // The value of one objective for the runs of an evaluation whose fitness (its score) is
-// `fitness`; `time_limit` is the episode's (s).
+// `fitness`; `time_limit` is the episode's (s), `target_speed` speed_gap's (m/s).
 double WalkingObjectiveValue(const std::string& name, const std::vector<RunRecord>& runs,
-                             double fitness, double time_limit);
+                             double fitness, double time_limit, double target_speed = 0);
 
 // The speed and cost_of_transport objectives of the runs.
 double WalkingSpeed(const std::vector<RunRecord>& runs, double time_limit);

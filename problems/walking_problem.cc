@@ -90,8 +90,7 @@ std::unique_ptr<WalkingProblem> WalkingProblem::FromConfig(const ConfigReader& p
   std::vector<std::string> engines;
   EnginesCombine combine = EnginesCombine::kWorst;
   ReadEngines(problem, env, engines, combine);
-  std::vector<double> reference;
-  std::vector<std::string> objectives = ReadWalkingObjectives(problem, &reference);
+  WalkingObjectiveSpec objectives = ReadWalkingObjectives(problem);
   problem.CheckNoUnknownKeys();
   // Check the robot now, naming the config key, rather than in a worker thread later.
   if (!std::filesystem::exists(env.ResolvedUrdf())) {
@@ -131,7 +130,7 @@ std::unique_ptr<WalkingProblem> WalkingProblem::FromConfig(const ConfigReader& p
   auto walking =
       std::make_unique<WalkingProblem>(std::move(env), std::move(genome), static_cast<int>(runs),
                                        settings, std::move(engines), combine);
-  walking->set_objectives(std::move(objectives), std::move(reference));
+  walking->set_objectives(std::move(objectives));
   return walking;
 }
 
@@ -146,7 +145,7 @@ std::unique_ptr<WalkingProblem> WalkingProblem::CloneWalking() const {
   // The environment is not copied: each clone builds its own Simbody system on first use.
   auto clone = std::make_unique<WalkingProblem>(env_, genome_, runs_, YAML::Clone(settings_),
                                                 engines_, combine_);
-  clone->set_objectives(objectives_, reference_);
+  clone->set_objectives(spec_);
   return clone;
 }
 

@@ -14,6 +14,7 @@
 #include "env/env_config.h"
 #include "problems/genome.h"
 #include "problems/problem.h"
+#include "problems/walking_objectives.h"
 
 namespace walkopt {
 
@@ -55,18 +56,22 @@ class WalkingProblem : public Problem {
   std::vector<double> Lower() const override;
   std::vector<double> Upper() const override;
   std::vector<std::string> VariableNames() const override;
-  // The first of problem.objectives' senses; the score's (maximised) without objectives.
+  // The first of problem.objectives' senses; the score's (maximised) without objectives;
+  // minimised with problem.objective_weights.
   Sense sense() const override;
   // problem.objectives (problems/walking_objectives.h): with two or more, every evaluation
-  // records them all; the fitness is the first.
+  // records them all; the fitness is the first, or their weighted sum.
   int NumObjectives() const override;
   std::vector<std::string> ObjectiveNames() const override;
   std::vector<Sense> ObjectiveSenses() const override;
   std::vector<double> ReferencePoint() const override;
-  // Declares the objectives and the reference point (one per objective, in its own units);
-  // empty names: the paper score alone, as without problem.objectives.
-  void set_objectives(std::vector<std::string> names, std::vector<double> reference);
-  const std::vector<std::string>& objectives() const { return objectives_; }
+  std::vector<double> ObjectiveWeights() const override { return spec_.weights; }
+  // Declares the objectives, their reference point, weights and target speed; empty names: the
+  // paper score alone, as without problem.objectives. Throws std::invalid_argument for an
+  // unknown name or a weight list of the wrong length.
+  void set_objectives(WalkingObjectiveSpec spec);
+  const std::vector<std::string>& objectives() const { return spec_.names; }
+  const WalkingObjectiveSpec& objective_spec() const { return spec_; }
   std::unique_ptr<Problem> Clone() const override;
   std::unique_ptr<WalkingProblem> CloneWalking() const;
 
@@ -122,8 +127,7 @@ class WalkingProblem : public Problem {
   YAML::Node settings_;
   std::vector<std::string> engines_;
   EnginesCombine combine_;
-  std::vector<std::string> objectives_;
-  std::vector<double> reference_;  // in the objectives' own units
+  WalkingObjectiveSpec spec_;
   std::unique_ptr<WalkingEnv> walking_env_;
   std::map<std::string, std::unique_ptr<WalkingEnv>> engine_envs_;
 };

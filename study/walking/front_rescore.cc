@@ -34,7 +34,8 @@ void Walk(FrontRescoreEntry& entry, const FrontRescoreReport& report, int thread
   replay.threads = threads;
   const ReplayResult result = Replay(entry.individual, replay);
   for (const std::string& o : report.objectives) {
-    entry.rescored.push_back(WalkingObjectiveValue(o, result.runs, result.fitness, time_limit));
+    entry.rescored.push_back(
+        WalkingObjectiveValue(o, result.runs, result.fitness, time_limit, report.target_speed));
   }
   for (const RunRecord& r : result.runs) entry.stopped += r.fell ? 1 : 0;
 }
@@ -106,6 +107,7 @@ FrontRescoreReport RunFrontRescore(const std::string& results_dir,
   report.runs = options.runs;
   report.objectives = problem->objectives();
   report.reference = problem->ReferencePoint();
+  report.target_speed = problem->objective_spec().target_speed;
   for (FrontRow& row : LastFront(dir / "pareto.csv", report.objectives)) {
     FrontRescoreEntry e;
     e.label = "front";

@@ -43,6 +43,7 @@ struct FrontRescoreReport {
   int runs = 0;
   std::vector<std::string> objectives;
   std::vector<double> reference;           // minimised, as Problem::ReferencePoint()
+  double target_speed = 0;                 // the study's problem.target_speed (speed_gap)
   double study_hypervolume = 0;            // of the members on their study runs
   double rescored_hypervolume = 0;         // of the members (not the gaits) on the unseen runs
   std::vector<FrontRescoreEntry> entries;  // members in pareto.csv order, then the gaits

@@ -115,7 +115,7 @@ TEST(WalkingObjectivesTest, OneObjectiveScoresByIt) {
 TEST(WalkingObjectivesTest, BadNamesAreOneLineNamingTheKey) {
   EXPECT_EQ(ErrorOf("{type: walking, objectives: [speed, energy]}"),
             "s.yaml: problem.objectives[1]: unknown objective 'energy'; known: score, distance, "
-            "speed, cost_of_transport, drift, fall_share");
+            "speed, cost_of_transport, drift, fall_share, speed_gap");
   EXPECT_NE(ErrorOf("{type: walking, objectives: [sped]}").find("did you mean 'speed'?"),
             std::string::npos);
   EXPECT_EQ(ErrorOf("{type: walking, objectives: [speed, speed]}"),
