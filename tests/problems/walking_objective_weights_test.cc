@@ -85,10 +85,11 @@ TEST(WalkingObjectiveWeightsTest, BadWeightsAreOneLineNamingTheKey) {
   const std::string two = "{type: walking, objectives: [speed, drift], ";
   EXPECT_EQ(ErrorOf(two + "objective_weights: [1]}"),
             "s.yaml: problem.objective_weights: has 1 values; 2 objectives are listed");
+  // Not finite: refused where the list is read, naming the element.
   EXPECT_EQ(ErrorOf(two + "objective_weights: [1, .nan]}"),
-            "s.yaml: problem.objective_weights: holds a value that is not finite");
-  EXPECT_EQ(ErrorOf(two + "objective_weights: [1, .inf]}"),
-            "s.yaml: problem.objective_weights: holds a value that is not finite");
+            "s.yaml: problem.objective_weights[1]: expected a number, got '.nan'");
+  EXPECT_EQ(ErrorOf(two + "objective_weights: [.inf, 1]}"),
+            "s.yaml: problem.objective_weights[0]: expected a number, got '.inf'");
   EXPECT_EQ(ErrorOf(two + "objective_weights: [1, -1]}"),
             "s.yaml: problem.objective_weights: holds a negative weight");
   EXPECT_EQ(ErrorOf(two + "objective_weights: [0, 0]}"),
