@@ -217,16 +217,31 @@ std::vector<double> WalkingProblem::ReferencePoint() const {
   return minimised;
 }
 
+std::vector<double> WalkingProblem::ObjectiveValues(const std::vector<RunRecord>& runs,
+                                                    double score) const {
+  std::vector<double> values;
+  for (const std::string& n : spec_.names) {
+    values.push_back(
+        WalkingObjectiveValue(n, runs, score, env_.episode.time_limit, spec_.target_speed));
+  }
+  return values;
+}
+
+double WalkingProblem::FitnessOfRuns(const std::vector<RunRecord>& runs, double score) const {
+  if (spec_.names.empty()) return score;
+  const std::vector<double> values = ObjectiveValues(runs, score);
+  const double f = spec_.weights.empty()
+                       ? values.front()
+                       : WeightedObjective(ObjectiveSenses(), spec_.weights, values);
+  return std::isfinite(f) ? f : WorstFitness();
+}
+
 // The declared objectives of an evaluation scored by its mean paper score: the fitness
 // becomes the first (or the weighted sum); residuals (the score's shortfalls) only stay when
 // that is the score.
 void WalkingProblem::SetObjectives(EvaluationRecord& record) const {
   if (spec_.names.empty() || !record.error.empty()) return;
-  std::vector<double> values;
-  for (const std::string& n : spec_.names) {
-    values.push_back(WalkingObjectiveValue(n, record.runs, record.fitness, env_.episode.time_limit,
-                                           spec_.target_speed));
-  }
+  std::vector<double> values = ObjectiveValues(record.runs, record.fitness);
   record.fitness = spec_.weights.empty()
                        ? values.front()
                        : WeightedObjective(ObjectiveSenses(), spec_.weights, values);

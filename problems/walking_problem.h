@@ -72,6 +72,10 @@ class WalkingProblem : public Problem {
   void set_objectives(WalkingObjectiveSpec spec);
   const std::vector<std::string>& objectives() const { return spec_.names; }
   const WalkingObjectiveSpec& objective_spec() const { return spec_; }
+  // The fitness an evaluation with these runs and this mean paper score gets: the score
+  // without objectives, else the first objective or the weighted sum (the worst fitness when
+  // that is not finite). What a rescore judges a walked candidate by.
+  double FitnessOfRuns(const std::vector<RunRecord>& runs, double score) const;
   std::unique_ptr<Problem> Clone() const override;
   std::unique_ptr<WalkingProblem> CloneWalking() const;
 
@@ -120,6 +124,7 @@ class WalkingProblem : public Problem {
   WalkingEnv& EngineEnv(const std::string& engine);
   EvaluationRecord EvaluateOnEngines(const std::map<std::string, double>& genes, uint64_t seed);
   void SetObjectives(EvaluationRecord& record) const;
+  std::vector<double> ObjectiveValues(const std::vector<RunRecord>& runs, double score) const;
 
   EnvConfig env_;
   GenomeSpec genome_;

@@ -71,7 +71,7 @@ struct RankedEvaluations {
 };
 
 // The study's evaluations.csv: the gene columns it recorded and its evaluations ranked.
-RankedEvaluations RankEvaluations(const CsvTable& table, const Individual& best) {
+RankedEvaluations RankEvaluations(const CsvTable& table, const Individual& best, Sense sense) {
   const int index_col = table.Column("index");
   const int fitness_col = table.Column("fitness");
   if (index_col < 0 || fitness_col < 0) {
@@ -93,10 +93,12 @@ RankedEvaluations RankEvaluations(const CsvTable& table, const Individual& best)
     for (const int c : gene_cols) row.genes.push_back(table.Number(r, c));
     out.rows.push_back(std::move(row));
   }
-  // Walking fitness is maximised; ties keep the earlier evaluation first.
-  std::stable_sort(
-      out.rows.begin(), out.rows.end(),
-      [](const EvaluatedGenome& a, const EvaluatedGenome& b) { return a.fitness > b.fitness; });
+  // Best first in the problem's sense; ties keep the earlier evaluation first.
+  std::stable_sort(out.rows.begin(), out.rows.end(),
+                   [sense](const EvaluatedGenome& a, const EvaluatedGenome& b) {
+                     return sense == Sense::kMaximize ? a.fitness > b.fitness
+                                                      : a.fitness < b.fitness;
+                   });
   return out;
 }
 
@@ -121,10 +123,20 @@ RescoreReport RunRescore(const std::string& results_dir, const RescoreOptions& o
   const Individual best = LoadReplayIndividual(results_dir);
   const uint64_t study_seed = StudySeed(dir);
   const CsvTable table = ReadCsv((dir / "evaluations.csv").string());
-  const RankedEvaluations ranked = RankEvaluations(table, best);
-  const std::vector<std::string>& gene_names = ranked.gene_names;
-
+  // A study with objectives is judged by its problem's fitness of the runs, in its sense.
+  const std::unique_ptr<WalkingProblem> problem = ReplayProblem(best, {});
+  const bool objectives = !problem->objectives().empty();
   RescoreReport report;
+  report.sense = problem->sense();
+  if (objectives) report.measure = "fitness";
+  const RankedEvaluations ranked = RankEvaluations(table, best, report.sense);
+  const std::vector<std::string>& gene_names = ranked.gene_names;
+  auto walk = [&](const Individual& individual, const ReplayOptions& replay) {
+    ReplayResult result = Replay(individual, replay);
+    if (objectives) result.fitness = problem->FitnessOfRuns(result.runs, result.fitness);
+    return result;
+  };
+
   report.results_dir = results_dir;
   report.selection_seed = RescoreSelectionSeed(study_seed);
   report.validation_seed = RescoreValidationSeed(study_seed);
@@ -144,38 +156,41 @@ RescoreReport RunRescore(const std::string& results_dir, const RescoreOptions& o
     c.individual.fitness.reset();
     // Common random numbers: every candidate walks under the same seeds, a fairer comparison.
     replay.seed = report.selection_seed;
-    c.selection = Replay(c.individual, replay);
+    c.selection = walk(c.individual, replay);
     report.candidates.push_back(std::move(c));
   }
   if (report.candidates.empty()) throw ConfigError(table.file + ": no evaluated individual");
   for (size_t i = 1; i < report.candidates.size(); ++i) {
-    if (report.candidates[i].selection.fitness >
-        report.candidates[report.chosen].selection.fitness) {
+    const double f = report.candidates[i].selection.fitness;
+    const double chosen = report.candidates[report.chosen].selection.fitness;
+    if (report.sense == Sense::kMaximize ? f > chosen : f < chosen) {
       report.chosen = i;
     }
   }
   replay.seed = report.validation_seed;
-  report.validation = Replay(report.candidates[report.chosen].individual, replay);
+  report.validation = walk(report.candidates[report.chosen].individual, replay);
   return report;
 }
 
 std::string RescoreMarkdown(const RescoreReport& r) {
   const RescoreCandidate& chosen = r.candidates[r.chosen];
   const size_t n = chosen.selection.runs.size();
+  const int digits = r.measure == "mean score" ? 1 : 3;  // a score is in the hundreds
   std::string md = "# Rescore: " + r.results_dir + "\n\n";
   md += "The study's " + std::to_string(r.candidates.size()) +
         " best distinct evaluations, each walked " + std::to_string(n) +
         " times under seeds the study never used (selection seed " +
-        std::to_string(r.selection_seed) +
-        "); the best mean score there is chosen, then validated on other seeds.\n\n";
-  md += "| rank | evaluation | study fitness | rescored mean score | stopped | vx (m/s) |\n";
+        std::to_string(r.selection_seed) + "); the best " + r.measure +
+        " there is chosen, then validated on other seeds.\n\n";
+  md += "| rank | evaluation | study fitness | rescored " + r.measure + " | stopped | vx (m/s) |\n";
   md += "|---|---|---|---|---|---|\n";
   for (size_t i = 0; i < r.candidates.size(); ++i) {
     const RescoreCandidate& c = r.candidates[i];
     md += "| " + std::to_string(i + 1) + (i == r.chosen ? " **chosen**" : "") + " | " +
-          std::to_string(c.index) + " | " + Num(c.study_fitness, 1) + " | " +
-          Num(c.selection.fitness, 1) + " | " + std::to_string(CountStopped(c.selection.runs)) +
-          "/" + std::to_string(c.selection.runs.size()) + " | " + Num(MeanVx(c.selection.runs), 3) +
+          std::to_string(c.index) + " | " + Num(c.study_fitness, digits) + " | " +
+          Num(c.selection.fitness, digits) + " | " +
+          std::to_string(CountStopped(c.selection.runs)) + "/" +
+          std::to_string(c.selection.runs.size()) + " | " + Num(MeanVx(c.selection.runs), 3) +
           " |\n";
   }
   md += "\n## Validation of evaluation " + std::to_string(chosen.index) + " (seed " +
@@ -190,12 +205,13 @@ std::string RescoreSummaryLine(const RescoreReport& r) {
   const RescoreCandidate& first = r.candidates.front();
   const RescoreCandidate& chosen = r.candidates[r.chosen];
   const size_t n = r.validation.runs.size();
+  const int digits = r.measure == "mean score" ? 1 : 3;
   return "rescore: study best (evaluation " + std::to_string(first.index) + ", " +
-         Num(first.study_fitness, 1) + ") scores " + Num(first.selection.fitness, 1) + " on " +
-         std::to_string(first.selection.runs.size()) + " unseen runs; chosen evaluation " +
-         std::to_string(chosen.index) + " validates at " + Num(r.validation.fitness, 1) + ", " +
-         std::to_string(CountStopped(r.validation.runs)) + "/" + std::to_string(n) + " stopped, " +
-         Num(MeanVx(r.validation.runs), 3) + " m/s" +
+         Num(first.study_fitness, digits) + ") scores " + Num(first.selection.fitness, digits) +
+         " on " + std::to_string(first.selection.runs.size()) + " unseen runs; chosen evaluation " +
+         std::to_string(chosen.index) + " validates at " + Num(r.validation.fitness, digits) +
+         ", " + std::to_string(CountStopped(r.validation.runs)) + "/" + std::to_string(n) +
+         " stopped, " + Num(MeanVx(r.validation.runs), 3) + " m/s" +
          (MeanVx(r.validation.runs) < 0 ? " (WALKS BACKWARDS)" : "") + " -> best_rescored.yaml";
 }
 
@@ -223,8 +239,8 @@ void WriteRescoreFiles(const RescoreReport& report, const std::string& dir) {
   Individual out = chosen.individual;
   out.name = LoadReplayIndividual(dir).name + "_rescored";
   out.source = "study rescore of " + dir + ": evaluation " + std::to_string(chosen.index) +
-               ", validated mean score " + FormatDouble(report.validation.fitness) + " over " +
-               std::to_string(report.validation.runs.size()) + " runs";
+               ", validated " + report.measure + " " + FormatDouble(report.validation.fitness) +
+               " over " + std::to_string(report.validation.runs.size()) + " runs";
   out.fitness = report.validation.fitness;
   SaveIndividual(out, (folder / "best_rescored.yaml").string());
   WriteFileAtomic(folder / "rescore.md", RescoreMarkdown(report));

@@ -13,8 +13,10 @@ namespace walkopt {
 
 // `study rescore`: the best of a noisy study is partly luck (it was picked on the very runs that
 // scored it). Rescoring walks the study's top evaluations again under noise seeds the study never
-// used, picks the one with the best mean score there, and then validates that pick on a second,
-// independent set of seeds (so the reported numbers are not the selection's own luck either).
+// used, picks the one with the best mean score there (or the best fitness of a study with
+// problem.objectives: its first objective or weighted sum), and then validates that pick on a
+// second, independent set of seeds (so the reported numbers are not the selection's own luck
+// either).
 struct RescoreOptions {
   int top = 10;   // distinct genomes taken from evaluations.csv, best study fitness first
   int runs = 10;  // episodes per candidate (selection) and for the validation
@@ -35,6 +37,11 @@ struct RescoreReport {
   std::vector<RescoreCandidate> candidates;  // in study-fitness order
   size_t chosen = 0;                         // index into candidates
   ReplayResult validation;                   // the chosen one under the validation seeds
+  // What candidates are judged by: the mean score, or, for a study with problem.objectives,
+  // the problem's fitness of the runs (its first objective or weighted sum) in its sense; the
+  // selection and validation results' fitness hold it.
+  std::string measure = "mean score";
+  Sense sense = Sense::kMaximize;
 };
 
 // Seeds derived from the study's, distinct from its evaluations' and from `check`'s fresh test.

@@ -52,6 +52,41 @@ TEST(WeightedStudyCliTest, FitnessIsTheWeightedSumAndPicksTheBest) {
   EXPECT_TRUE(fs::exists(out + "/pareto.csv"));  // the objectives' front is still recorded
 }
 
+// rescore ranks a weighted study's evaluations lowest first and judges each candidate by the
+// weighted sum of its unseen runs (here 10 speed_gap - speed, from the runs it records), not by
+// the paper score.
+TEST(WeightedStudyCliTest, RescoreMinimisesTheWeightedSum) {
+  TempDir tmp;
+  const std::string config = tmp / "w.yaml";
+  WriteFile(config, WeightedStudy("[0, 10, 1]"));
+  const std::string out = tmp / "out";
+  ASSERT_EQ(RunStudyCli("run " + Quote(config) + " --out " + Quote(out)).code, 0);
+  const CliResult r = RunStudyCli("rescore " + Quote(out) + " --top 3 --runs 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(ReadFile(out + "/rescore.json"));
+  const auto& c = j["candidates"];
+  ASSERT_EQ(c.size(), 3u);
+  double lowest = INFINITY;
+  int64_t chosen = -1;
+  for (size_t i = 0; i < c.size(); ++i) {
+    if (i > 0) {
+      EXPECT_LE(c[i - 1]["study_fitness"].get<double>(), c[i]["study_fitness"].get<double>());
+    }
+    const double f = c[i]["rescored_fitness"].get<double>();
+    if (f < lowest) lowest = f, chosen = c[i]["index"].get<int64_t>();
+  }
+  EXPECT_EQ(j["chosen"].get<int64_t>(), chosen);
+  const auto& v = j["validation"];
+  double speed = 0;
+  for (const auto& run : v["runs"]) {
+    const double t = run["fell"].get<bool>() ? 1.0 : run["duration_s"].get<double>();
+    speed += run["dx"].get<double>() / t / 2;
+  }
+  EXPECT_NEAR(v["fitness"].get<double>(), 10 * std::abs(speed - 0.45) - speed, 1e-12);
+  EXPECT_NE(ReadFile(out + "/rescore.md").find("rescored fitness"), std::string::npos);
+  EXPECT_NE(ReadFile(out + "/best_rescored.yaml").find("validated fitness"), std::string::npos);
+}
+
 TEST(WeightedStudyCliTest, ABadWeightListIsOneLine) {
   TempDir tmp;
   const std::string config = tmp / "w.yaml";
