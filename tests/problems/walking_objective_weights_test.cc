@@ -59,6 +59,9 @@ TEST(WalkingObjectiveWeightsTest, FitnessIsTheWeightedSumOfTheMinimisedObjective
   EXPECT_DOUBLE_EQ(r.fitness, r.objectives[0] + 10 * r.objectives[1] - 2 * r.objectives[2]);
   EXPECT_TRUE(r.residuals.empty());  // the score's residuals do not describe the sum
   EXPECT_EQ(p->CloneWalking()->Evaluate(x, 7).fitness, r.fitness);
+  // What a multi-objective optimizer gets: the objectives minimised, unweighted.
+  EXPECT_EQ(MinimizedObjectives(p->ObjectiveSenses(), r),
+            (std::vector<double>{r.objectives[0], r.objectives[1], -r.objectives[2]}));
 
   // The same objectives unweighted: the fitness is the first, the objectives the same.
   auto plain = RecordProblem(
