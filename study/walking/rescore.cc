@@ -53,7 +53,7 @@ struct RankedEvaluations {
 };
 
 // The study's evaluations.csv: the gene columns it recorded and its evaluations ranked.
-RankedEvaluations RankEvaluations(const CsvTable& table, const Individual& best) {
+RankedEvaluations RankEvaluations(const CsvTable& table, const Individual& best, Sense sense) {
   const int index_col = table.Column("index");
   const int fitness_col = table.Column("fitness");
   if (index_col < 0 || fitness_col < 0) {
@@ -75,10 +75,12 @@ RankedEvaluations RankEvaluations(const CsvTable& table, const Individual& best)
     for (const int c : gene_cols) row.genes.push_back(table.Number(r, c));
     out.rows.push_back(std::move(row));
   }
-  // Walking fitness is maximised; ties keep the earlier evaluation first.
-  std::stable_sort(
-      out.rows.begin(), out.rows.end(),
-      [](const EvaluatedGenome& a, const EvaluatedGenome& b) { return a.fitness > b.fitness; });
+  // Best first in the problem's sense; ties keep the earlier evaluation first.
+  std::stable_sort(out.rows.begin(), out.rows.end(),
+                   [sense](const EvaluatedGenome& a, const EvaluatedGenome& b) {
+                     return sense == Sense::kMaximize ? a.fitness > b.fitness
+                                                      : a.fitness < b.fitness;
+                   });
   return out;
 }
 
@@ -105,11 +107,12 @@ std::vector<ReplayResult> ReplayOnEngines(const Individual& individual,
   return out;
 }
 
-double CombineEngineScores(const std::vector<ReplayResult>& replays, EnginesCombine combine) {
+double CombineEngineScores(const std::vector<ReplayResult>& replays, EnginesCombine combine,
+                           Sense sense) {
   double worst = replays.front().fitness;
   double total = 0;
   for (const ReplayResult& r : replays) {
-    worst = std::min(worst, r.fitness);
+    worst = sense == Sense::kMaximize ? std::min(worst, r.fitness) : std::max(worst, r.fitness);
     total += r.fitness;
   }
   return combine == EnginesCombine::kMean ? total / static_cast<double>(replays.size()) : worst;
@@ -127,18 +130,27 @@ RescoreReport RunRescore(const std::string& results_dir, const RescoreOptions& o
   const Individual best = LoadReplayIndividual(results_dir);
   const uint64_t study_seed = StudySeed(dir);
   const CsvTable table = ReadCsv((dir / "evaluations.csv").string());
-  const RankedEvaluations ranked = RankEvaluations(table, best);
-  const std::vector<std::string>& gene_names = ranked.gene_names;
-
+  // A study with objectives is judged by its problem's fitness of the runs, in its sense.
+  const std::unique_ptr<WalkingProblem> problem = ReplayProblem(best, {});
+  const bool objectives = !problem->objectives().empty();
   RescoreReport report;
+  report.sense = problem->sense();
+  if (objectives) report.measure = "fitness";
+  report.engines = problem->engines();
+  report.combine = problem->engines_combine();
+  const RankedEvaluations ranked = RankEvaluations(table, best, report.sense);
+  const std::vector<std::string>& gene_names = ranked.gene_names;
+  auto walk = [&](const Individual& individual, const ReplayOptions& replay) {
+    std::vector<ReplayResult> results = ReplayOnEngines(individual, report.engines, replay);
+    if (objectives) {
+      for (ReplayResult& r : results) r.fitness = problem->FitnessOfRuns(r.runs, r.fitness);
+    }
+    return results;
+  };
+
   report.results_dir = results_dir;
   report.selection_seed = RescoreSelectionSeed(study_seed);
   report.validation_seed = RescoreValidationSeed(study_seed);
-  {
-    const std::unique_ptr<WalkingProblem> problem = ReplayProblem(best, ReplayOptions());
-    report.engines = problem->engines();
-    report.combine = problem->engines_combine();
-  }
   ReplayOptions replay;
   replay.runs = options.runs;
   replay.threads = options.threads;
@@ -156,18 +168,19 @@ RescoreReport RunRescore(const std::string& results_dir, const RescoreOptions& o
     // Common random numbers: every candidate walks under the same seeds (on every engine), a
     // fairer comparison.
     replay.seed = report.selection_seed;
-    c.selection = ReplayOnEngines(c.individual, report.engines, replay);
-    c.score = CombineEngineScores(c.selection, report.combine);
+    c.selection = walk(c.individual, replay);
+    c.score = CombineEngineScores(c.selection, report.combine, report.sense);
     report.candidates.push_back(std::move(c));
   }
   if (report.candidates.empty()) throw ConfigError(table.file + ": no evaluated individual");
   for (size_t i = 1; i < report.candidates.size(); ++i) {
-    if (report.candidates[i].score > report.candidates[report.chosen].score) report.chosen = i;
+    const double f = report.candidates[i].score;
+    const double chosen = report.candidates[report.chosen].score;
+    if (report.sense == Sense::kMaximize ? f > chosen : f < chosen) report.chosen = i;
   }
   replay.seed = report.validation_seed;
-  report.validation =
-      ReplayOnEngines(report.candidates[report.chosen].individual, report.engines, replay);
-  report.validation_score = CombineEngineScores(report.validation, report.combine);
+  report.validation = walk(report.candidates[report.chosen].individual, replay);
+  report.validation_score = CombineEngineScores(report.validation, report.combine, report.sense);
   return report;
 }
 
@@ -178,10 +191,10 @@ void WriteRescoreFiles(const RescoreReport& report, const std::string& dir) {
   out.name = LoadReplayIndividual(dir).name + "_rescored";
   const std::string runs = std::to_string(report.validation.front().runs.size()) + " runs";
   std::string validated =
-      "validated mean score " + FormatDouble(report.validation_score) + " over " + runs;
+      "validated " + report.measure + " " + FormatDouble(report.validation_score) + " over " + runs;
   if (!report.engines.empty()) {
-    validated = "validated " + EnginesCombineLabel(report.combine) + " score " +
-                FormatDouble(report.validation_score) + " over " + runs + " on each of " +
+    validated = "validated " + EnginesCombineLabel(report.combine) + " " + CombinedMeasure(report) +
+                " " + FormatDouble(report.validation_score) + " over " + runs + " on each of " +
                 JoinEngines(report.engines);
   }
   out.source =

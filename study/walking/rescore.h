@@ -13,10 +13,11 @@ namespace walkopt {
 
 // `study rescore`: the best of a noisy study is partly luck (it was picked on the very runs that
 // scored it). Rescoring walks the study's top evaluations again under noise seeds the study never
-// used, picks the one with the best mean score there, and then validates that pick on a second,
-// independent set of seeds (so the reported numbers are not the selection's own luck either).
-// A cross-engine study (problem.engines) is rescored as it was optimised: every candidate walks
-// the same seeds on each listed engine, and the engines' mean scores combine as
+// used, picks the one with the best mean score there (or the best fitness of a study with
+// problem.objectives: its first objective or weighted sum), and then validates that pick on a
+// second, independent set of seeds (so the reported numbers are not the selection's own luck
+// either). A cross-engine study (problem.engines) is rescored as it was optimised: every
+// candidate walks the same seeds on each listed engine, and the engines' measures combine as
 // problem.engines_combine says.
 struct RescoreOptions {
   int top = 10;   // distinct genomes taken from evaluations.csv, best study fitness first
@@ -31,7 +32,7 @@ struct RescoreCandidate {
   // Runs under the selection seeds: one replay per engine of RescoreReport::engines, or one
   // replay on env.engine when that is empty.
   std::vector<ReplayResult> selection;
-  double score = 0;  // the selection's mean score, combined over the engines
+  double score = 0;  // the selection's measure (RescoreReport::measure), combined over the engines
 };
 
 struct RescoreReport {
@@ -45,6 +46,11 @@ struct RescoreReport {
   // The chosen one under the validation seeds, per engine as RescoreCandidate::selection.
   std::vector<ReplayResult> validation;
   double validation_score = 0;  // combined over the engines
+  // What candidates are judged by: the mean score, or, for a study with problem.objectives,
+  // the problem's fitness of the runs (its first objective or weighted sum) in its sense; the
+  // selection and validation results' fitness hold it.
+  std::string measure = "mean score";
+  Sense sense = Sense::kMaximize;
 };
 
 // Seeds derived from the study's, distinct from its evaluations' and from `check`'s fresh test.
@@ -56,9 +62,10 @@ uint64_t RescoreValidationSeed(uint64_t study_seed);
 std::vector<ReplayResult> ReplayOnEngines(const Individual& individual,
                                           const std::vector<std::string>& engines,
                                           const ReplayOptions& options);
-// The replays' mean scores combined as a cross-engine evaluation combines them: the worst
-// engine's, or their mean. One replay: its mean score.
-double CombineEngineScores(const std::vector<ReplayResult>& replays, EnginesCombine combine);
+// The replays' fitnesses combined as a cross-engine evaluation combines them: the worst
+// engine's in `sense`, or their mean. One replay: its fitness.
+double CombineEngineScores(const std::vector<ReplayResult>& replays, EnginesCombine combine,
+                           Sense sense = Sense::kMaximize);
 
 // Reads <dir>/best.yaml (settings, fixed genes), <dir>/evaluations.csv and <dir>/summary.json.
 // Throws ConfigError for a folder that is not a walking study's.
@@ -68,6 +75,8 @@ nlohmann::json RescoreJson(const RescoreReport& report);
 // "worst-engine mean" or "engines' mean", how report text names a combined score.
 std::string EnginesCombineLabel(EnginesCombine combine);
 std::string JoinEngines(const std::vector<std::string>& engines);  // "simbody, mujoco"
+// What a combined measure is called after EnginesCombineLabel: "score" or "fitness".
+std::string CombinedMeasure(const RescoreReport& report);
 // One line for the end of `study run`: the study best's rescored score and the validated choice.
 std::string RescoreSummaryLine(const RescoreReport& report);
 // rescore.md, rescore.json and best_rescored.yaml (an individual file), each atomically.

@@ -29,6 +29,9 @@ std::string Stopped(const ReplayResult& r) {
   return std::to_string(CountStopped(r.runs)) + "/" + std::to_string(r.runs.size());
 }
 
+// A score is in the hundreds; an objective (a cost of transport, a weighted sum) near one.
+int Digits(const RescoreReport& r) { return r.measure == "mean score" ? 1 : 3; }
+
 bool AnyBackwards(const std::vector<ReplayResult>& replays) {
   for (const ReplayResult& r : replays) {
     if (MeanVx(r.runs) < 0) return true;
@@ -40,20 +43,21 @@ std::string OneEngineMarkdown(const RescoreReport& r) {
   const RescoreCandidate& chosen = r.candidates[r.chosen];
   const ReplayResult& validation = r.validation.front();
   const size_t n = chosen.selection.front().runs.size();
+  const int digits = Digits(r);
   std::string md = "# Rescore: " + r.results_dir + "\n\n";
   md += "The study's " + std::to_string(r.candidates.size()) +
         " best distinct evaluations, each walked " + std::to_string(n) +
         " times under seeds the study never used (selection seed " +
-        std::to_string(r.selection_seed) +
-        "); the best mean score there is chosen, then validated on other seeds.\n\n";
-  md += "| rank | evaluation | study fitness | rescored mean score | stopped | vx (m/s) |\n";
+        std::to_string(r.selection_seed) + "); the best " + r.measure +
+        " there is chosen, then validated on other seeds.\n\n";
+  md += "| rank | evaluation | study fitness | rescored " + r.measure + " | stopped | vx (m/s) |\n";
   md += "|---|---|---|---|---|---|\n";
   for (size_t i = 0; i < r.candidates.size(); ++i) {
     const RescoreCandidate& c = r.candidates[i];
     const ReplayResult& s = c.selection.front();
     md += "| " + std::to_string(i + 1) + (i == r.chosen ? " **chosen**" : "") + " | " +
-          std::to_string(c.index) + " | " + Num(c.study_fitness, 1) + " | " + Num(s.fitness, 1) +
-          " | " + Stopped(s) + " | " + Num(MeanVx(s.runs), 3) + " |\n";
+          std::to_string(c.index) + " | " + Num(c.study_fitness, digits) + " | " +
+          Num(s.fitness, digits) + " | " + Stopped(s) + " | " + Num(MeanVx(s.runs), 3) + " |\n";
   }
   md += "\n## Validation of evaluation " + std::to_string(chosen.index) + " (seed " +
         std::to_string(r.validation_seed) + ")\n\n```\n" + FormatRunTable(validation.runs) +
@@ -66,32 +70,34 @@ std::string OneEngineMarkdown(const RescoreReport& r) {
 std::string CrossEngineMarkdown(const RescoreReport& r) {
   const RescoreCandidate& chosen = r.candidates[r.chosen];
   const size_t n = chosen.selection.front().runs.size();
-  const std::string label = EnginesCombineLabel(r.combine);
+  const std::string label = EnginesCombineLabel(r.combine) + " " + CombinedMeasure(r);
+  const int digits = Digits(r);
   std::string md = "# Rescore: " + r.results_dir + "\n\n";
   md += "The study's " + std::to_string(r.candidates.size()) +
         " best distinct evaluations, each walked " + std::to_string(n) + " times on each of " +
         JoinEngines(r.engines) + " under seeds the study never used (selection seed " +
         std::to_string(r.selection_seed) + ", the same on every engine); the best " + label +
-        " score there is chosen, then validated on other seeds on every engine.\n\n";
-  md += "| rank | evaluation | study fitness | rescored " + label + " score |";
+        " there is chosen, then validated on other seeds on every engine.\n\n";
+  md += "| rank | evaluation | study fitness | rescored " + label + " |";
   std::string rule = "|---|---|---|---|";
   for (const std::string& e : r.engines) {
-    md += " " + e + " score | " + e + " stopped | " + e + " vx (m/s) |";
+    md += " " + e + " " + CombinedMeasure(r) + " | " + e + " stopped | " + e + " vx (m/s) |";
     rule += "---|---|---|";
   }
   md += "\n" + rule + "\n";
   for (size_t i = 0; i < r.candidates.size(); ++i) {
     const RescoreCandidate& c = r.candidates[i];
     md += "| " + std::to_string(i + 1) + (i == r.chosen ? " **chosen**" : "") + " | " +
-          std::to_string(c.index) + " | " + Num(c.study_fitness, 1) + " | " + Num(c.score, 1) +
-          " |";
+          std::to_string(c.index) + " | " + Num(c.study_fitness, digits) + " | " +
+          Num(c.score, digits) + " |";
     for (const ReplayResult& s : c.selection) {
-      md += " " + Num(s.fitness, 1) + " | " + Stopped(s) + " | " + Num(MeanVx(s.runs), 3) + " |";
+      md +=
+          " " + Num(s.fitness, digits) + " | " + Stopped(s) + " | " + Num(MeanVx(s.runs), 3) + " |";
     }
     md += "\n";
   }
   md += "\n## Validation of evaluation " + std::to_string(chosen.index) + " (seed " +
-        std::to_string(r.validation_seed) + "): " + label + " score " + Num(r.validation_score, 1) +
+        std::to_string(r.validation_seed) + "): " + label + " " + Num(r.validation_score, digits) +
         "\n\n";
   for (const ReplayResult& v : r.validation) {
     md +=
@@ -138,6 +144,10 @@ std::string EnginesCombineLabel(EnginesCombine combine) {
   return combine == EnginesCombine::kMean ? "engines' mean" : "worst-engine mean";
 }
 
+std::string CombinedMeasure(const RescoreReport& report) {
+  return report.measure == "mean score" ? "score" : report.measure;
+}
+
 std::string JoinEngines(const std::vector<std::string>& engines) {
   std::string out;
   for (const std::string& e : engines) out += (out.empty() ? "" : ", ") + e;
@@ -151,13 +161,15 @@ std::string RescoreMarkdown(const RescoreReport& r) {
 std::string RescoreSummaryLine(const RescoreReport& r) {
   const RescoreCandidate& first = r.candidates.front();
   const RescoreCandidate& chosen = r.candidates[r.chosen];
+  const int digits = Digits(r);
   const std::string head = "rescore: study best (evaluation " + std::to_string(first.index) + ", " +
-                           Num(first.study_fitness, 1) + ") scores " + Num(first.score, 1);
+                           Num(first.study_fitness, digits) + ") scores " +
+                           Num(first.score, digits);
   const std::string runs = std::to_string(first.selection.front().runs.size()) + " unseen runs";
   if (r.engines.empty()) {
     const ReplayResult& v = r.validation.front();
     return head + " on " + runs + "; chosen evaluation " + std::to_string(chosen.index) +
-           " validates at " + Num(v.fitness, 1) + ", " + Stopped(v) + " stopped, " +
+           " validates at " + Num(v.fitness, digits) + ", " + Stopped(v) + " stopped, " +
            Num(MeanVx(v.runs), 3) + " m/s" + (MeanVx(v.runs) < 0 ? " (WALKS BACKWARDS)" : "") +
            " -> best_rescored.yaml";
   }
@@ -166,7 +178,7 @@ std::string RescoreSummaryLine(const RescoreReport& r) {
     per_engine += (per_engine.empty() ? "" : "; ") + EngineSummary(v);
   return head + " (" + EnginesCombineLabel(r.combine) + ") on " + runs + " per engine; chosen " +
          "evaluation " + std::to_string(chosen.index) + " validates at " +
-         Num(r.validation_score, 1) + " (" + per_engine + ")" +
+         Num(r.validation_score, digits) + " (" + per_engine + ")" +
          (AnyBackwards(r.validation) ? " (WALKS BACKWARDS)" : "") + " -> best_rescored.yaml";
 }
 
