@@ -10,6 +10,7 @@
 #include <cmath>
 #include <string>
 #include <thread>
+#include <tuple>
 
 #include "base/config_reader.h"
 #include "env/env_config.h"
@@ -119,6 +120,31 @@ TEST(BulletEngineTest, TheDatasheetRobotStandsStillAtEveryStep) {
     EXPECT_LT(std::hypot(end[0] - start[0], end[1] - start[1], end[2] - start[2]), 0.01) << step;
     EXPECT_LT(fastest, 1.0) << step;  // rad/s; the start-of-step law passed 5 before falling
     EXPECT_NEAR(obs[13 + 2 * n] + obs[14 + 2 * n], 5.305 * 9.81, 0.05 * 5.305 * 9.81) << step;
+  }
+}
+
+// The same law on both engines: a step of the arm's target (the torque pair, its joint soft
+// against its bodies) and of a loaded hip roll's (an implicit row) tracks as on Simbody, to
+// within what their different contacts leave.
+TEST(BulletEngineTest, TheDatasheetServosTrackTheirTargetsAsOnSimbody) {
+  for (const auto& [joint, step, tolerance] :
+       {std::tuple<std::string, double, double>{"LShoulderPitch", -0.5, 0.03},
+        {"LHipRoll", 0.1, 0.05}}) {
+    std::vector<std::vector<double>> paths;
+    for (const std::string engine : {"simbody", "bullet"}) {
+      WalkingEnv env(Parse("{engine: " + engine + "}"));
+      env.Reset(0);
+      const int j = JointIndex(env, joint);
+      std::vector<double> targets = env.JointAngles();
+      targets[j] += step;
+      std::vector<double> path;
+      for (int k = 0; k < 8; ++k) {
+        env.Step(targets);
+        path.push_back(env.JointAngles()[j]);
+      }
+      paths.push_back(path);
+    }
+    for (int k = 0; k < 8; ++k) EXPECT_NEAR(paths[1][k], paths[0][k], tolerance) << joint << k;
   }
 }
 
