@@ -14,6 +14,7 @@
 #include "env/bullet/bullet_world.h"
 #include "env/physics_engine.h"
 #include "env/robot_engine.h"
+#include "env/servo_line.h"
 
 namespace walkopt {
 namespace {
@@ -28,21 +29,6 @@ bool HasSoleBoxes(const UrdfModel& urdf) {
     }
   }
   return false;
-}
-
-// The datasheet servo's torque bounds (N m): its motor's torque-speed line
-// (ServoSettings::line) at the start-of-step speed u.
-std::array<double, 2> PositionServoBounds(const ServoSettings& s, double u) {
-  const double w = u / s.no_load_speed;
-  double hi = std::min(1.0, 1.0 - w), lo = std::max(-1.0, -1.0 - w);
-  if (s.line == ServoLine::kDc) {
-    hi = std::max(-1.0, hi);
-    lo = std::min(1.0, lo);
-  } else {
-    hi = std::max(hi, 0.0);
-    lo = std::min(lo, 0.0);
-  }
-  return {lo * s.max_torque, hi * s.max_torque};
 }
 
 // Below this constraint-force mixing a servo's row converges (BulletServoRow).
@@ -190,10 +176,10 @@ void BulletEngine::Step() {
       continue;
     }
     const double u = world_->JointU(i), e = targets()[i] - q;
-    const std::array<double, 2> bounds = PositionServoBounds(s, u);
+    const std::array<double, 2> bounds = ServoTorqueBounds(s, u);
     const double gain = s.kp * h_ + s.kd, inverse_inertia = world_->JointInverseInertia(i);
     const bool implicit = h_ * gain * inverse_inertia * kImplicitRowMixing > 1.0;
-    world_->servo_row(i)->Set(s.kp, s.kd, e, h_, bounds[0], bounds[1], implicit);
+    world_->servo_row(i)->Set(s.kp, s.kd, e, h_, inverse_inertia, bounds, implicit);
     torques_[i] = 0;
     if (implicit) continue;
     const double tau = std::clamp((s.kp * e - gain * u) / (1.0 + h_ * gain * inverse_inertia),

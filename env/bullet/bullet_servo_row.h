@@ -6,6 +6,8 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <array>
+
 namespace walkopt {
 
 // The implicit PD law at the END-of-step joint speed u': tau = kp (target - q - h u') - kd u',
@@ -19,9 +21,11 @@ class BulletServoRow : public btTypedConstraint {
   // positive sense.
   BulletServoRow(btRigidBody& parent, btRigidBody& child, const btVector3& axis_in_child);
 
-  // The law for the next step (kp N m/rad, kd N m s/rad, error target - q rad, step h s,
-  // torque bounds lo <= 0 <= hi N m), solved by the row when `implicit`, else off.
-  void Set(double kp, double kd, double error, double h, double lo, double hi, bool implicit);
+  // The law for the next step (kp N m/rad, kd N m s/rad, error target - q rad, step h s, the
+  // joint's inverse inertia between its two bodies 1/(kg m^2), torque bounds {lo <= 0 <= hi}
+  // N m), solved by the row when `implicit`, else off.
+  void Set(double kp, double kd, double error, double h, double inverse_inertia,
+           const std::array<double, 2>& bounds, bool implicit);
   double Torque() const { return h_ > 0 ? getAppliedImpulse() / h_ : 0.0; }  // N m, last solve
 
   void getInfo1(btConstraintInfo1* info) override;
@@ -35,6 +39,7 @@ class BulletServoRow : public btTypedConstraint {
   double gain_ = 0;      // K
   double velocity_ = 0;  // v
   double h_ = 0;
+  double inverse_inertia_ = 0;
   double lo_ = 0, hi_ = 0;
 };
 

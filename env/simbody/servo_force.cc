@@ -1,7 +1,9 @@
 // The servo, joint-stop and push forces of the Simbody engine (env/simbody/nao_system.h).
 #include <algorithm>
+#include <array>
 #include <cmath>
 
+#include "env/servo_line.h"
 #include "env/servo_solver.h"
 #include "env/simbody/nao_system.h"
 
@@ -23,22 +25,12 @@ double ServoForce::DiagonalServoTorque(size_t i, double q, double u) const {
     tau = (s.kp * (targets_[i] - q) - (s.kp * step_ + s.kd) * u) /
           (1.0 + (s.kp * step_ + s.kd) * step_ / inertia_[i]);
   }
-  // The motor's torque-speed line bounds the torque (ServoSettings::line), as a fraction of
-  // the stall torque: 1 - u/w0 .. -1 - u/w0, capped at +-1 (full torque for braking).
-  const double w = u / s.no_load_speed;
-  double hi = std::min(1.0, 1.0 - w);
-  double lo = std::max(-1.0, -1.0 - w);
-  if (s.line == ServoLine::kDc) {
-    // Past the no-load speed: back-EMF braking, its slope (stall / w0, a damping) taken at
-    // the end-of-step speed as the PD is: explicit, it is unstable on light joints at 2 ms.
-    const double k = step_ > 0 ? 1.0 + step_ * s.max_torque / (s.no_load_speed * inertia_[i]) : 1.0;
-    if (hi < 0) hi = std::max(-1.0, hi / k);
-    if (lo > 0) lo = std::min(1.0, lo / k);
-  } else {  // cut at zero
-    hi = std::max(hi, 0.0);
-    lo = std::min(lo, 0.0);
-  }
-  tau = std::clamp(tau, lo * s.max_torque, hi * s.max_torque);
+  // The motor's torque-speed line bounds the torque (ServoSettings::line). Past the no-load
+  // speed the DC line's back-EMF braking, its slope (stall / w0, a damping) taken at the
+  // end-of-step speed as the PD is: explicit, it is unstable on light joints at 2 ms.
+  const double k = step_ > 0 ? 1.0 + step_ * s.max_torque / (s.no_load_speed * inertia_[i]) : 1.0;
+  const std::array<double, 2> bounds = ServoTorqueBounds(s, u, k);
+  tau = std::clamp(tau, bounds[0], bounds[1]);
   torques_[i] = tau;
   return tau;
 }
