@@ -13,6 +13,7 @@
 #include "study/walking/check.h"
 #include "study/walking/course_runs.h"
 #include "study/walking/course_set.h"
+#include "study/walking/course_set_check.h"
 #include "study/walking/front_rescore.h"
 #include "study/walking/replay.h"
 #include "study/walking/rescore.h"
@@ -180,21 +181,59 @@ void RegisterReplay(CLI::App& app, int& exit_code) {
   });
 }
 
+// `check --courses SET`'s own flags, into `courses`; they need --courses, and the paper
+// check's tests (--long-runs, ...) are refused with it.
+std::vector<CLI::Option*> AddCourseSetFlags(CLI::App* check, CourseSetCheckOptions& courses) {
+  check->add_option("--courses", courses.set,
+                    "Instead of the paper's tests: walk every course of a named set (random100, "
+                    "named) under fresh seeds on each engine of the problem and judge it against "
+                    "targets; the input may then also be an individual file");
+  return {check->add_option("--runs", courses.runs,
+                            "--courses: runs per course (default 20 on named, else 1)"),
+          check->add_option("--seed", courses.seed,
+                            "--courses: seed; run k of course i uses RunSeed(seed, i * runs + k) "
+                            "(default: fresh seeds derived from the study's)"),
+          check->add_option("--min-completed", courses.min_completed,
+                            "--courses: target fraction of runs completed at --min-speed (and of "
+                            "each course's runs completed); default 0.9"),
+          check->add_option("--min-speed", courses.min_speed,
+                            "--courses: target speed along the course, m/s; default 0.5")};
+}
+
+void RefuseMixedCheckFlags(const CourseSetCheckOptions& courses,
+                           const std::vector<CLI::Option*>& course_flags,
+                           const std::vector<CLI::Option*>& paper_flags) {
+  for (const CLI::Option* o : course_flags) {
+    if (courses.set.empty() && o->count() > 0)
+      throw ConfigError(o->get_name() + ": needs --courses");
+  }
+  for (const CLI::Option* o : paper_flags) {
+    if (!courses.set.empty() && o->count() > 0) {
+      throw ConfigError(o->get_name() + ": not with --courses (it runs none of the paper's tests)");
+    }
+  }
+}
+
 void RegisterCheck(CLI::App& app, int& exit_code) {
   auto dir = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   auto options = std::make_shared<PaperCheckOptions>();
+  auto courses = std::make_shared<CourseSetCheckOptions>();
   CLI::App* check =
       app.add_subcommand("check", "Replay a study's best as the paper did and compare");
-  check->add_option("results", *dir, "Results folder of a walking study")->required();
+  check
+      ->add_option("results", *dir,
+                   "Results folder of a walking study (with --courses also an individual file)")
+      ->required();
   check->add_flag("--json", *json, "Print JSON instead of Markdown");
-  check->add_option("--long-runs", options->long_runs,
-                    "Runs of the flat long test (no time limit, 200 m; 0 skips it)");
-  check->add_option("--long-time-cap", options->long_time_cap,
-                    "Simulated seconds after which a long run that has neither fallen nor "
-                    "reached 200 m ends (default 2000: 200 m at 0.1 m/s)");
-  check->add_option("--fresh-runs", options->fresh_runs,
-                    "Runs of 15 s under new noise seeds (0 skips them)");
+  const std::vector<CLI::Option*> paper_flags = {
+      check->add_option("--long-runs", options->long_runs,
+                        "Runs of the flat long test (no time limit, 200 m; 0 skips it)"),
+      check->add_option("--long-time-cap", options->long_time_cap,
+                        "Simulated seconds after which a long run that has neither fallen nor "
+                        "reached 200 m ends (default 2000: 200 m at 0.1 m/s)"),
+      check->add_option("--fresh-runs", options->fresh_runs,
+                        "Runs of 15 s under new noise seeds (0 skips them)")};
   check->add_option("--threads", options->threads, "Episodes in parallel (0 = all cores)");
   check->add_flag("--rescored", options->rescored,
                   "Check the rescore pick (best_rescored.yaml) instead of best.yaml");
@@ -206,7 +245,20 @@ void RegisterCheck(CLI::App& app, int& exit_code) {
   auto no_view = std::make_shared<bool>(false);
   check->add_flag("--no-view", *no_view,
                   "Do not write view_best.html (the checked individual's 3-D replay)");
-  check->callback([dir, json, options, no_view, &exit_code] {
+  const std::vector<CLI::Option*> course_flags = AddCourseSetFlags(check, *courses);
+  check->callback([=, &exit_code] {
+    RefuseMixedCheckFlags(*courses, course_flags, paper_flags);
+    if (!courses->set.empty()) {
+      courses->threads = options->threads;
+      courses->rescored = options->rescored;
+      courses->settings = options->settings;
+      const CourseSetCheckReport report = RunCourseSetCheck(*dir, *courses);
+      WriteCourseSetCheckFiles(report);
+      std::cout << (*json ? CourseSetCheckJson(report).dump(2) + "\n"
+                          : CourseSetCheckMarkdown(report));
+      exit_code = 0;
+      return;
+    }
     if (options->long_runs < 0) throw ConfigError("--long-runs: must be >= 0");
     if (options->fresh_runs < 0) throw ConfigError("--fresh-runs: must be >= 0");
     if (!(options->long_time_cap > 0)) throw ConfigError("--long-time-cap: must be > 0");

@@ -46,48 +46,10 @@ std::string Bar(int n, int most) {
 
 double Speed(const RunRecord& r) { return r.duration_s > 0 ? r.along / r.duration_s : 0; }
 
-struct SetTotals {
-  int runs = 0, completed = 0, fast = 0, stopped = 0, courses_all = 0, courses_fast = 0;
-  double speed = 0;                     // mean over completed runs
-  std::map<int, int> end_metre;         // unfinished runs by whole metre along the course
-  std::map<std::string, int> end_face;  // and by face
-  // Courses by their steepest slope (whole degrees, in bands of 2): runs, runs completed.
-  std::map<int, std::pair<int, int>> by_steepest;
-};
-
 int SteepestBand(const TerrainSettings& t) {
   double steepest = 0;
   for (const TerrainSegment& s : t.segments) steepest = std::max(steepest, std::abs(s.angle_deg));
   return 2 * static_cast<int>(std::floor(steepest / 2));
-}
-
-SetTotals Totals(const CourseSetResult& r) {
-  SetTotals s;
-  for (size_t i = 0; i < r.courses.size(); ++i) {
-    int done = 0, fast = 0;
-    for (const RunRecord& run : r.runs[i]) {
-      ++s.runs;
-      s.stopped += run.fell ? 1 : 0;
-      if (run.completed) {
-        ++done;
-        s.speed += Speed(run);
-        fast += Speed(run) >= kTargetSpeed ? 1 : 0;
-        continue;
-      }
-      ++s.end_metre[static_cast<int>(std::floor(std::max(0.0, run.along)))];
-      ++s.end_face[EndFace(r.courses[i], run.along)];
-    }
-    std::pair<int, int>& band = s.by_steepest[SteepestBand(r.courses[i])];
-    band.first += static_cast<int>(r.runs[i].size());
-    band.second += done;
-    s.completed += done;
-    s.fast += fast;
-    const int n = static_cast<int>(r.runs[i].size());
-    s.courses_all += done == n ? 1 : 0;
-    s.courses_fast += fast == n ? 1 : 0;
-  }
-  if (s.completed > 0) s.speed /= s.completed;
-  return s;
 }
 
 // "fall" or "drift" / "back" / "time" (the course table's end cell, for an unfinished run).
@@ -123,6 +85,35 @@ std::string CourseRow(const TerrainSettings& t, const std::vector<RunRecord>& ru
 }
 
 }  // namespace
+
+CourseSetTotals SummarizeCourseSet(const CourseSetResult& r, double min_speed) {
+  CourseSetTotals s;
+  for (size_t i = 0; i < r.courses.size(); ++i) {
+    int done = 0, fast = 0;
+    for (const RunRecord& run : r.runs[i]) {
+      ++s.runs;
+      s.stopped += run.fell ? 1 : 0;
+      if (run.completed) {
+        ++done;
+        s.speed += Speed(run);
+        fast += Speed(run) >= min_speed ? 1 : 0;
+        continue;
+      }
+      ++s.end_metre[static_cast<int>(std::floor(std::max(0.0, run.along)))];
+      ++s.end_face[EndFace(r.courses[i], run.along)];
+    }
+    std::pair<int, int>& band = s.by_steepest[SteepestBand(r.courses[i])];
+    band.first += static_cast<int>(r.runs[i].size());
+    band.second += done;
+    s.completed += done;
+    s.fast += fast;
+    const int n = static_cast<int>(r.runs[i].size());
+    s.courses_all += done == n ? 1 : 0;
+    s.courses_fast += fast == n ? 1 : 0;
+  }
+  if (s.completed > 0) s.speed /= s.completed;
+  return s;
+}
 
 CourseSetResult ReplayCourseSet(const Individual& individual, const std::string& set,
                                 const ReplayOptions& options) {
@@ -176,7 +167,7 @@ std::string FormatCourseSetReport(const CourseSetResult& r) {
       "|\n";
   md += "|---|---|---|---|---|---|\n";
   for (size_t i = 0; i < r.courses.size(); ++i) md += CourseRow(r.courses[i], r.runs[i]);
-  const SetTotals s = Totals(r);
+  const CourseSetTotals s = SummarizeCourseSet(r, kTargetSpeed);
   md += "\ncompleted " + std::to_string(s.completed) + "/" + std::to_string(s.runs) +
         " runs (at >= 0.50 m/s along the course: " + std::to_string(s.fast) + "), stopped " +
         std::to_string(s.stopped) + "; courses completed in every run " +
@@ -214,7 +205,7 @@ nlohmann::json CourseSetJson(const CourseSetResult& r) {
     }
     courses.push_back(c);
   }
-  const SetTotals s = Totals(r);
+  const CourseSetTotals s = SummarizeCourseSet(r, kTargetSpeed);
   nlohmann::json metre = nlohmann::json::object(), face = nlohmann::json::object();
   for (const auto& [m, n] : s.end_metre) metre[std::to_string(m)] = n;
   for (const auto& [f, n] : s.end_face) face[f] = n;

@@ -1,8 +1,10 @@
 #ifndef WALKOPT_STUDY_WALKING_COURSE_SET_H_
 #define WALKOPT_STUDY_WALKING_COURSE_SET_H_
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "env/env_config.h"
@@ -28,6 +30,18 @@ struct CourseSetResult {
 
 CourseSetResult ReplayCourseSet(const Individual& individual, const std::string& set,
                                 const ReplayOptions& options);
+
+// The set's totals over every course's runs: `fast` counts the completed runs at >= min_speed
+// m/s along the course (`courses_fast` the courses where every run did).
+struct CourseSetTotals {
+  int runs = 0, completed = 0, fast = 0, stopped = 0, courses_all = 0, courses_fast = 0;
+  double speed = 0;                     // mean over completed runs
+  std::map<int, int> end_metre;         // unfinished runs by whole metre along the course
+  std::map<std::string, int> end_face;  // and by face ("down after up", "flat start")
+  // Courses by their steepest slope (whole degrees, in bands of 2): runs, runs completed.
+  std::map<int, std::pair<int, int>> by_steepest;
+};
+CourseSetTotals SummarizeCourseSet(const CourseSetResult& result, double min_speed);
 
 // One row per course (completed runs, speed along it, where the others ended), then the set's
 // completion rate, the completed runs' speed along the course, and a table of where the runs
