@@ -234,12 +234,6 @@ SettingFailure CheckEnvCombination(const EnvConfig& c) {
     v.Require(servo.law != ServoLaw::kVelocity || coupled, "env.servo." + joint + ".law",
               "velocity needs servo_solve coupled");
   }
-  // MuJoCo's terrain is planes (env/mujoco/mujoco_model.cc): their union is the uphill ramp's
-  // solid, not a downhill or a course's.
-  v.Require(!mujoco || c.terrain.type != "course", "terrain.type",
-            "a course needs engine simbody or bullet");
-  v.Require(!mujoco || c.terrain.type != "ramp" || c.terrain.ramp_angle_deg >= 0,
-            "terrain.ramp_angle_deg", "a downhill ramp needs engine simbody");
   // MuJoCo raises a time constant under two steps to two steps without a word.
   const double step = c.integrator.step;
   const std::vector<double>& solref = c.mujoco.solref;

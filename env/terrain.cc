@@ -98,6 +98,26 @@ double Terrain::SlopeAt(double x) const {
 
 double Terrain::finish_x() const { return vertices_.empty() ? 0.0 : vertices_.back()[0]; }
 
+std::vector<std::array<double, 4>> Terrain::FaceSlabs(double far) const {
+  std::vector<std::array<double, 4>> slabs;
+  const std::vector<std::array<double, 2>>& v = vertices_;
+  for (size_t i = 0; i + 1 < v.size(); ++i) {
+    double x0 = v[i][0], z0 = v[i][1], x1 = v[i + 1][0], z1 = v[i + 1][1];
+    if (i == 0) {  // the first face extends behind the start
+      const double t = (z1 - z0) / (x1 - x0);
+      z0 -= t * (x0 + far);
+      x0 = -far;
+    }
+    if (i + 2 == v.size()) {  // the last past the finish
+      const double t = (z1 - z0) / (x1 - x0);
+      z1 += t * far;
+      x1 += far;
+    }
+    slabs.push_back({x0, z0, x1, z1});
+  }
+  return slabs;
+}
+
 double Terrain::SurfaceAt(double x) const {
   if (!polyline_) return ramp_ && x > x0_ ? x0_ + (x - x0_) / cos_ : x;
   const int k = FaceAt(x);

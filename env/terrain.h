@@ -36,6 +36,11 @@ class Terrain {
   // The polyline's vertices (x, z): the start of each face, then the finish. Flat ground and
   // the uphill ramp have none.
   const std::vector<std::array<double, 2>>& vertices() const { return vertices_; }
+  // The top faces of the static slabs an engine builds a polyline terrain from, one per face
+  // (x0, z0, x1, z1): the first extended `far` m behind its start, the last `far` m past the
+  // finish. A crest is then a convex edge between two slabs, a dip their overlap. Empty for
+  // flat ground and the uphill ramp.
+  std::vector<std::array<double, 4>> FaceSlabs(double far) const;
 
  private:
   double PolylinePenetration(double px, double pz, double r, std::array<double, 3>& normal) const;

@@ -170,21 +170,9 @@ btDiscreteDynamicsWorld& BulletWorld::world() { return *world_; }
 // slab under each face of the profile, its top face the surface, 1 m thick.
 void BulletWorld::BuildTerrain(const Terrain& terrain) {
   constexpr double kFar = 60.0;
-  const std::vector<std::array<double, 2>>& v = terrain.vertices();
-  if (!v.empty()) {
-    for (size_t i = 0; i + 1 < v.size(); ++i) {
-      double x0 = v[i][0], z0 = v[i][1], x1 = v[i + 1][0], z1 = v[i + 1][1];
-      if (i == 0) {  // the first face extends behind the start
-        const double t = (z1 - z0) / (x1 - x0);
-        z0 -= t * (x0 + kFar);
-        x0 = -kFar;
-      }
-      if (i + 2 == v.size()) {  // the last past the finish
-        const double t = (z1 - z0) / (x1 - x0);
-        z1 += t * kFar;
-        x1 += kFar;
-      }
-      AddTerrainSlab(x0, z0, x1, z1);
+  if (!terrain.vertices().empty()) {
+    for (const std::array<double, 4>& f : terrain.FaceSlabs(kFar)) {
+      AddTerrainSlab(f[0], f[1], f[2], f[3]);
     }
     return;
   }

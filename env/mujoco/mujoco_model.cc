@@ -1,8 +1,11 @@
 #include "env/mujoco/mujoco_model.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+
+#include "env/terrain.h"
 
 namespace walkopt {
 namespace {
@@ -48,6 +51,55 @@ void WriteBody(const RobotModel& model, int b, int depth, std::ostringstream& xm
   xml << pad << "</body>\n";
 }
 
+// The terrain boxes' extent: as Bullet's slabs, 60 m beyond the course's ends, 120 m wide and
+// 1 m thick, so no sphere tunnels through a face.
+constexpr double kTerrainFar = 60.0, kTerrainHalfWidth = 60.0, kTerrainHalfThickness = 0.5;
+
+struct FaceBox {
+  std::array<double, 3> half, center;
+  std::array<double, 4> quaternion;  // w x y z
+};
+
+FaceBox FaceBoxOf(const std::array<double, 4>& slab) {
+  const auto [x0, z0, x1, z1] = slab;
+  const double angle = std::atan2(z1 - z0, x1 - x0);
+  FaceBox box;
+  box.half = {std::hypot(x1 - x0, z1 - z0) / 2, kTerrainHalfWidth, kTerrainHalfThickness};
+  // Top face through the slab's ends: the centre is half a thickness below its middle, along
+  // the face's normal (-sin, 0, cos); the box's x axis turned up by the face's angle about -y.
+  box.center = {(x0 + x1) / 2 + kTerrainHalfThickness * std::sin(angle), 0,
+                (z0 + z1) / 2 - kTerrainHalfThickness * std::cos(angle)};
+  box.quaternion = {std::cos(angle / 2), 0, -std::sin(angle / 2), 0};
+  return box;
+}
+
+// The terrain's static geoms (contype 1, conaffinity 0: they touch robot geoms only, never each
+// other). Flat ground is the plane z = 0, the uphill ramp that plane and the tilted one from
+// ramp_start_x (their union is its solid); a course or a downhill ramp is a box under each
+// face, its top face the surface (Terrain::FaceSlabs, the slabs Bullet builds too).
+void WriteTerrain(const Terrain& terrain, const TerrainSettings& settings,
+                  std::ostringstream& xml) {
+  if (!terrain.vertices().empty()) {
+    const std::vector<std::array<double, 4>> slabs = terrain.FaceSlabs(kTerrainFar);
+    for (size_t i = 0; i < slabs.size(); ++i) {
+      const FaceBox box = FaceBoxOf(slabs[i]);
+      xml << "    <geom name=\"face" << i << "\" type=\"box\" size=\"" << Nums(box.half)
+          << "\" contype=\"1\" conaffinity=\"0\" pos=\"" << Nums(box.center) << "\" quat=\""
+          << Nums(box.quaternion) << "\"/>\n";
+    }
+    return;
+  }
+  xml << "    <geom name=\"floor\" type=\"plane\" size=\"0 0 1\" contype=\"1\" "
+         "conaffinity=\"0\"/>\n";
+  if (settings.type == "ramp") {
+    // Uphill along +x: the plane's normal tilted back by the ramp angle about y.
+    const double angle = settings.ramp_angle_deg * kPi / 180.0;
+    xml << "    <geom name=\"ramp\" type=\"plane\" size=\"0 0 1\" contype=\"1\" conaffinity=\"0\" "
+           "pos=\""
+        << Num(settings.ramp_start_x) << " 0 0\" euler=\"0 " << Num(-angle) << " 0\"/>\n";
+  }
+}
+
 }  // namespace
 
 std::string MujocoModelXml(const RobotModel& model, const EnvConfig& config) {
@@ -66,16 +118,8 @@ std::string MujocoModelXml(const RobotModel& model, const EnvConfig& config) {
       << "  <default><geom contype=\"0\" conaffinity=\"1\" condim=\"3\" friction=\"" << Num(mu)
       << " 0 0\" solref=\"" << Nums(m.solref) << "\" solimp=\"" << Nums(m.solimp)
       << "\"/></default>\n"
-      << "  <worldbody>\n"
-      << "    <geom name=\"floor\" type=\"plane\" size=\"0 0 1\" contype=\"1\" "
-         "conaffinity=\"0\"/>\n";
-  if (config.terrain.type == "ramp") {
-    // Uphill along +x: the plane's normal tilted back by the ramp angle about y.
-    const double angle = config.terrain.ramp_angle_deg * kPi / 180.0;
-    xml << "    <geom name=\"ramp\" type=\"plane\" size=\"0 0 1\" contype=\"1\" conaffinity=\"0\" "
-           "pos=\""
-        << Num(config.terrain.ramp_start_x) << " 0 0\" euler=\"0 " << Num(-angle) << " 0\"/>\n";
-  }
+      << "  <worldbody>\n";
+  WriteTerrain(Terrain(config.terrain), config.terrain, xml);
   WriteBody(model, 0, 2, xml);
   xml << "  </worldbody>\n";
   bool coupled = false;

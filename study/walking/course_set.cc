@@ -138,9 +138,6 @@ CourseSetResult ReplayCourseSet(const Individual& individual, const std::string&
   per_course.runs = options.runs.value_or(1);
   const std::unique_ptr<WalkingProblem> prototype = ReplayProblem(individual, per_course);
   const EnvConfig& env = prototype->env_config();
-  if (env.engine == "mujoco") {
-    throw ConfigError("--courses: a course needs engine simbody or bullet, not mujoco");
-  }
   result.individual = individual.name;
   result.robot = DescribeProfile(env.profile);
   result.engine = env.engine;

@@ -152,8 +152,6 @@ TEST(CourseTerrainTest, BadCoursesGetOneLineErrorsNamingTheKey) {
        "`segments` or `random`"},
       {"{terrain: {type: ramp, course: hill}}",
        "e.yaml: env.terrain.course: applies to type course only"},
-      {"{engine: mujoco, terrain: {type: course, course: hill}}",
-       "e.yaml: env.terrain.type: a course needs engine simbody or bullet"},
   };
   for (const auto& [yaml, message] : cases) {
     const std::string error = ErrorOf(yaml);

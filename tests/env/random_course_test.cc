@@ -143,8 +143,6 @@ TEST(RandomCourseTest, BadRandomKeysGetOneLineErrorsNamingTheKey) {
        "(a list) or `random` (a seed)"},
       {"{terrain: {type: flat, random: {seed: 1}}}",
        "e.yaml: env.terrain.random: applies to type course only"},
-      {"{engine: mujoco, terrain: {type: course, random: {seed: 1}}}",
-       "e.yaml: env.terrain.type: a course needs engine simbody or bullet"},
   };
   for (const auto& [yaml, message] : cases) {
     const std::string error = ErrorOf(yaml);

@@ -69,13 +69,10 @@ TEST(CourseSetCliTest, ReplayOverASetSummarisesEveryCourseAndWhereRunsEnded) {
   EXPECT_NE(table.out.find("| 2 time on flat start at "), std::string::npos) << table.out;
 }
 
-TEST(CourseSetCliTest, BadSetsAndEnginesAreOneLineAndExit2) {
+TEST(CourseSetCliTest, BadSetsAreOneLineAndExit2) {
   for (const auto& [flags, message] : std::vector<std::pair<std::string, std::string>>{
            {"--courses random10",
             "--courses: unknown course set 'random10'; sets: random100, named"},
-           // The library's own problem is a course: MuJoCo refuses it where it is read.
-           {"--courses named --set env.engine=mujoco",
-            "problem.terrain.type: a course needs engine simbody or bullet"},
            {"--set " + Quote("terrain={type: course, random: {seed: 3, lenght: 4}}"),
             "terrain.random.lenght: unknown key (did you mean 'length'?)"}}) {
     const CliResult r = RunStudyCli("replay " + Quote(SourcePath(kLibrary)) + " " + flags);
@@ -83,14 +80,22 @@ TEST(CourseSetCliTest, BadSetsAndEnginesAreOneLineAndExit2) {
     EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
-  // A flat gait on MuJoCo is refused by --courses itself.
+}
+
+TEST(CourseSetCliTest, ASetReplaysOnMujocoToo) {
   const CliResult r =
-      RunStudyCli("replay " + Quote(SourcePath("configs/gaits/cmaes_flat_coupled_many.yaml")) +
-                  " --courses named --set env.engine=mujoco");
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("--courses: a course needs engine simbody or bullet, not mujoco"),
-            std::string::npos)
-      << r.err;
+      RunStudyCli("replay " + Quote(SourcePath(kLibrary)) +
+                  " --courses named --runs 1 --seed 9 --json --set env.engine=mujoco"
+                  " --set episode.time_limit=2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["engine"], "mujoco");
+  EXPECT_EQ(j["runs"], 4);
+  ASSERT_EQ(j["courses"].size(), 4u);
+  for (const auto& c : j["courses"]) {
+    ASSERT_EQ(c["runs"].size(), 1u);
+    EXPECT_GT(c["runs"][0]["along"].get<double>(), 0.1) << c["name"];
+  }
 }
 
 }  // namespace
