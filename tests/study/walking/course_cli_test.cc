@@ -51,6 +51,28 @@ TEST(CourseCliTest, AShortFlatCourseIsCompleted) {
   EXPECT_GT(along, 1.3);
 }
 
+TEST(CourseCliTest, AShortCourseOnMujocoIsWalkedAlongItsSurface) {
+  // The flat gait made for all three engines walks on MuJoCo (0.31 m/s on flat ground): 1 m of
+  // flat ground, then 1 m up 3 degrees, within its 15 s.
+  const CliResult r = RunStudyCli(
+      "replay " +
+      Quote(SourcePath("results/reference/engines/cmaes_flat_three_engines3/best_rescored.yaml")) +
+      " --runs 1 --seed 7 --json --set env.engine=mujoco --set " +
+      Quote("terrain={type: course, segments: [{length: 1}, {length: 1, angle_deg: 3}]}"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["engine"], "mujoco");
+  EXPECT_EQ(j["terrain"], "course");
+  const nlohmann::json& run = j["course"]["runs"][0];
+  EXPECT_TRUE(run["completed"].get<bool>()) << run;
+  EXPECT_EQ(run["end_reason"], "course_complete");
+  EXPECT_EQ(run["where"], "finished");
+  // At the finish's x: about the 2 m course along its surface (from the torso's start).
+  EXPECT_GT(run["along"].get<double>(), 1.9);
+  EXPECT_LT(run["along"].get<double>(), 2.2);
+  EXPECT_EQ(j["course"]["completed"], 1);
+}
+
 TEST(CourseCliTest, ABadCourseIsOneLineAndExit2) {
   const CliResult r = RunStudyCli("replay " + Quote(SourcePath(kFlat)) + " --set " +
                                   Quote("terrain={type: course, course: hil}"));
