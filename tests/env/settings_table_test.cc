@@ -73,8 +73,10 @@ TEST(SettingsTableTest, ChecksSettingsBuiltInCode) {
   c.servo_solve = ServoSolve::kDiagonal;
   EXPECT_EQ(CheckEnvCombination(c).key, "env.servo_solve");
   c.servo_solve = ServoSolve::kCoupled;
-  c.terrain.type = "course";
-  EXPECT_EQ(CheckEnvCombination(c).key, "terrain.type");
+  c.terrain.type = "course";  // MuJoCo builds a course as boxes
+  EXPECT_FALSE(CheckEnvCombination(c).failed());
+  c.mujoco.solref = {0.0001, 1.0};  // under two steps
+  EXPECT_EQ(CheckEnvCombination(c).key, "env.mujoco.solref[0]");
 }
 
 TEST(SettingsTableTest, RefusalsNameTheFileAndKeyPath) {
