@@ -167,7 +167,8 @@ BulletWorld::~BulletWorld() {
 btDiscreteDynamicsWorld& BulletWorld::world() { return *world_; }
 
 // The terrain as static boxes (V-REP's floor is box tiles, so a sole box meets a box): one
-// slab under each face of the profile, its top face the surface, 1 m thick.
+// slab under each face of the profile (Terrain::FaceSlabs, as MuJoCo's boxes), its top face the
+// surface, 1 m thick.
 void BulletWorld::BuildTerrain(const Terrain& terrain) {
   constexpr double kFar = 60.0;
   if (!terrain.vertices().empty()) {
