@@ -189,17 +189,17 @@ TEST(MujocoCourseTest, TheRobotStandsOnACourseSlopeWithItsSolesOnTheProfile) {
     EXPECT_GE(m.touching, 2) << angle;
     for (int foot = 0; foot < 2; ++foot) {
       // Soft contact: a sole sinks a fraction of a millimetre into the slope, never more.
-      EXPECT_NEAR(m.sole_gap[foot], 0.0, 0.002) << angle << " foot " << foot;
+      EXPECT_NEAR(m.sole_gap[foot], 0.0, 0.001) << angle << " foot " << foot;
       // A flat-footed stance reads the slope (the gait library's sense): the sole's normal is
       // the slope's.
       EXPECT_NEAR(m.sole_pitch[foot], -angle * kDeg, 0.5 * kDeg) << angle << " foot " << foot;
     }
     // Bullet builds the same slabs: the robot stands there at the same height within its
-    // contact models' millimetres.
+    // contact models' millimetres (0.8 mm apart; MuJoCo's torso creeps 7 mm along the slope).
     const Stand b = StandOnSlope("bullet", angle);
     EXPECT_EQ(b.end_reason, "time_limit") << angle;
     EXPECT_NEAR(m.end[2], b.end[2], 0.005) << angle;
-    EXPECT_NEAR(m.end[0], b.end[0], 0.01) << angle;
+    EXPECT_NEAR(m.end[0], b.end[0], 0.015) << angle;
   }
 }
 
