@@ -79,7 +79,8 @@ void ParseCourse(const ConfigReader& k, TerrainSettings& t) {
   if (k.Has("random")) {
     const RandomCourseSpec spec = ParseRandomCourse(k.Child("random"));
     t.course = RandomCourseName(spec);
-    t.segments = RandomCourse(spec);
+    t.segments = RandomCourse(spec);  // the first seed's, for a course per episode
+    if (spec.per_episode) t.random = spec;
     return;
   }
   t.course = k.GetString("course", "");

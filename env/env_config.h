@@ -1,6 +1,7 @@
 #ifndef WALKOPT_ENV_ENV_CONFIG_H_
 #define WALKOPT_ENV_ENV_CONFIG_H_
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -122,6 +123,26 @@ struct TerrainSegment {
   double angle_deg = 0;
 };
 
+// A course drawn from a seed (terrain `random: {seed: 3, length: 12, ...}`, env/terrain_course.h):
+// a 2 m flat start (the gait's ramp-in), then segments of lengths uniform in `segment`, each of a
+// kind other than the one before it (flat, up or down: so an up runs straight into a down at a
+// crest half the time), a slope's angle uniform in [max_slope_deg / 4, max_slope_deg]; lengths
+// to 0.01 m, angles to 0.1 deg. The last segment takes the rest, so the course is `length` m
+// long (it may then be up to segment[0] longer than segment[1]). The same seed gives the same
+// course on any machine (the generator is splitmix64 with its own uniform mapping, not
+// <random>'s).
+struct RandomCourseSpec {
+  uint64_t seed = 0;
+  double length = 12;        // m along the surface, the start included
+  double max_slope_deg = 8;  // (0, 30]
+  double segment_min = 0.5;  // m, >= 0.5 (the contact rule's minimum face)
+  double segment_max = 4;    // m, >= segment_min
+  // `seeds: [seed, seed_last]` instead of `seed`: every episode walks the course of one seed
+  // of that range, drawn from the episode's seed (EpisodeTerrain).
+  bool per_episode = false;
+  uint64_t seed_last = 0;
+};
+
 struct TerrainSettings {
   std::string type = "flat";    // flat | ramp | course
   double ramp_angle_deg = 5.0;  // uphill along +x (< 0: downhill)
@@ -131,6 +152,9 @@ struct TerrainSettings {
   // start and the last one past the finish, the end of the last segment.
   std::string course;
   std::vector<TerrainSegment> segments;
+  // `random: {seeds: [first, last], ...}`: a course per episode (random.per_episode); until an
+  // episode draws its own, `segments` are the first seed's course.
+  RandomCourseSpec random;
 };
 
 // The built-in courses by name ("hill", "valley", ...); null for an unknown name.

@@ -51,15 +51,48 @@ std::vector<TerrainSegment> RandomCourse(const RandomCourseSpec& spec) {
 }
 
 std::string RandomCourseName(const RandomCourseSpec& spec) {
+  if (spec.per_episode) {
+    return "random seeds " + std::to_string(spec.seed) + "-" + std::to_string(spec.seed_last);
+  }
   return "random seed " + std::to_string(spec.seed);
 }
 
+namespace {
+
+// `seeds: [first, last]`: integers above random100's seeds (1-100), so no training course is
+// one of the benchmark's.
+void ParseSeedRange(const ConfigReader& k, RandomCourseSpec& s) {
+  if (k.Has("seed")) k.Fail("seeds", "give `seed` (one course) or `seeds` (a range), not both");
+  const std::vector<double> seeds = k.GetDoubleList("seeds", {});
+  constexpr double kMaxSeed = 9007199254740992.0;  // 2^53: every integer up to it is exact
+  const bool integers =
+      seeds.size() == 2 && seeds[0] == std::floor(seeds[0]) && seeds[1] == std::floor(seeds[1]);
+  if (!integers || !(seeds[0] > 100) || !(seeds[1] >= seeds[0]) || !(seeds[1] <= kMaxSeed)) {
+    k.Fail("seeds",
+           "expected [first, last], integers with 100 < first <= last (seeds 1-100 are the "
+           "random100 set), like [101, 1100]");
+  }
+  s.per_episode = true;
+  s.seed = static_cast<uint64_t>(seeds[0]);
+  s.seed_last = static_cast<uint64_t>(seeds[1]);
+}
+
+}  // namespace
+
 RandomCourseSpec ParseRandomCourse(const ConfigReader& k) {
   RandomCourseSpec s;
-  if (!k.Has("seed")) k.Fail("seed", "required: the course's seed, an integer >= 0");
-  const int64_t seed = k.GetInt("seed", 0);
-  if (seed < 0) k.Fail("seed", "must be an integer >= 0");
-  s.seed = static_cast<uint64_t>(seed);
+  if (k.Has("seeds")) {
+    ParseSeedRange(k, s);
+  } else {
+    if (!k.Has("seed")) {
+      k.Fail("seed",
+             "required: the course's seed, an integer >= 0 (or `seeds: [first, last]`, a course "
+             "per episode)");
+    }
+    const int64_t seed = k.GetInt("seed", 0);
+    if (seed < 0) k.Fail("seed", "must be an integer >= 0");
+    s.seed = static_cast<uint64_t>(seed);
+  }
   s.max_slope_deg = k.GetDouble("max_slope_deg", s.max_slope_deg);
   if (!(s.max_slope_deg > 0 && s.max_slope_deg <= 30)) {
     k.Fail("max_slope_deg", "must be in (0, 30]");
@@ -77,6 +110,20 @@ RandomCourseSpec ParseRandomCourse(const ConfigReader& k) {
   }
   k.CheckNoUnknownKeys();
   return s;
+}
+
+TerrainSettings EpisodeTerrain(const TerrainSettings& t, uint64_t episode_seed) {
+  if (!t.random.per_episode) return t;
+  RandomCourseSpec spec = t.random;
+  // Mixed once more so the course is not tied to the first draw of the episode's noise.
+  const uint64_t count = spec.seed_last - spec.seed + 1;
+  spec.seed += CourseRng(episode_seed ^ 0xC0FFEE5EEDULL).Next() % count;
+  spec.per_episode = false;
+  TerrainSettings course = t;
+  course.random = spec;
+  course.course = RandomCourseName(spec);
+  course.segments = RandomCourse(spec);
+  return course;
 }
 
 std::vector<TerrainSettings> CourseSet(const std::string& name) {

@@ -361,6 +361,7 @@ ServoWork WalkingEnv::servo_work() const {
 }
 double WalkingEnv::weight() const { return impl_->nao_.total_mass() * impl_->config_.gravity; }
 void WalkingEnv::set_record_bodies(bool on) { impl_->record_bodies_ = on; }
+bool WalkingEnv::record_bodies() const { return impl_->record_bodies_; }
 const std::vector<TorsoSample>& WalkingEnv::torso_trajectory() const { return impl_->torso_; }
 const std::vector<BodyPoses>& WalkingEnv::body_trajectory() const { return impl_->bodies_; }
 

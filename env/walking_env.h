@@ -152,6 +152,7 @@ class WalkingEnv {
   const StepResult::Info& info() const;
 
   void set_record_bodies(bool on);
+  bool record_bodies() const;
   const std::vector<TorsoSample>& torso_trajectory() const;  // one sample per tick
   const std::vector<BodyPoses>& body_trajectory() const;
 

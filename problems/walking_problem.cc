@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "env/terrain_course.h"
 #include "env/urdf_model.h"
 #include "env/walking_env.h"
 #include "problems/gait_library.h"
@@ -174,6 +175,20 @@ WalkingEnv& WalkingProblem::EngineEnv(const std::string& engine) {
   return *env;
 }
 
+WalkingEnv& WalkingProblem::EpisodeEnv(const std::string& engine, uint64_t seed) {
+  if (!env_.terrain.random.per_episode) return EngineEnv(engine);
+  EnvConfig config = env_;
+  config.engine = engine;
+  config.terrain = EpisodeTerrain(env_.terrain, seed);
+  std::unique_ptr<WalkingEnv>& env = engine == env_.engine ? walking_env_ : engine_envs_[engine];
+  if (!env || env->config().terrain.course != config.terrain.course) {
+    const bool record_bodies = env && env->record_bodies();
+    env = std::make_unique<WalkingEnv>(config);
+    env->set_record_bodies(record_bodies);
+  }
+  return *env;
+}
+
 namespace {
 
 // Where the library's senses are in the observation (env/observation_layout.h).
@@ -234,7 +249,7 @@ RunRecord EpisodeRecord(const WalkingEnv& env, uint64_t seed);
 
 RunRecord WalkingProblem::RunEpisode(const std::map<std::string, double>& genes, uint64_t seed,
                                      const TraceFn& trace, const StepFn& after_step) {
-  return RunEpisodeIn(Env(), genes, seed, trace, after_step);
+  return RunEpisodeIn(EpisodeEnv(env_.engine, seed), genes, seed, trace, after_step);
 }
 
 RunRecord WalkingProblem::RunEpisodeIn(WalkingEnv& env, const std::map<std::string, double>& genes,
@@ -328,10 +343,11 @@ EvaluationRecord WalkingProblem::EvaluateOnEngines(const std::map<std::string, d
   EvaluationRecord record;
   std::vector<double> means;
   for (const std::string& engine : engines_) {
-    WalkingEnv& env = EngineEnv(engine);
     double sum = 0;
     for (int r = 0; r < runs_; ++r) {
-      record.runs.push_back(RunEpisodeIn(env, genes, RunSeed(seed, r), nullptr, nullptr));
+      const uint64_t run_seed = RunSeed(seed, r);
+      record.runs.push_back(
+          RunEpisodeIn(EpisodeEnv(engine, run_seed), genes, run_seed, nullptr, nullptr));
       sum += record.runs.back().score;
     }
     means.push_back(sum / runs_);

@@ -122,6 +122,9 @@ class WalkingProblem : public Problem {
                          const TraceFn& trace, const StepFn& after_step);
   // The environment of engine `engine`: Env() for env.engine, else one of its own.
   WalkingEnv& EngineEnv(const std::string& engine);
+  // EngineEnv, or with a course per episode (terrain random.seeds) one built on the course of
+  // the episode of `seed` (EpisodeTerrain), rebuilt when that course changes.
+  WalkingEnv& EpisodeEnv(const std::string& engine, uint64_t seed);
   EvaluationRecord EvaluateOnEngines(const std::map<std::string, double>& genes, uint64_t seed);
   void SetObjectives(EvaluationRecord& record) const;
   std::vector<double> ObjectiveValues(const std::vector<RunRecord>& runs, double score) const;

@@ -152,7 +152,7 @@ std::vector<ViewEpisode> RecordEpisodes(const std::vector<ViewJob>& jobs,
     e.individual = job.individual.name;
     e.seed = seed;
     e.control_tick = problem.env_config().episode.control_tick;
-    e.terrain = TerrainOf(problem.env_config());
+    e.terrain = TerrainOf(problem.env()->config());  // the episode's own course, if drawn
     e.model = problem.env()->Geometry();
     e.frames = problem.env()->body_trajectory();
     if (e.frames.empty()) {  // the only way: a blow-up while settling, before frame 0

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "env/terrain_course.h"
 #include "problems/record_json.h"
 #include "study/run/text_format.h"
 
@@ -51,8 +52,11 @@ std::string DescribeCourse(const TerrainSettings& t) {
   return out + " (" + FormatFixed(CourseLength(t), 1) + " m)";
 }
 
-std::string WhereEnded(const RunRecord& r, const TerrainSettings& t) {
-  if (r.completed) return "finished";
+std::string WhereEnded(const RunRecord& r, const TerrainSettings& terrain) {
+  // With a course per episode, the run's own course, named.
+  const TerrainSettings t = EpisodeTerrain(terrain, r.seed);
+  const std::string course = terrain.random.per_episode ? t.course + ": " : "";
+  if (r.completed) return course + "finished";
   size_t segment = 0;
   double start = 0;
   while (segment + 1 < t.segments.size() && r.along >= start + t.segments[segment].length) {
@@ -63,7 +67,7 @@ std::string WhereEnded(const RunRecord& r, const TerrainSettings& t) {
                                   : "segment " + std::to_string(segment + 1) + " of " +
                                         std::to_string(t.segments.size()) + " (" +
                                         SegmentKind(t.segments[segment]) + ")";
-  return where + " at " + FormatFixed(r.along, 2) + " m, " +
+  return course + where + " at " + FormatFixed(r.along, 2) + " m, " +
          (r.fell ? r.end_reason : std::string("time limit"));
 }
 

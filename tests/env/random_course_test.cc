@@ -116,10 +116,57 @@ TEST(RandomCourseTest, ConfigDrawsTheCourseOfItsSeed) {
   EXPECT_EQ(ErrorOf("{engine: bullet, terrain: {type: course, random: {seed: 1}}}"), "");
 }
 
+TEST(RandomCourseTest, ACoursePerEpisodeIsDrawnFromTheEpisodesSeedWithinTheRange) {
+  const EnvConfig c = ParseEnvConfig(ConfigReader(
+      YAML::Load("{terrain: {type: course, random: {seeds: [101, 140], max_slope_deg: 6}}}"), "e"));
+  ASSERT_TRUE(c.terrain.random.per_episode);
+  EXPECT_EQ(c.terrain.course, "random seeds 101-140");
+  RandomCourseSpec first;
+  first.seed = 101;
+  first.max_slope_deg = 6;
+  EXPECT_EQ(c.terrain.segments.size(), RandomCourse(first).size());
+  std::set<std::string> drawn;
+  for (uint64_t episode = 0; episode < 200; ++episode) {
+    const TerrainSettings t = EpisodeTerrain(c.terrain, episode);
+    EXPECT_FALSE(t.random.per_episode);
+    const uint64_t seed = t.random.seed;
+    ASSERT_GE(seed, 101u);
+    ASSERT_LE(seed, 140u);
+    EXPECT_EQ(t.course, "random seed " + std::to_string(seed));
+    // The episode's course is exactly the random course of its seed, with the range's limits.
+    RandomCourseSpec spec = first;
+    spec.seed = seed;
+    const std::vector<TerrainSegment> expected = RandomCourse(spec);
+    ASSERT_EQ(t.segments.size(), expected.size());
+    for (size_t i = 0; i < expected.size(); ++i) {
+      EXPECT_EQ(t.segments[i].length, expected[i].length);
+      EXPECT_EQ(t.segments[i].angle_deg, expected[i].angle_deg);
+    }
+    EXPECT_EQ(EpisodeTerrain(c.terrain, episode).course, t.course);  // a seed is one course
+    drawn.insert(t.course);
+  }
+  EXPECT_GT(drawn.size(), 30u);  // 200 draws of 40 courses reach most of them
+  // A fixed course is every episode's.
+  const EnvConfig hill =
+      ParseEnvConfig(ConfigReader(YAML::Load("{terrain: {type: course, random: {seed: 3}}}"), "e"));
+  EXPECT_EQ(EpisodeTerrain(hill.terrain, 12345).course, "random seed 3");
+}
+
 TEST(RandomCourseTest, BadRandomKeysGetOneLineErrorsNamingTheKey) {
+  const std::string kSeedsError =
+      "e.yaml: env.terrain.random.seeds: expected [first, last], integers with 100 < first <= "
+      "last (seeds 1-100 are the random100 set), like [101, 1100]";
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"{terrain: {type: course, random: {length: 12}}}",
-       "e.yaml: env.terrain.random.seed: required: the course's seed, an integer >= 0"},
+       "e.yaml: env.terrain.random.seed: required: the course's seed, an integer >= 0 (or "
+       "`seeds: [first, last]`, a course per episode)"},
+      {"{terrain: {type: course, random: {seed: 1, seeds: [101, 200]}}}",
+       "e.yaml: env.terrain.random.seeds: give `seed` (one course) or `seeds` (a range), not "
+       "both"},
+      {"{terrain: {type: course, random: {seeds: [50, 200]}}}", kSeedsError},
+      {"{terrain: {type: course, random: {seeds: [200, 101]}}}", kSeedsError},
+      {"{terrain: {type: course, random: {seeds: [101.5, 200]}}}", kSeedsError},
+      {"{terrain: {type: course, random: {seeds: [101]}}}", kSeedsError},
       {"{terrain: {type: course, random: {seed: -1}}}",
        "e.yaml: env.terrain.random.seed: must be an integer >= 0"},
       {"{terrain: {type: course, random: {seed: 1.5}}}",

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "env/terrain.h"
 #include "env/terrain_course.h"
@@ -69,6 +70,44 @@ TEST(CourseSetCliTest, ReplayOverASetSummarisesEveryCourseAndWhereRunsEnded) {
   EXPECT_NE(table.out.find("| 2 time on flat start at "), std::string::npos) << table.out;
 }
 
+TEST(CourseSetCliTest, ARunWalksTheRandomCourseOfItsSeedOnAnyThreadCount) {
+  // 8 s per run: past the 2 m flat start, so the runs' courses differ under their feet.
+  const std::string base = "replay " + Quote(SourcePath(kLibrary)) +
+                           " --runs 3 --seed 9 --set episode.time_limit=8 --json";
+  const CliResult one = RunStudyCli(base + " --threads 1 --set " +
+                                    Quote("terrain={type: course, random: {seeds: [101, 1100]}}"));
+  ASSERT_EQ(one.code, 0) << one.err;
+  const CliResult two = RunStudyCli(base + " --threads 2 --set " +
+                                    Quote("terrain={type: course, random: {seeds: [101, 1100]}}"));
+  ASSERT_EQ(two.code, 0) << two.err;
+  EXPECT_EQ(one.out, two.out);
+  const nlohmann::json runs = nlohmann::json::parse(one.out)["course"]["runs"];
+  ASSERT_EQ(runs.size(), 3u);
+  // Run 0 walks as a replay of its own course does (run 0 has the same seed in both).
+  TerrainSettings range;
+  range.type = "course";
+  range.random.per_episode = true;
+  range.random.seed = 101;
+  range.random.seed_last = 1100;
+  const TerrainSettings course =
+      EpisodeTerrain(range, std::stoull(runs[0]["seed"].get<std::string>()));
+  const CliResult alone = RunStudyCli(
+      base + " --runs 1 --set " +
+      Quote("terrain={type: course, random: {seed: " + std::to_string(course.random.seed) + "}}"));
+  ASSERT_EQ(alone.code, 0) << alone.err;
+  const nlohmann::json run = nlohmann::json::parse(alone.out)["course"]["runs"][0];
+  EXPECT_EQ(run["along"], runs[0]["along"]);
+  EXPECT_EQ(run["score"], runs[0]["score"]);
+  std::set<uint64_t> seeds;
+  for (const auto& r : runs) {
+    const TerrainSettings t = EpisodeTerrain(range, std::stoull(r["seed"].get<std::string>()));
+    seeds.insert(t.random.seed);
+    // Each run's end names its own course.
+    EXPECT_EQ(r["where"].get<std::string>().rfind(t.course + ": ", 0), 0u) << r["where"];
+  }
+  EXPECT_EQ(seeds.size(), 3u);
+}
+
 TEST(CourseSetCliTest, BadSetsAndEnginesAreOneLineAndExit2) {
   for (const auto& [flags, message] : std::vector<std::pair<std::string, std::string>>{
            {"--courses random10",
@@ -77,7 +116,9 @@ TEST(CourseSetCliTest, BadSetsAndEnginesAreOneLineAndExit2) {
            {"--courses named --set env.engine=mujoco",
             "problem.terrain.type: a course needs engine simbody or bullet"},
            {"--set " + Quote("terrain={type: course, random: {seed: 3, lenght: 4}}"),
-            "terrain.random.lenght: unknown key (did you mean 'length'?)"}}) {
+            "terrain.random.lenght: unknown key (did you mean 'length'?)"},
+           {"--set " + Quote("terrain={type: course, random: {seeds: [1, 100]}}"),
+            "terrain.random.seeds: expected [first, last], integers with 100 < first <= last"}}) {
     const CliResult r = RunStudyCli("replay " + Quote(SourcePath(kLibrary)) + " " + flags);
     EXPECT_EQ(r.code, 2) << flags;
     EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
