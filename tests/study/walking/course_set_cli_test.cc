@@ -72,12 +72,12 @@ TEST(CourseSetCliTest, ReplayOverASetSummarisesEveryCourseAndWhereRunsEnded) {
 
 TEST(CourseSetCliTest, ARunWalksTheRandomCourseOfItsSeedOnAnyThreadCount) {
   // 8 s per run: past the 2 m flat start, so the runs' courses differ under their feet.
-  const std::string base = "replay " + Quote(SourcePath(kLibrary)) +
-                           " --runs 3 --seed 9 --set episode.time_limit=8 --json";
-  const CliResult one = RunStudyCli(base + " --threads 1 --set " +
+  const std::string base =
+      "replay " + Quote(SourcePath(kLibrary)) + " --seed 9 --set episode.time_limit=8 --json";
+  const CliResult one = RunStudyCli(base + " --runs 3 --threads 1 --set " +
                                     Quote("terrain={type: course, random: {seeds: [101, 1100]}}"));
   ASSERT_EQ(one.code, 0) << one.err;
-  const CliResult two = RunStudyCli(base + " --threads 2 --set " +
+  const CliResult two = RunStudyCli(base + " --runs 3 --threads 2 --set " +
                                     Quote("terrain={type: course, random: {seeds: [101, 1100]}}"));
   ASSERT_EQ(two.code, 0) << two.err;
   EXPECT_EQ(one.out, two.out);
