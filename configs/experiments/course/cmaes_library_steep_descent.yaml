@@ -45,5 +45,5 @@ optimizer:
   start: configs/gaits/cmaes_library_random.yaml
   params: {sigma0: 0.03}
 budget:
-  max_evaluations: 160
+  max_evaluations: 140
 rescore: {top: 4, runs: 20}
