@@ -5,7 +5,7 @@
 # down 5, 6.5 and 8 degrees, then flat, so every metre further down scores. From
 # cmaes_library_random, the down gait's period, amplitudes, posture, pitch loop and rate gain and
 # the threshold that starts it (10 genes); its flat and up gaits and the other switching genes
-# stay. Steps of 3% of each range, 8 runs per evaluation.
+# stay. Steps of 3% of each range, 8 runs per evaluation, 100 evaluations.
 # Run: bin/study run configs/experiments/course/cmaes_library_steep_descent.yaml
 study: cmaes_library_steep_descent
 seed: 421
@@ -40,10 +40,22 @@ problem:
     - {name: down.Kp, lower: -2.0, upper: 2.0}  # ... pitch loop and rate gain
     - {name: down.Pr, lower: -0.3, upper: 0.3}
     - {name: down.Kd, lower: 0.0, upper: 0.025}
+    # The start's other genes, which the library files and switch block above do not hold: a
+    # fixed gene takes the files' value, not the start's.
+    - {name: Su, fixed: 0.05739915831694839}
+    - {name: Sf, fixed: 0.0349290502975463}
+    - {name: Sb, fixed: 0.8419300721208303}
+    - {name: Sc, fixed: 2.320839720249557}
+    - {name: up.T, fixed: 238.37504183936113}
+    - {name: up.Oc, fixed: -0.5359568430013169}
+    - {name: up.Oa, fixed: -0.01726613326061044}
+    - {name: up.Kp, fixed: -0.16442225812186084}
+    - {name: up.Pr, fixed: -0.09044220533404768}
+    - {name: up.Kd, fixed: 0.009527247422321474}
 optimizer:
   name: cmaes
   start: configs/gaits/cmaes_library_random.yaml
   params: {sigma0: 0.03}
 budget:
-  max_evaluations: 140
+  max_evaluations: 100
 rescore: {top: 4, runs: 20}
