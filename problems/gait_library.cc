@@ -45,8 +45,9 @@ double SmoothStep(double u) {
 const std::vector<std::pair<std::string, double>>& GaitLibrary::SwitchDefaults() {
   // 2.5 and 1.5 degrees: between flat ground and a 5 degree slope, with hysteresis.
   static const std::vector<std::pair<std::string, double>> defaults = {
-      {"Su", 0.044}, {"Sd", 0.044}, {"Sf", 0.026}, {"Sb", 0.25}, {"Sc", 2},  {"Zf", 0.0},
-      {"Zu", 0.0},   {"Zd", 0.0},   {"St", 0.0},   {"Sl", 0.0},  {"Ss", 1.0}};
+      {"Su", 0.044}, {"Sd", 0.044}, {"Sf", 0.026}, {"Sb", 0.25}, {"Sc", 2},
+      {"Zf", 0.0},   {"Zu", 0.0},   {"Zd", 0.0},   {"St", 0.0},  {"Sl", 0.0},
+      {"Ss", 1.0},   {"Sw", 0.0},   {"Sk", 0.0},   {"Sg", 0.0},  {"Sj", 0.25}};
   return defaults;
 }
 
@@ -71,16 +72,23 @@ GaitLibrary::GaitLibrary(const std::map<std::string, double>& genes, double cont
       tick_s_(control_tick_s),
       trend_(GeneOr(genes, "St")),
       leave_cycles_(static_cast<int>(std::lround(GeneOr(genes, "Sl")))),
-      settle_cycles_(static_cast<int>(std::lround(GeneOr(genes, "Ss")))) {
+      settle_cycles_(static_cast<int>(std::lround(GeneOr(genes, "Ss")))),
+      crest_window_(static_cast<int>(std::lround(GeneOr(genes, "Sw")))),
+      crest_level_(GeneOr(genes, "Sk")),
+      crest_blend_s_(GeneOr(genes, "Sj")),
+      crest_target_(GeneOr(genes, "Sg") >= 0.5 ? kDown : kFlat) {
+  if (crest_window_ > 0) crest_readings_.assign(crest_window_, 0.0);
   for (int t = 0; t < 3; ++t) {
     const std::map<std::string, double> own = GaitGenes(genes, kPrefixes[t]);
     if (t == kFlat || !own.empty()) gaits_[t] = std::make_unique<SinusoidGait>(own, tick_s_);
   }
   for (double v : {up_threshold_, down_threshold_, flat_threshold_, blend_s_, GeneOr(genes, "Sc"),
-                   trend_, GeneOr(genes, "Sl"), GeneOr(genes, "Ss")}) {
+                   trend_, GeneOr(genes, "Sl"), GeneOr(genes, "Ss"), GeneOr(genes, "Sw"),
+                   crest_level_, GeneOr(genes, "Sg"), crest_blend_s_}) {
     if (!std::isfinite(v) || v < 0) {
       throw std::invalid_argument(
-          "gait library: genes Su, Sd, Sf, Sb, Sc, St, Sl, Ss must be finite and >= 0");
+          "gait library: genes Su, Sd, Sf, Sb, Sc, St, Sl, Ss, Sw, Sk, Sg, Sj must be finite and "
+          ">= 0");
     }
   }
   for (double z : flat_reading_) {
@@ -115,13 +123,38 @@ void GaitLibrary::EndCycle() {
   pending_ = want;
   const int confirm = active_ != kFlat && leave_cycles_ > 0 ? leave_cycles_ : confirm_cycles_;
   if (pending_count_ < std::max(1, confirm)) return;
-  switches_.push_back({tick_ * tick_s_, active_, want, slope_estimate_});
+  SwitchTo(want, blend_s_, slope_estimate_);
+}
+
+void GaitLibrary::SwitchTo(int terrain, double blend_s, double slope) {
+  switches_.push_back({tick_ * tick_s_, active_, terrain, slope});
   previous_ = active_;
-  active_ = want;
-  blend_left_ = blend_s_;
+  active_ = terrain;
+  blend_left_ = blend_s;
+  blend_total_s_ = blend_s;
   pending_count_ = 0;
   settle_ = settle_cycles_;
+  crest_next_ = 0;
+  crest_full_ = false;
   gaits_[active_]->StartSteady();
+}
+
+void GaitLibrary::ReadCrest(const GaitSenses& s) {
+  if (active_ != kUp || !s.stance) return;
+  crest_readings_[crest_next_] = -s.stance_foot_pitch - flat_reading_[kUp];
+  crest_next_ = (crest_next_ + 1) % crest_window_;
+  crest_full_ = crest_full_ || crest_next_ == 0;
+  // Not during a blend or the cycles after it: the robot is between two gaits.
+  if (!crest_full_ || previous_ >= 0 || settle_ > 0) return;
+  double sum = 0;
+  for (double r : crest_readings_) sum += r;
+  const double slope = sum / crest_window_;
+  if (slope >= -crest_level_) return;
+  const int to = gaits_[crest_target_] ? crest_target_ : kFlat;
+  // Cycle sums so far are the up gait's; the new gait reads from its own cycle start.
+  slope_sum_ = 0;
+  slope_count_ = 0;
+  SwitchTo(to, crest_blend_s_, slope);
 }
 
 int GaitLibrary::Decide(double slope) const {
@@ -148,12 +181,14 @@ std::vector<double> GaitLibrary::NextTargets(const GaitSenses& s) {
   if (previous_ >= 0) {
     const std::vector<double> old = run(*gaits_[previous_]);
     blend_left_ -= tick_s_;
-    const double w = blend_s_ > 0 ? SmoothStep(1.0 - blend_left_ / blend_s_) : 1.0;
+    const double w = blend_total_s_ > 0 ? SmoothStep(1.0 - blend_left_ / blend_total_s_) : 1.0;
     for (size_t i = 0; i < targets.size(); ++i) targets[i] = old[i] + w * (targets[i] - old[i]);
     if (blend_left_ <= 1e-9) previous_ = -1;
   }
   ++tick_;
+  const int before = active_;
   if (gaits_[active_]->cycle_ended()) EndCycle();
+  if (crest_window_ > 0 && active_ == before && cycles_ > 4) ReadCrest(s);
   return targets;
 }
 

@@ -34,7 +34,11 @@ struct GaitSenses {
 //   St:     the slope ahead: the decision reads this cycle's slope plus St times its change
 //           from the last cycle's (default 0), so a reading falling at a crest acts sooner;
 //   Sl:     the cycles in a row to confirm leaving a slope gait (0, the default: Sc);
-//   Ss:     the cycle ends not read after a blend (default 1).
+//   Ss:     the cycle ends not read after a blend (default 1);
+//   Sw:     the crest trigger's window (ticks, rounded; 0, the default: no trigger): while the up
+//           gait runs, the sensed slope averaged over the last Sw stance ticks is read every
+//           tick, and once it falls under -Sk the library leaves the up gait at once, for the
+//           flat gait (Sg < 0.5) or the down one (Sg >= 0.5), blended in over Sj (s).
 // The sensed slope is the stance foot's pitch, negated (a foot flat on an uphill points its
 // toes up), averaged over the active gait's last cycle. It is read, and a switch made, only
 // when that gait ends a cycle; the new gait starts at its own cycle start at full amplitude and
@@ -67,6 +71,9 @@ class GaitLibrary {
  private:
   int Decide(double slope) const;
   void EndCycle();
+  // The crest trigger: the up gait's per-tick reading window, and the switch it makes.
+  void ReadCrest(const GaitSenses& senses);
+  void SwitchTo(int terrain, double blend_s, double slope);
 
   std::unique_ptr<SinusoidGait> gaits_[3];  // null: that terrain uses the flat gait
   double up_threshold_, down_threshold_, flat_threshold_, blend_s_;
@@ -75,6 +82,13 @@ class GaitLibrary {
   double tick_s_;
   double trend_;
   int leave_cycles_, settle_cycles_;
+  int crest_window_;
+  double crest_level_, crest_blend_s_;
+  int crest_target_;
+  std::vector<double> crest_readings_;  // the last crest_window_ stance readings, a ring
+  int crest_next_ = 0;
+  bool crest_full_ = false;
+  double blend_total_s_ = 0;  // the running blend's length
   int active_ = kFlat;
   int pending_ = -1;  // the terrain sensed at the last cycle end, if not the active one's
   int pending_count_ = 0;

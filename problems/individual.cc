@@ -96,10 +96,12 @@ Individual LoadIndividual(const std::string& file) {
     }
     // Genes added after the format was fixed, with the value that means "absent": files
     // written before them are the gaits they always were (Ky = 0 is the open-loop gait).
-    // St, Sl, Ss: a library's crest genes, at the values that switch as before them.
+    // St, Sl, Ss, Sw, Sk, Sg, Sj: a library's crest genes, at the values that switch as before
+    // them (Sw = 0: no crest trigger).
     static const std::map<std::string, double> kLaterGenes = {
-        {"Ky", 0.0}, {"Kl", 0.0}, {"Oa", 0.0}, {"F", 0.0},  {"Fb", 0.0}, {"ta", 0.0}, {"Kp", 0.0},
-        {"Pr", 0.0}, {"Kd", 0.0}, {"Kr", 0.0}, {"St", 0.0}, {"Sl", 0.0}, {"Ss", 1.0}};
+        {"Ky", 0.0}, {"Kl", 0.0}, {"Oa", 0.0}, {"F", 0.0},  {"Fb", 0.0}, {"ta", 0.0},
+        {"Kp", 0.0}, {"Pr", 0.0}, {"Kd", 0.0}, {"Kr", 0.0}, {"St", 0.0}, {"Sl", 0.0},
+        {"Ss", 1.0}, {"Sw", 0.0}, {"Sk", 0.0}, {"Sg", 0.0}, {"Sj", 0.25}};
     for (const auto& [name, value] : kLaterGenes) {
       for (const char* prefix : {"", "up.", "down."}) {
         if (Contains(known, prefix + name)) ind.genes.emplace(prefix + name, value);
