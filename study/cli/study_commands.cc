@@ -114,6 +114,42 @@ struct ReplayFlags {
   std::string courses;
 };
 
+ReplayOptions ReplayOptionsOf(const ReplayFlags& f) {
+  ReplayOptions options;
+  options.runs = f.runs;
+  options.terrain = f.terrain;
+  options.seed = f.seed ? *f.seed : DefaultReplaySeed(f.input);
+  options.trace_file = f.trace;
+  options.record_file = f.record;
+  options.joints_file = f.joints;
+  if (f.no_time_limit) options.time_limit = 0;
+  options.max_distance = f.max_distance;
+  options.threads = f.threads;
+  options.settings = f.settings;
+  return options;
+}
+
+// The replay's table (a course's where each run ended) or its JSON, on stdout.
+void PrintReplay(const ReplayResult& result, bool json) {
+  if (json) {
+    std::cout << ReplayJson(result).dump(2) << "\n";
+    return;
+  }
+  std::cout << result.individual << " on " << result.terrain << ", "
+            << (result.engine != "simbody" ? "engine " + result.engine + ", " : "")
+            << (result.time_limit > 0 ? FormatDouble(result.time_limit) + " s" : "no time limit")
+            << (result.max_distance > 0 ? ", up to " + FormatDouble(result.max_distance) + " m"
+                                        : "")
+            << "\n\n"
+            << (result.terrain == "course" ? FormatCourseTable(result.runs, result.terrain_settings)
+                                           : FormatRunTable(result.runs))
+            << "\nfitness (mean score): " << FormatDouble(result.fitness) << "\n";
+  if (!result.joints.empty()) {
+    std::cout << "\nservos, run 1 (saturated: torque at the motor's torque-speed line):\n\n"
+              << FormatJointSummary(result.joints);
+  }
+}
+
 void RegisterReplay(CLI::App& app, int& exit_code) {
   auto f = std::make_shared<ReplayFlags>();
   CLI::App* replay = app.add_subcommand("replay", "Replay an individual (or a study's best)");
@@ -142,40 +178,12 @@ void RegisterReplay(CLI::App& app, int& exit_code) {
       ->allow_extra_args(false);
   replay->callback([f, &exit_code] {
     const Individual individual = LoadReplayIndividual(f->input);
-    ReplayOptions options;
-    options.runs = f->runs;
-    options.terrain = f->terrain;
-    options.seed = f->seed ? *f->seed : DefaultReplaySeed(f->input);
-    options.trace_file = f->trace;
-    options.record_file = f->record;
-    options.joints_file = f->joints;
-    if (f->no_time_limit) options.time_limit = 0;
-    options.max_distance = f->max_distance;
-    options.threads = f->threads;
-    options.settings = f->settings;
+    const ReplayOptions options = ReplayOptionsOf(*f);
     if (!f->courses.empty()) {
       const CourseSetResult set = ReplayCourseSet(individual, f->courses, options);
       std::cout << (f->json ? CourseSetJson(set).dump(2) + "\n" : FormatCourseSetReport(set));
-      exit_code = 0;
-      return;
-    }
-    const ReplayResult result = Replay(individual, options);
-    if (f->json) {
-      std::cout << ReplayJson(result).dump(2) << "\n";
     } else {
-      std::cout
-          << result.individual << " on " << result.terrain << ", "
-          << (result.engine != "simbody" ? "engine " + result.engine + ", " : "")
-          << (result.time_limit > 0 ? FormatDouble(result.time_limit) + " s" : "no time limit")
-          << (result.max_distance > 0 ? ", up to " + FormatDouble(result.max_distance) + " m" : "")
-          << "\n\n"
-          << (result.terrain == "course" ? FormatCourseTable(result.runs, result.terrain_settings)
-                                         : FormatRunTable(result.runs))
-          << "\nfitness (mean score): " << FormatDouble(result.fitness) << "\n";
-      if (!result.joints.empty()) {
-        std::cout << "\nservos, run 1 (saturated: torque at the motor's torque-speed line):\n\n"
-                  << FormatJointSummary(result.joints);
-      }
+      PrintReplay(Replay(individual, options), f->json);
     }
     exit_code = 0;
   });
