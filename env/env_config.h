@@ -141,6 +141,9 @@ struct RandomCourseSpec {
   // of that range, drawn from the episode's seed (EpisodeTerrain).
   bool per_episode = false;
   uint64_t seed_last = 0;
+  // With `seeds`, `per_run: true`: run r of an evaluation walks the course of seed
+  // seed + r (wrapping inside the range) instead, the same courses for every candidate.
+  bool per_run = false;
 };
 
 struct TerrainSettings {

@@ -1,5 +1,6 @@
 #include "env/terrain_course.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace walkopt {
@@ -52,7 +53,8 @@ std::vector<TerrainSegment> RandomCourse(const RandomCourseSpec& spec) {
 
 std::string RandomCourseName(const RandomCourseSpec& spec) {
   if (spec.per_episode) {
-    return "random seeds " + std::to_string(spec.seed) + "-" + std::to_string(spec.seed_last);
+    return "random seeds " + std::to_string(spec.seed) + "-" + std::to_string(spec.seed_last) +
+           (spec.per_run ? " by run" : "");
   }
   return "random seed " + std::to_string(spec.seed);
 }
@@ -75,6 +77,7 @@ void ParseSeedRange(const ConfigReader& k, RandomCourseSpec& s) {
   s.per_episode = true;
   s.seed = static_cast<uint64_t>(seeds[0]);
   s.seed_last = static_cast<uint64_t>(seeds[1]);
+  s.per_run = k.GetBool("per_run", false);
 }
 
 }  // namespace
@@ -84,6 +87,9 @@ RandomCourseSpec ParseRandomCourse(const ConfigReader& k) {
   if (k.Has("seeds")) {
     ParseSeedRange(k, s);
   } else {
+    if (k.Has("per_run")) {
+      k.Fail("per_run", "needs `seeds: [first, last]`, the range whose courses the runs walk");
+    }
     if (!k.Has("seed")) {
       k.Fail("seed",
              "required: the course's seed, an integer >= 0 (or `seeds: [first, last]`, a course "
@@ -112,13 +118,18 @@ RandomCourseSpec ParseRandomCourse(const ConfigReader& k) {
   return s;
 }
 
-TerrainSettings EpisodeTerrain(const TerrainSettings& t, uint64_t episode_seed) {
+TerrainSettings EpisodeTerrain(const TerrainSettings& t, uint64_t episode_seed, int run) {
   if (!t.random.per_episode) return t;
   RandomCourseSpec spec = t.random;
-  // Mixed once more so the course is not tied to the first draw of the episode's noise.
   const uint64_t count = spec.seed_last - spec.seed + 1;
-  spec.seed += CourseRng(episode_seed ^ 0xC0FFEE5EEDULL).Next() % count;
+  if (spec.per_run) {
+    spec.seed += static_cast<uint64_t>(std::max(run, 0)) % count;
+  } else {
+    // Mixed once more so the course is not tied to the first draw of the episode's noise.
+    spec.seed += CourseRng(episode_seed ^ 0xC0FFEE5EEDULL).Next() % count;
+  }
   spec.per_episode = false;
+  spec.per_run = false;
   TerrainSettings course = t;
   course.random = spec;
   course.course = RandomCourseName(spec);

@@ -65,11 +65,11 @@ WalkingEnv& WalkingProblem::EngineEnv(const std::string& engine) {
   return *env;
 }
 
-WalkingEnv& WalkingProblem::EpisodeEnv(const std::string& engine, uint64_t seed) {
+WalkingEnv& WalkingProblem::EpisodeEnv(const std::string& engine, uint64_t seed, int run) {
   if (!env_.terrain.random.per_episode) return EngineEnv(engine);
   EnvConfig config = env_;
   config.engine = engine;
-  config.terrain = EpisodeTerrain(env_.terrain, seed);
+  config.terrain = EpisodeTerrain(env_.terrain, seed, run);
   std::unique_ptr<WalkingEnv>& env = engine == env_.engine ? walking_env_ : engine_envs_[engine];
   if (!env || env->config().terrain.course != config.terrain.course) {
     const bool record_bodies = env && env->record_bodies();
@@ -138,8 +138,8 @@ RunRecord EpisodeRecord(const WalkingEnv& env, uint64_t seed);
 }  // namespace
 
 RunRecord WalkingProblem::RunEpisode(const std::map<std::string, double>& genes, uint64_t seed,
-                                     const TraceFn& trace, const StepFn& after_step) {
-  return RunEpisodeIn(EpisodeEnv(env_.engine, seed), genes, seed, trace, after_step);
+                                     int run, const TraceFn& trace, const StepFn& after_step) {
+  return RunEpisodeIn(EpisodeEnv(env_.engine, seed, run), genes, seed, trace, after_step);
 }
 
 RunRecord WalkingProblem::RunEpisodeIn(WalkingEnv& env, const std::map<std::string, double>& genes,
@@ -237,7 +237,7 @@ EvaluationRecord WalkingProblem::EvaluateOnEngines(const std::map<std::string, d
     for (int r = 0; r < runs_; ++r) {
       const uint64_t run_seed = RunSeed(seed, r);
       record.runs.push_back(
-          RunEpisodeIn(EpisodeEnv(engine, run_seed), genes, run_seed, nullptr, nullptr));
+          RunEpisodeIn(EpisodeEnv(engine, run_seed, r), genes, run_seed, nullptr, nullptr));
       sum += record.runs.back().score;
     }
     means.push_back(sum / runs_);
@@ -272,7 +272,7 @@ EvaluationRecord WalkingProblem::DoEvaluate(const std::vector<double>& x, uint64
     }
     double sum = 0;
     for (int r = 0; r < runs_; ++r) {
-      record.runs.push_back(RunEpisode(genes, RunSeed(seed, r)));
+      record.runs.push_back(RunEpisode(genes, RunSeed(seed, r), r));
       sum += record.runs.back().score;
     }
     record.fitness = sum / runs_;

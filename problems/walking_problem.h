@@ -105,8 +105,9 @@ class WalkingProblem : public Problem {
   // Seed of run r of an evaluation with seed `seed`.
   static uint64_t RunSeed(uint64_t seed, int run);
 
-  // One episode of a full gene map (free and fixed genes). `trace` gets every tick's targets.
-  RunRecord RunEpisode(const std::map<std::string, double>& genes, uint64_t seed,
+  // One episode of a full gene map (free and fixed genes), run `run` of its evaluation (which
+  // course it walks under terrain random.per_run). `trace` gets every tick's targets.
+  RunRecord RunEpisode(const std::map<std::string, double>& genes, uint64_t seed, int run = 0,
                        const TraceFn& trace = nullptr, const StepFn& after_step = nullptr);
   // The environment of the last episode (its torso / body trajectories), or null.
   WalkingEnv* env();
@@ -123,8 +124,8 @@ class WalkingProblem : public Problem {
   // The environment of engine `engine`: Env() for env.engine, else one of its own.
   WalkingEnv& EngineEnv(const std::string& engine);
   // EngineEnv, or with a course per episode (terrain random.seeds) one built on the course of
-  // the episode of `seed` (EpisodeTerrain), rebuilt when that course changes.
-  WalkingEnv& EpisodeEnv(const std::string& engine, uint64_t seed);
+  // run `run` under `seed` (EpisodeTerrain), rebuilt when that course changes.
+  WalkingEnv& EpisodeEnv(const std::string& engine, uint64_t seed, int run);
   EvaluationRecord EvaluateOnEngines(const std::map<std::string, double>& genes, uint64_t seed);
   void SetObjectives(EvaluationRecord& record) const;
   std::vector<double> ObjectiveValues(const std::vector<RunRecord>& runs, double score) const;

@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
     double sum = 0;
     for (int r = 0; r < problem->runs(); ++r) {
       const walkopt::RunRecord run =
-          problem->RunEpisode(individual.genes, walkopt::WalkingProblem::RunSeed(seed, r));
+          problem->RunEpisode(individual.genes, walkopt::WalkingProblem::RunSeed(seed, r), r);
       std::printf("run %d: %.2f s, dx %.3f m, %s, score %.3f\n", r + 1, run.duration_s, run.dx,
                   run.end_reason.c_str(), run.score);
       sum += run.score;

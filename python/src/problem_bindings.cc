@@ -115,12 +115,14 @@ void BindProblemClasses(py::module_& m) {
                              [](const WalkingProblem& p) { return YamlToPython(p.settings()); })
       .def(
           "run_episode",
-          [](WalkingProblem& p, const std::map<std::string, double>& genes, uint64_t seed) {
+          [](WalkingProblem& p, const std::map<std::string, double>& genes, uint64_t seed,
+             int run) {
             py::gil_scoped_release release;
-            return p.RunEpisode(genes, seed);
+            return p.RunEpisode(genes, seed, run);
           },
-          py::arg("genes"), py::arg("seed"),
-          "One episode of a full gene map (every gene by name), as `study replay` runs it.")
+          py::arg("genes"), py::arg("seed"), py::arg("run") = 0,
+          "One episode of a full gene map (every gene by name), as `study replay` runs it; "
+          "`run` is its index in an evaluation (the course it walks under terrain per_run).")
       .def("expand", [](const WalkingProblem& p, const std::vector<double>& x) {
         return p.genome().Expand(x);
       });

@@ -87,7 +87,7 @@ int EnvBench(const std::string& config, const std::string& individual, int rando
     double simulated = 0;
     nlohmann::json runs = nlohmann::json::array();
     for (int e = 0; e < 3; ++e) {
-      const RunRecord r = problem->RunEpisode(ind.genes, WalkingProblem::RunSeed(seed, e));
+      const RunRecord r = problem->RunEpisode(ind.genes, WalkingProblem::RunSeed(seed, e), e);
       simulated += r.duration_s + c.episode.settle_time;
       runs.push_back(RunJson(r, {"duration_s", "dx", "fell"}));
     }

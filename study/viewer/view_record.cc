@@ -147,7 +147,7 @@ std::vector<ViewEpisode> RecordEpisodes(const std::vector<ViewJob>& jobs,
     const uint64_t seed = WalkingProblem::RunSeed(job.seed, tasks[i].run);
     problem.Env().set_record_bodies(true);
     ViewEpisode& e = episodes[i];
-    e.run = problem.RunEpisode(job.individual.genes, seed);
+    e.run = problem.RunEpisode(job.individual.genes, seed, tasks[i].run);
     e.label = job.runs > 1 ? job.label + ", run " + std::to_string(tasks[i].run + 1) : job.label;
     e.individual = job.individual.name;
     e.seed = seed;

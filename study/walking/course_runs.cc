@@ -52,9 +52,9 @@ std::string DescribeCourse(const TerrainSettings& t) {
   return out + " (" + FormatFixed(CourseLength(t), 1) + " m)";
 }
 
-std::string WhereEnded(const RunRecord& r, const TerrainSettings& terrain) {
+std::string WhereEnded(const RunRecord& r, const TerrainSettings& terrain, int index) {
   // With a course per episode, the run's own course, named.
-  const TerrainSettings t = EpisodeTerrain(terrain, r.seed);
+  const TerrainSettings t = EpisodeTerrain(terrain, r.seed, index);
   const std::string course = terrain.random.per_episode ? t.course + ": " : "";
   if (r.completed) return course + "finished";
   size_t segment = 0;
@@ -105,7 +105,8 @@ std::string FormatCourseTable(const std::vector<RunRecord>& runs, const TerrainS
     const double v = r.duration_s > 0 ? r.along / r.duration_s : 0;
     out += row({std::to_string(i + 1), FormatFixed(r.duration_s, 2), FormatFixed(r.along, 2),
                 FormatFixed(r.dy, 2), FormatFixed(v, 3), EndCell(r), FormatFixed(r.score, 1),
-                (r.completed ? std::string() : WhereEnded(r, t) + "; ") + SwitchesCell(r)});
+                (r.completed ? std::string() : WhereEnded(r, t, static_cast<int>(i)) + "; ") +
+                    SwitchesCell(r)});
   }
   const CourseSummary s = SummarizeCourse(runs);
   out += "\ncompleted " + std::to_string(s.completed) + "/" + std::to_string(s.runs) +
@@ -118,11 +119,12 @@ std::string FormatCourseTable(const std::vector<RunRecord>& runs, const TerrainS
 
 nlohmann::json CourseRunsJson(const std::vector<RunRecord>& runs, const TerrainSettings& t) {
   nlohmann::json list = nlohmann::json::array();
-  for (const RunRecord& r : runs) {
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const RunRecord& r = runs[i];
     nlohmann::json j =
         RunJson(r, {"duration_s", "along", "dy", "completed", "end_reason", "score", "switches"});
     j["seed"] = std::to_string(r.seed);  // 64 bits: a JavaScript number would round it
-    j["where"] = WhereEnded(r, t);
+    j["where"] = WhereEnded(r, t, static_cast<int>(i));
     list.push_back(std::move(j));
   }
   const CourseSummary s = SummarizeCourse(runs);

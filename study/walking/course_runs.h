@@ -14,8 +14,9 @@ namespace walkopt {
 
 // "hill: flat 2.0 m, up 5 deg 3.0 m, ... (12.0 m)"; without a name just the segments.
 std::string DescribeCourse(const TerrainSettings& terrain);
-// "finished", or where the run stopped: "segment 3 of 5 (flat) at 6.21 m, fall".
-std::string WhereEnded(const RunRecord& run, const TerrainSettings& terrain);
+// "finished", or where the run stopped: "segment 3 of 5 (flat) at 6.21 m, fall". With a course
+// per episode, on the course of run index `index` under its seed, named.
+std::string WhereEnded(const RunRecord& run, const TerrainSettings& terrain, int index);
 
 struct CourseSummary {
   int runs = 0;
@@ -28,7 +29,7 @@ struct CourseSummary {
 CourseSummary SummarizeCourse(const std::vector<RunRecord>& runs);
 
 // Run, T (s), along (m), dy (m), V (m/s) along, end, gaits (a library's switches), score;
-// then the summary line.
+// then the summary line. runs[i] is run i of its replay (a course per run: its course).
 std::string FormatCourseTable(const std::vector<RunRecord>& runs, const TerrainSettings& terrain);
 nlohmann::json CourseRunsJson(const std::vector<RunRecord>& runs, const TerrainSettings& terrain);
 

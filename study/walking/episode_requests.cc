@@ -29,7 +29,7 @@ nlohmann::json AnswerEpisode(Problem* problem, const nlohmann::json& request) {
   EvaluationRecord record;
   record.runs.push_back(
       walking->RunEpisode(request.at("genes").get<std::map<std::string, double>>(),
-                          request.at("seed").get<uint64_t>()));
+                          request.at("seed").get<uint64_t>(), request.value("run", 0)));
   return {{"record", record}};
 }
 
@@ -45,8 +45,8 @@ nlohmann::json EpisodeSpec(const WalkingProblem& problem) {
             {"runs", problem.runs()}}}};
 }
 
-nlohmann::json EpisodeRequest(const std::map<std::string, double>& genes, uint64_t seed) {
-  return {{"kind", kKind}, {"genes", genes}, {"seed", seed}};
+nlohmann::json EpisodeRequest(const std::map<std::string, double>& genes, uint64_t seed, int run) {
+  return {{"kind", kKind}, {"genes", genes}, {"seed", seed}, {"run", run}};
 }
 
 RunRecord RunFromAnswer(const nlohmann::json& answer) {

@@ -16,7 +16,9 @@ namespace walkopt {
 // as an episode request (study/tasks/task_server.h carries both).
 
 nlohmann::json EpisodeSpec(const WalkingProblem& problem);
-nlohmann::json EpisodeRequest(const std::map<std::string, double>& genes, uint64_t seed);
+// Run `run` of the replay under `seed` (the run picks its course under terrain per_run).
+nlohmann::json EpisodeRequest(const std::map<std::string, double>& genes, uint64_t seed,
+                              int run = 0);
 // Throws std::runtime_error for an answer that carries an error or no run.
 RunRecord RunFromAnswer(const nlohmann::json& answer);
 

@@ -55,6 +55,7 @@ void WriteRecord(const std::string& file, WalkingEnv& env) {
   WriteFileAtomic(file, out);
 }
 
+// Run 0, with its per-tick CSVs.
 RunRecord RunFirst(WalkingProblem& problem, const std::map<std::string, double>& genes,
                    uint64_t seed, const ReplayOptions& options,
                    std::vector<JointServoSummary>* joints) {
@@ -76,7 +77,7 @@ RunRecord RunFirst(WalkingProblem& problem, const std::map<std::string, double>&
     };
   }
   JointLog joint_log;
-  RunRecord run = problem.RunEpisode(genes, seed, trace,
+  RunRecord run = problem.RunEpisode(genes, seed, 0, trace,
                                      options.joints_file.empty() ? StepFn() : joint_log.Hook());
   if (!options.trace_file.empty()) WriteTrace(options.trace_file, names, rows);
   if (!options.joints_file.empty()) {
@@ -150,10 +151,12 @@ ReplayResult Replay(const Individual& individual, const ReplayOptions& options) 
     WalkingProblem& problem = *clones[static_cast<size_t>(worker)];
     result.runs[static_cast<size_t>(r)] =
         r == 0 ? RunFirst(problem, individual.genes, seed(r), options, &result.joints)
-               : problem.RunEpisode(individual.genes, seed(r));
+               : problem.RunEpisode(individual.genes, seed(r), static_cast<int>(r));
   };
   batch.remote = remote.get();
-  batch.request = [&](int64_t r) { return EpisodeRequest(individual.genes, seed(r)); };
+  batch.request = [&](int64_t r) {
+    return EpisodeRequest(individual.genes, seed(r), static_cast<int>(r));
+  };
   batch.accept = [&](int64_t r, const nlohmann::json& answer) {
     result.runs[static_cast<size_t>(r)] = RunFromAnswer(answer);
   };

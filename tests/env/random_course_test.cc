@@ -152,6 +152,42 @@ TEST(RandomCourseTest, ACoursePerEpisodeIsDrawnFromTheEpisodesSeedWithinTheRange
   EXPECT_EQ(EpisodeTerrain(hill.terrain, 12345).course, "random seed 3");
 }
 
+TEST(RandomCourseTest, ACoursePerRunIsTheRangesSeedOfTheRunIndexForEverySeed) {
+  const EnvConfig c = ParseEnvConfig(
+      ConfigReader(YAML::Load("{terrain: {type: course, random: {seeds: [101, 103], per_run: true, "
+                              "max_slope_deg: 6}}}"),
+                   "e"));
+  ASSERT_TRUE(c.terrain.random.per_episode);
+  ASSERT_TRUE(c.terrain.random.per_run);
+  EXPECT_EQ(c.terrain.course, "random seeds 101-103 by run");
+  for (int run = 0; run < 7; ++run) {
+    const uint64_t seed = 101 + static_cast<uint64_t>(run % 3);  // wraps inside the range
+    RandomCourseSpec spec;
+    spec.seed = seed;
+    spec.max_slope_deg = 6;
+    const std::vector<TerrainSegment> expected = RandomCourse(spec);
+    // Whatever the episode's seed: every candidate's run `run` walks this course.
+    for (uint64_t episode : {0ull, 7ull, 123456789ull}) {
+      const TerrainSettings t = EpisodeTerrain(c.terrain, episode, run);
+      EXPECT_FALSE(t.random.per_episode);
+      EXPECT_FALSE(t.random.per_run);
+      EXPECT_EQ(t.course, "random seed " + std::to_string(seed));
+      ASSERT_EQ(t.segments.size(), expected.size());
+      for (size_t i = 0; i < expected.size(); ++i) {
+        EXPECT_EQ(t.segments[i].length, expected[i].length);
+        EXPECT_EQ(t.segments[i].angle_deg, expected[i].angle_deg);
+      }
+    }
+  }
+  // Without per_run the run index changes nothing: the episode's seed draws the course.
+  const EnvConfig drawn = ParseEnvConfig(
+      ConfigReader(YAML::Load("{terrain: {type: course, random: {seeds: [101, 1100]}}}"), "e"));
+  for (uint64_t episode = 0; episode < 20; ++episode) {
+    EXPECT_EQ(EpisodeTerrain(drawn.terrain, episode, 5).course,
+              EpisodeTerrain(drawn.terrain, episode, 0).course);
+  }
+}
+
 TEST(RandomCourseTest, BadRandomKeysGetOneLineErrorsNamingTheKey) {
   const std::string kSeedsError =
       "e.yaml: env.terrain.random.seeds: expected [first, last], integers with 100 < first <= "
@@ -190,6 +226,11 @@ TEST(RandomCourseTest, BadRandomKeysGetOneLineErrorsNamingTheKey) {
        "(a list) or `random` (a seed)"},
       {"{terrain: {type: flat, random: {seed: 1}}}",
        "e.yaml: env.terrain.random: applies to type course only"},
+      {"{terrain: {type: course, random: {seed: 1, per_run: true}}}",
+       "e.yaml: env.terrain.random.per_run: needs `seeds: [first, last]`, the range whose "
+       "courses the runs walk"},
+      {"{terrain: {type: course, random: {seeds: [101, 200], per_run: 3}}}",
+       "e.yaml: env.terrain.random.per_run: expected true or false, got '3'"},
   };
   for (const auto& [yaml, message] : cases) {
     const std::string error = ErrorOf(yaml);

@@ -103,7 +103,7 @@ TEST(WalkingProblemTest, TraceGivesTheGaitTargetsBeforeClamping) {
   std::vector<std::vector<double>> rows;
   std::vector<double> times;
   p->RunEpisode(
-      ind.genes, 1,
+      ind.genes, 1, 0,
       [&](double t, const std::vector<std::string>& names, const std::vector<double>& targets) {
         EXPECT_EQ(names, SinusoidGait::JointNames());
         times.push_back(t);
@@ -205,7 +205,7 @@ TEST(WalkingProblemTest, StartPoseGaitSettlesInTheGaitsNeutralPose) {
     std::vector<double> knee;
     double first_speed = 0;
     problem.RunEpisode(
-        ind.genes, 3, nullptr,
+        ind.genes, 3, 0, nullptr,
         [&](const WalkingEnv& e, const std::vector<double>&, const std::vector<double>& o) {
           const auto& names = e.ActuatedJoints();
           const size_t k = std::find(names.begin(), names.end(), "LKneePitch") - names.begin();

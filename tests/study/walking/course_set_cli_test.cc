@@ -108,6 +108,42 @@ TEST(CourseSetCliTest, ARunWalksTheRandomCourseOfItsSeedOnAnyThreadCount) {
   EXPECT_EQ(seeds.size(), 3u);
 }
 
+TEST(CourseSetCliTest, RunRWalksTheRangesCourseOfRPerRunOnAnyThreadCountAndSeed) {
+  const std::string per_run =
+      " --set " + Quote("terrain={type: course, random: {seeds: [101, 102], per_run: true}}");
+  const std::string base = "replay " + Quote(SourcePath(kLibrary)) +
+                           " --set episode.time_limit=8 --json --runs 3" + per_run;
+  const CliResult one = RunStudyCli(base + " --seed 9 --threads 1");
+  ASSERT_EQ(one.code, 0) << one.err;
+  const CliResult two = RunStudyCli(base + " --seed 9 --threads 2");
+  ASSERT_EQ(two.code, 0) << two.err;
+  EXPECT_EQ(one.out, two.out);
+  const CliResult other = RunStudyCli(base + " --seed 10 --threads 2");
+  ASSERT_EQ(other.code, 0) << other.err;
+  const nlohmann::json runs = nlohmann::json::parse(one.out)["course"]["runs"];
+  const nlohmann::json other_runs = nlohmann::json::parse(other.out)["course"]["runs"];
+  ASSERT_EQ(runs.size(), 3u);
+  ASSERT_EQ(other_runs.size(), 3u);
+  for (size_t r = 0; r < runs.size(); ++r) {
+    // Run r on seed 101 + r, wrapping inside the range; under another seed the same course.
+    const std::string course = "random seed " + std::to_string(101 + r % 2) + ": ";
+    EXPECT_EQ(runs[r]["where"].get<std::string>().rfind(course, 0), 0u) << runs[r]["where"];
+    EXPECT_EQ(other_runs[r]["where"].get<std::string>().rfind(course, 0), 0u)
+        << other_runs[r]["where"];
+    EXPECT_NE(runs[r]["seed"], other_runs[r]["seed"]);  // the noise is still the episode's
+  }
+  // Run 1 walks as a replay of its course alone does under the same seed (RunSeed(9, 1)).
+  const CliResult alone =
+      RunStudyCli("replay " + Quote(SourcePath(kLibrary)) +
+                  " --set episode.time_limit=8 --json --runs 2 --seed 9 --set " +
+                  Quote("terrain={type: course, random: {seed: 102}}"));
+  ASSERT_EQ(alone.code, 0) << alone.err;
+  const nlohmann::json run = nlohmann::json::parse(alone.out)["course"]["runs"][1];
+  EXPECT_EQ(run["seed"], runs[1]["seed"]);
+  EXPECT_EQ(run["along"], runs[1]["along"]);
+  EXPECT_EQ(run["score"], runs[1]["score"]);
+}
+
 TEST(CourseSetCliTest, BadSetsAreOneLineAndExit2) {
   for (const auto& [flags, message] : std::vector<std::pair<std::string, std::string>>{
            {"--courses random10",
@@ -115,7 +151,9 @@ TEST(CourseSetCliTest, BadSetsAreOneLineAndExit2) {
            {"--set " + Quote("terrain={type: course, random: {seed: 3, lenght: 4}}"),
             "terrain.random.lenght: unknown key (did you mean 'length'?)"},
            {"--set " + Quote("terrain={type: course, random: {seeds: [1, 100]}}"),
-            "terrain.random.seeds: expected [first, last], integers with 100 < first <= last"}}) {
+            "terrain.random.seeds: expected [first, last], integers with 100 < first <= last"},
+           {"--set " + Quote("terrain={type: course, random: {seed: 3, per_run: true}}"),
+            "terrain.random.per_run: needs `seeds: [first, last]`"}}) {
     const CliResult r = RunStudyCli("replay " + Quote(SourcePath(kLibrary)) + " " + flags);
     EXPECT_EQ(r.code, 2) << flags;
     EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
