@@ -251,11 +251,16 @@ void RegisterCheck(CLI::App& app, int& exit_code) {
                    "noise.push_stddev=0 (repeatable; recorded in the report)")
       ->allow_extra_args(false);
   auto no_view = std::make_shared<bool>(false);
-  check->add_flag("--no-view", *no_view,
-                  "Do not write view_best.html (the checked individual's 3-D replay)");
+  CLI::Option* no_view_flag =
+      check->add_flag("--no-view", *no_view,
+                      "Do not write view_best.html (the checked individual's 3-D replay; not "
+                      "with --courses, which writes none)");
   const std::vector<CLI::Option*> course_flags = AddCourseSetFlags(check, *courses);
   check->callback([=, &exit_code] {
     RefuseMixedCheckFlags(*courses, course_flags, paper_flags);
+    if (!courses->set.empty() && no_view_flag->count() > 0) {
+      throw ConfigError("--no-view: not with --courses (a course set check writes no view page)");
+    }
     if (!courses->set.empty()) {
       courses->threads = options->threads;
       courses->rescored = options->rescored;

@@ -73,8 +73,15 @@ GenerationStats ComputeStats(const std::vector<double>& fitness, Sense sense) {
   return s;
 }
 
-void WriteFileAtomic(const std::filesystem::path& path, const std::string& content) {
-  const std::filesystem::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
+namespace {
+
+std::filesystem::path TemporaryOf(const std::filesystem::path& path) {
+  return path.string() + ".tmp" + std::to_string(::getpid());
+}
+
+// Writes `content` to TemporaryOf(path); false (and no temporary left) if it could not.
+bool WriteTemporary(const std::filesystem::path& path, const std::string& content) {
+  const std::filesystem::path tmp = TemporaryOf(path);
   bool written = false;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -84,13 +91,30 @@ void WriteFileAtomic(const std::filesystem::path& path, const std::string& conte
       written = static_cast<bool>(out);
     }
   }
-  // A full disk must leave the previous file and no half-written temporary behind.
   if (!written) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot write " + path.string() + " (disk full or not writable)");
   }
-  std::filesystem::rename(tmp, path);
+  return written;
+}
+
+}  // namespace
+
+void WriteFileAtomic(const std::filesystem::path& path, const std::string& content) {
+  WriteFilesAtomic({{path, content}});
+}
+
+void WriteFilesAtomic(const std::vector<std::pair<std::filesystem::path, std::string>>& files) {
+  for (size_t i = 0; i < files.size(); ++i) {
+    // A full disk must leave the previous files and no half-written temporary behind.
+    if (!WriteTemporary(files[i].first, files[i].second)) {
+      std::error_code ec;
+      for (size_t k = 0; k < i; ++k) std::filesystem::remove(TemporaryOf(files[k].first), ec);
+      throw std::runtime_error("cannot write " + files[i].first.string() +
+                               " (disk full or not writable)");
+    }
+  }
+  for (const auto& [path, content] : files) std::filesystem::rename(TemporaryOf(path), path);
 }
 
 EvaluationsCsv::EvaluationsCsv(const Problem& problem)

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "optimizers/types.h"
@@ -38,6 +39,10 @@ bool Better(Sense sense, double a, double b);
 // Writes `content` to a temporary file beside `path`, then renames it over `path`, so a
 // reader (or a resumed run after kill -9) never sees a half-written file.
 void WriteFileAtomic(const std::filesystem::path& path, const std::string& content);
+// Files that belong together (a report's .md and .json): every one is written to its
+// temporary first, and only when all are written are they renamed over their paths, so a
+// failed write replaces none of them (only a crash between the renames could part them).
+void WriteFilesAtomic(const std::vector<std::pair<std::filesystem::path, std::string>>& files);
 
 // evaluations.csv: index, generation, seed, genes by name, per-run columns for walking
 // problems (run{r}_duration, _dx, _dy, _score, _fell; r from 1), every objective by name for

@@ -282,9 +282,10 @@ nlohmann::json CourseSetCheckJson(const CourseSetCheckReport& r) {
 void WriteCourseSetCheckFiles(const CourseSetCheckReport& report) {
   if (!report.results_folder) return;
   const fs::path folder(report.input);
-  WriteFileAtomic(folder / ("courses_" + report.set + ".md"), CourseSetCheckMarkdown(report));
-  WriteFileAtomic(folder / ("courses_" + report.set + ".json"),
-                  CourseSetCheckJson(report).dump(2) + "\n");
+  // As a pair: a failed write leaves the previous two, not a new one beside an old one.
+  WriteFilesAtomic(
+      {{folder / ("courses_" + report.set + ".md"), CourseSetCheckMarkdown(report)},
+       {folder / ("courses_" + report.set + ".json"), CourseSetCheckJson(report).dump(2) + "\n"}});
 }
 
 }  // namespace walkopt

@@ -73,8 +73,8 @@ std::vector<CourseTargetRow> CourseSetRows(const CourseSetResult& result,
                                            const CourseSetCheckOptions& options);
 std::string CourseSetCheckMarkdown(const CourseSetCheckReport& report);
 nlohmann::json CourseSetCheckJson(const CourseSetCheckReport& report);
-// courses_SET.md and courses_SET.json beside check.md, each atomically; nothing for an input
-// that is not a results folder.
+// courses_SET.md and courses_SET.json beside check.md, both written before either replaces
+// the previous one (WriteFilesAtomic); nothing for an input that is not a results folder.
 void WriteCourseSetCheckFiles(const CourseSetCheckReport& report);
 
 }  // namespace walkopt

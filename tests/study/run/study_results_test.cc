@@ -35,6 +35,29 @@ TEST(StudyStatsTest, QuartilesAndBestFollowTheSense) {
   EXPECT_FALSE(Better(Sense::kMinimize, 1, 1));
 }
 
+TEST(StudyResultsTest, FilesWrittenAsAPairReplaceNeitherWhenOneCannotBeWritten) {
+  TempDir tmp;
+  const fs::path md = tmp / "courses_named.md", json = tmp / "courses_named.json";
+  WriteFileAtomic(md, "old md");
+  WriteFileAtomic(json, "old json");
+  // The second file's folder does not exist: its temporary cannot be written.
+  EXPECT_THROW(
+      WriteFilesAtomic({{md, "new md"}, {fs::path(tmp / "missing") / "courses.json", "new"}}),
+      std::runtime_error);
+  EXPECT_EQ(ReadFile(md), "old md");
+  EXPECT_EQ(ReadFile(json), "old json");
+  WriteFilesAtomic({{md, "new md"}, {json, "new json"}});
+  EXPECT_EQ(ReadFile(md), "new md");
+  EXPECT_EQ(ReadFile(json), "new json");
+  // No temporary is left behind either way.
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(tmp.path())) {
+    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
+    ++files;
+  }
+  EXPECT_EQ(files, 2);
+}
+
 TEST(StudyResultsTest, FormatDoubleRoundTrips) {
   for (double v : {0.1, 1.0 / 3.0, -2.5e-300, 12345678.901234567, 0.0}) {
     EXPECT_EQ(std::stod(FormatDouble(v)), v);

@@ -160,6 +160,8 @@ TEST(CourseSetCheckCliTest, BadFlagsAreOneLineExit2AndWriteNothing) {
            {"--min-speed 0.4", "--min-speed: needs --courses"},
            {"--seed 3", "--seed: needs --courses"},
            {"--courses named --long-runs 2", "--long-runs: not with --courses"},
+           {"--courses named --no-view",
+            "--no-view: not with --courses (a course set check writes no view page)"},
            {"--courses named --rescored", "--rescored: no best_rescored.yaml"},
            {"--courses named --set episode.time_limt=2", "episode.time_limt"}}) {
     const CliResult r = RunStudyCli("check " + folder + " " + flags);
