@@ -1,5 +1,6 @@
 #include "study/walking/front_rescore.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include "problems/walking_objectives.h"
 #include "study/run/csv_table.h"
 #include "study/run/results_writer.h"
+#include "study/walking/rescore.h"
 
 namespace walkopt {
 namespace {
@@ -25,19 +27,42 @@ std::vector<double> Minimised(const std::vector<std::string>& names,
   return f;
 }
 
-// Walks `entry.individual` and fills its rescored objectives.
+std::vector<double> Objectives(const FrontRescoreReport& report, const std::vector<RunRecord>& runs,
+                               double score, double time_limit) {
+  std::vector<double> values;
+  for (const std::string& o : report.objectives) {
+    values.push_back(WalkingObjectiveValue(o, runs, score, time_limit, report.target_speed));
+  }
+  return values;
+}
+
+int Stopped(const std::vector<RunRecord>& runs) {
+  int stopped = 0;
+  for (const RunRecord& r : runs) stopped += r.fell ? 1 : 0;
+  return stopped;
+}
+
+// Walks `entry.individual` (on each of report.engines) and fills its rescored objectives.
 void Walk(FrontRescoreEntry& entry, const FrontRescoreReport& report, int threads) {
   const double time_limit = ReplayProblem(entry.individual, {})->env_config().episode.time_limit;
   ReplayOptions replay;
   replay.runs = report.runs;
   replay.seed = report.seed;
   replay.threads = threads;
-  const ReplayResult result = Replay(entry.individual, replay);
-  for (const std::string& o : report.objectives) {
-    entry.rescored.push_back(
-        WalkingObjectiveValue(o, result.runs, result.fitness, time_limit, report.target_speed));
+  const std::vector<ReplayResult> results =
+      ReplayOnEngines(entry.individual, report.engines, replay);
+  // As a cross-engine evaluation is scored: the engines' runs pooled in engine order, the
+  // score the engines' combined (one engine: its own runs and score).
+  std::vector<RunRecord> runs;
+  for (const ReplayResult& r : results) runs.insert(runs.end(), r.runs.begin(), r.runs.end());
+  entry.rescored =
+      Objectives(report, runs, CombineEngineScores(results, report.combine), time_limit);
+  entry.stopped = Stopped(runs);
+  if (report.engines.empty()) return;
+  for (const ReplayResult& r : results) {
+    entry.engine_rescored.push_back(Objectives(report, r.runs, r.fitness, time_limit));
+    entry.engine_stopped.push_back(Stopped(r.runs));
   }
-  for (const RunRecord& r : result.runs) entry.stopped += r.fell ? 1 : 0;
 }
 
 std::string Num(double v, int digits) {
@@ -105,6 +130,8 @@ FrontRescoreReport RunFrontRescore(const std::string& results_dir,
   report.results_dir = results_dir;
   report.seed = FrontRescoreSeed(StudySeedOf(dir));
   report.runs = options.runs;
+  report.engines = problem->engines();
+  report.combine = problem->engines_combine();
   report.objectives = problem->objectives();
   report.reference = problem->ReferencePoint();
   report.target_speed = problem->objective_spec().target_speed;
@@ -150,12 +177,40 @@ FrontRescoreReport RunFrontRescore(const std::string& results_dir,
   return report;
 }
 
+namespace {
+
+// Each entry's objectives and stops on one engine of a cross-engine study.
+std::string EngineTable(const FrontRescoreReport& r, size_t engine) {
+  std::string md = "\n### " + r.engines[engine] + "\n\n| entry | evaluation |";
+  std::string rule = "|---|---|";
+  for (const std::string& o : r.objectives) {
+    md += " " + o + " |";
+    rule += "---|";
+  }
+  md += " stopped |\n" + rule + "---|\n";
+  for (const FrontRescoreEntry& e : r.entries) {
+    md += "| " + e.label + " | " + (e.index >= 0 ? std::to_string(e.index) : "-") + " |";
+    for (double v : e.engine_rescored[engine]) md += " " + Num(v, 3) + " |";
+    md += " " + std::to_string(e.engine_stopped[engine]) + "/" + std::to_string(r.runs) + " |\n";
+  }
+  return md;
+}
+
+}  // namespace
+
 std::string FrontRescoreMarkdown(const FrontRescoreReport& r) {
+  const int runs = r.runs * static_cast<int>(std::max<size_t>(1, r.engines.size()));
   std::string md = "# Front rescore: " + r.results_dir + "\n\n";
   md += "Every member of the study's last non-dominated set (and each gait named), walked " +
         std::to_string(r.runs) + " times under seeds the study never used (seed " +
-        std::to_string(r.seed) + ", the same for all) with the study's problem.\n\n";
-  md += "| entry | evaluation |";
+        std::to_string(r.seed) + ", the same for all) with the study's problem";
+  if (!r.engines.empty()) {
+    md += ", on each of its engines (" + JoinEngines(r.engines) +
+          ", the same seeds on each); the rescored objectives are those of every engine's runs "
+          "together with the " +
+          EnginesCombineLabel(r.combine) + " score, as the study's evaluations had them";
+  }
+  md += ".\n\n| entry | evaluation |";
   std::string rule = "|---|---|";
   for (const std::string& o : r.objectives) {
     md += " " + o + " (study) | " + o + " (rescored) |";
@@ -168,12 +223,14 @@ std::string FrontRescoreMarkdown(const FrontRescoreReport& r) {
       md += " " + (e.study.empty() ? std::string("-") : Num(e.study[i], 3)) + " | " +
             Num(e.rescored[i], 3) + " |";
     }
-    md += " " + std::to_string(e.stopped) + "/" + std::to_string(r.runs) + " | " +
+    md += " " + std::to_string(e.stopped) + "/" + std::to_string(runs) + " | " +
           (e.non_dominated ? "yes" : "no") + " |\n";
   }
   md += "\nHypervolume of the members against the reference point: " +
         FormatDouble(r.study_hypervolume) + " on the study's runs, " +
         FormatDouble(r.rescored_hypervolume) + " rescored.\n";
+  if (!r.engines.empty()) md += "\n## Each engine, rescored\n";
+  for (size_t k = 0; k < r.engines.size(); ++k) md += EngineTable(r, k);
   return md;
 }
 
@@ -181,14 +238,24 @@ void WriteFrontRescoreFiles(const FrontRescoreReport& r, const std::string& dir)
   std::string csv = "label,index";
   for (const std::string& o : r.objectives) csv += "," + o;
   for (const std::string& o : r.objectives) csv += ",study_" + o;
-  csv += ",stopped,non_dominated\n";
+  csv += ",stopped,non_dominated";
+  for (const std::string& engine : r.engines) {
+    for (const std::string& o : r.objectives) csv += "," + engine + "_" + o;
+    csv += "," + engine + "_stopped";
+  }
+  csv += "\n";
   for (const FrontRescoreEntry& e : r.entries) {
     csv += CsvField(e.label) + "," + std::to_string(e.index);
     for (double v : e.rescored) csv += "," + FormatDouble(v);
     for (size_t i = 0; i < r.objectives.size(); ++i) {
       csv += "," + (e.study.empty() ? std::string() : FormatDouble(e.study[i]));
     }
-    csv += "," + std::to_string(e.stopped) + "," + (e.non_dominated ? "1" : "0") + "\n";
+    csv += "," + std::to_string(e.stopped) + "," + (e.non_dominated ? "1" : "0");
+    for (size_t k = 0; k < r.engines.size(); ++k) {
+      for (double v : e.engine_rescored[k]) csv += "," + FormatDouble(v);
+      csv += "," + std::to_string(e.engine_stopped[k]);
+    }
+    csv += "\n";
   }
   WriteFileAtomic(fs::path(dir) / "pareto_rescored.csv", csv);
   WriteFileAtomic(fs::path(dir) / "front_rescore.md", FrontRescoreMarkdown(r));

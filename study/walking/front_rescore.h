@@ -16,7 +16,10 @@ namespace walkopt {
 // `runs` times again under seeds the study never used (one seed for all: common random
 // numbers), with the study's problem, and scores the same objectives; `gaits` (individual
 // files) are walked the same way, with the study's problem and physics and their own genes,
-// to place them against the front.
+// to place them against the front. A cross-engine study (problem.engines) is rescored as it
+// was optimised: every entry walks the same seeds on each listed engine, its objectives are
+// those of the engines' runs pooled with the score combined as problem.engines_combine says,
+// and each engine's own objectives are reported beside them.
 struct FrontRescoreOptions {
   int runs = 10;
   int threads = 0;
@@ -31,16 +34,21 @@ struct FrontRescoreEntry {
   std::string label;             // "front" or the gait's name
   int64_t index = -1;            // evaluation index of a front member; -1 for a gait
   std::vector<double> study;     // the objectives on the study's own runs (members only)
-  std::vector<double> rescored;  // on the unseen runs
-  int stopped = 0;               // runs that fell or stopped
-  bool non_dominated = false;    // among the rescored front members and gaits
+  std::vector<double> rescored;  // on the unseen runs (every engine's, combined)
+  int stopped = 0;               // runs that fell or stopped, on every engine
+  // With FrontRescoreReport::engines: each engine's objectives and stops, in that order.
+  std::vector<std::vector<double>> engine_rescored;
+  std::vector<int> engine_stopped;
+  bool non_dominated = false;  // among the rescored front members and gaits
   Individual individual;
 };
 
 struct FrontRescoreReport {
   std::string results_dir;
   uint64_t seed = 0;
-  int runs = 0;
+  int runs = 0;                      // per engine
+  std::vector<std::string> engines;  // the study's problem.engines (empty: env.engine alone)
+  EnginesCombine combine = EnginesCombine::kWorst;
   std::vector<std::string> objectives;
   std::vector<double> reference;           // minimised, as Problem::ReferencePoint()
   double target_speed = 0;                 // the study's problem.target_speed (speed_gap)
@@ -58,7 +66,8 @@ uint64_t FrontRescoreSeed(uint64_t study_seed);
 FrontRescoreReport RunFrontRescore(const std::string& results_dir,
                                    const FrontRescoreOptions& options);
 // pareto_rescored.csv (label, index, each objective rescored, then study_<objective>, stopped,
-// non_dominated) and front_rescore.md, each atomically.
+// non_dominated; a cross-engine study's then <engine>_<objective> and <engine>_stopped for
+// each engine) and front_rescore.md, each atomically.
 void WriteFrontRescoreFiles(const FrontRescoreReport& report, const std::string& dir);
 std::string FrontRescoreMarkdown(const FrontRescoreReport& report);
 

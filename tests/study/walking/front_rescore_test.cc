@@ -64,6 +64,44 @@ TEST(FrontRescoreCliTest, RescoresTheFrontAndPlacesAGaitBesideIt) {
   EXPECT_EQ(NewlineCount(bad.err), 1);
 }
 
+TEST(FrontRescoreCliTest, ACrossEngineFrontIsRescoredOnEachEngineAndNamesThem) {
+  TempDir tmp;
+  const std::string config = tmp / "mo2.yaml";
+  WriteFile(config,
+            "study: tiny_front_engines\nseed: 5\nthreads: 2\n"
+            "problem:\n  type: walking\n  runs: 1\n  episode: {time_limit: 2.0}\n"
+            "  engines: [simbody, mujoco]\n  engines_combine: mean\n"
+            "  objectives: [speed, cost_of_transport]\n  reference_point: [0, 20]\n"
+            "optimizer: {name: 'pagmo:nsga2', params: {population: 8}}\n"
+            "budget: {max_evaluations: 8}\n");
+  const std::string out = tmp / "out";
+  const CliResult run = RunStudyCli("run " + Quote(config) + " --out " + Quote(out));
+  ASSERT_EQ(run.code, 0) << run.err;
+  const CliResult r = RunStudyCli("front-rescore " + Quote(out) + " --runs 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const CsvTable t = ReadCsv(out + "/pareto_rescored.csv");
+  EXPECT_EQ(t.header, (std::vector<std::string>{
+                          "label", "index", "speed", "cost_of_transport", "study_speed",
+                          "study_cost_of_transport", "stopped", "non_dominated", "simbody_speed",
+                          "simbody_cost_of_transport", "simbody_stopped", "mujoco_speed",
+                          "mujoco_cost_of_transport", "mujoco_stopped"}));
+  ASSERT_FALSE(t.rows.empty());
+  bool engines_differ = false;
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    // As the study's evaluations: the speed of both engines' runs pooled (2 each), the stops
+    // of both.
+    EXPECT_NEAR(t.Number(i, 2), (t.Number(i, 8) + t.Number(i, 11)) / 2, 1e-9) << i;
+    EXPECT_EQ(t.Number(i, 6), t.Number(i, 10) + t.Number(i, 13)) << i;
+    EXPECT_LE(t.Number(i, 6), 4);
+    engines_differ = engines_differ || t.Number(i, 8) != t.Number(i, 11);
+  }
+  EXPECT_TRUE(engines_differ);  // each engine walked its own runs
+  const std::string md = ReadFile(out + "/front_rescore.md");
+  EXPECT_NE(md.find("on each of its engines (simbody, mujoco"), std::string::npos) << md;
+  EXPECT_NE(md.find("### simbody"), std::string::npos) << md;
+  EXPECT_NE(md.find("### mujoco"), std::string::npos) << md;
+}
+
 TEST(FrontRescoreCliTest, RefusesASingleObjectiveStudy) {
   TempDir tmp;
   const std::string config = tmp / "so.yaml";
