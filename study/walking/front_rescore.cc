@@ -65,6 +65,24 @@ void Walk(FrontRescoreEntry& entry, const FrontRescoreReport& report, int thread
   }
 }
 
+// Which walked entries are non-dominated, and the members' hypervolumes.
+void JudgeEntries(FrontRescoreReport& report) {
+  std::vector<Vector> study, rescored, all;
+  for (const FrontRescoreEntry& e : report.entries) {
+    all.push_back(Minimised(report.objectives, e.rescored));
+    if (e.index < 0) continue;
+    study.push_back(Minimised(report.objectives, e.study));
+    rescored.push_back(all.back());
+  }
+  for (size_t i = 0; i < all.size(); ++i) {
+    bool dominated = false;
+    for (size_t j = 0; j < all.size() && !dominated; ++j) dominated = Dominates(all[j], all[i]);
+    report.entries[i].non_dominated = !dominated;
+  }
+  report.study_hypervolume = Hypervolume(study, report.reference);
+  report.rescored_hypervolume = Hypervolume(rescored, report.reference);
+}
+
 std::string Num(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
@@ -160,20 +178,7 @@ FrontRescoreReport RunFrontRescore(const std::string& results_dir,
     report.entries.push_back(std::move(e));
   }
   for (FrontRescoreEntry& e : report.entries) Walk(e, report, options.threads);
-  std::vector<Vector> study, rescored, all;
-  for (const FrontRescoreEntry& e : report.entries) {
-    all.push_back(Minimised(report.objectives, e.rescored));
-    if (e.index < 0) continue;
-    study.push_back(Minimised(report.objectives, e.study));
-    rescored.push_back(all.back());
-  }
-  for (size_t i = 0; i < all.size(); ++i) {
-    bool dominated = false;
-    for (size_t j = 0; j < all.size() && !dominated; ++j) dominated = Dominates(all[j], all[i]);
-    report.entries[i].non_dominated = !dominated;
-  }
-  report.study_hypervolume = Hypervolume(study, report.reference);
-  report.rescored_hypervolume = Hypervolume(rescored, report.reference);
+  JudgeEntries(report);
   return report;
 }
 
