@@ -116,6 +116,24 @@ def test_python_gait_loop_matches_cpp_episode(robust_genes):
     assert run.dx > 0.3  # it walks
 
 
+def test_run_episode_run_index_picks_the_course_per_run(robust_genes):
+    """Under a terrain's per_run, run r walks the range's course r, as that course alone."""
+    individual = source_path("configs", "gaits", "cmaes_flat_robust.yaml")
+    genes = robust_genes
+    course = {"type": "course", "random": {"seeds": [101, 102], "per_run": True}}
+    per_run = walkopt.WalkingProblem(individual, terrain=course, episode={"time_limit": 8.0})
+    for seed in (102, 101):
+        alone = walkopt.WalkingProblem(
+            individual,
+            terrain={"type": "course", "random": {"seed": seed}},
+            episode={"time_limit": 8.0},
+        )
+        run = per_run.run_episode(genes, 5, run=seed - 101)
+        assert run.along == alone.run_episode(genes, 5).along
+        assert run.score == alone.run_episode(genes, 5).score
+    assert run.along > 2.0  # past the 2 m flat start: the courses differ under its feet
+
+
 def test_python_gait_loop_matches_cpp_episode_with_rate_terms(robust_genes):
     """The pitch and roll rate terms read the torso attitude the same way in both loops."""
     individual = source_path("configs", "gaits", "cmaes_flat_robust.yaml")
