@@ -1,6 +1,4 @@
 // WalkingProblem::FromConfig: the `problem` section of a walking study, read and checked.
-#include "problems/walking_problem.h"
-
 #include <algorithm>
 #include <charconv>
 #include <filesystem>
@@ -8,6 +6,7 @@
 #include "env/urdf_model.h"
 #include "problems/individual.h"
 #include "problems/walking_objectives.h"
+#include "problems/walking_problem.h"
 
 namespace walkopt {
 namespace {
