@@ -1,5 +1,5 @@
 name: cmaes_library_trainset_best_rescored
-source: "study rescore of /tmp/trainset-study: evaluation 57, validated mean score 78.17378578628964 over 40 runs"
+source: "study rescore of results/cmaes_library_trainset: evaluation 57, validated mean score 78.17378578628964 over 40 runs"
 fitness: 78.17378578628964
 genes:
   T: 236.864348931104

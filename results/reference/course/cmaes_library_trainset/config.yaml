@@ -1,7 +1,7 @@
 study: cmaes_library_trainset
 seed: 311
 threads: 1
-output: /tmp/trainset-study
+output: results/cmaes_library_trainset
 checkpoint_every: 1
 problem:
   type: walking
