@@ -5,18 +5,10 @@
 #include <stdexcept>
 
 #include "problems/gait_library.h"
-#include "problems/individual.h"
+#include "tests/problems/gait_library_walk.h"
 
 namespace walkopt {
 namespace {
-
-constexpr double kTick = 0.025;
-
-std::map<std::string, double> LibraryGenes() {
-  return LoadIndividual(std::string(WALKOPT_SOURCE_DIR) +
-                        "/configs/gaits/cmaes_library_hill_noise.yaml")
-      .genes;
-}
 
 // Sensed slope (rad, > 0 uphill) at time t: flat for 4 s, 0.09 uphill for 4 s, then a steady
 // fall to -0.09 over 2 s (the foot rolling over a crest into a descent), and held there.
@@ -26,39 +18,19 @@ double Slope(double t) {
   return std::max(-0.09, 0.09 - 0.09 * (t - 8));
 }
 
-struct Walk {
-  std::vector<GaitLibrary::Switch> switches;
-  std::vector<std::vector<double>> targets;
-};
-
-Walk Feed(const std::map<std::string, double>& genes) {
-  GaitLibrary library(genes, kTick);
-  Walk walk;
-  for (int k = 0; k < 600; ++k) {
-    GaitSenses s;
-    s.stance = true;
-    s.stance_foot_pitch = -Slope(k * kTick);
-    walk.targets.push_back(library.NextTargets(s));
-  }
-  walk.switches = library.switches();
-  return walk;
-}
-
 // When the library left its up gait (the first switch from up), or -1.
-double LeftUp(const Walk& w) {
-  for (const GaitLibrary::Switch& s : w.switches) {
-    if (s.from == GaitLibrary::kUp) return s.time;
-  }
-  return -1;
+double LeftUp(const LibraryWalk& w) {
+  const GaitLibrary::Switch* left = FirstSwitchFromUp(w);
+  return left ? left->time : -1;
 }
 
 TEST(GaitLibraryCrestTest, DefaultsSwitchAsBefore) {
-  std::map<std::string, double> genes = LibraryGenes();
-  const Walk implicit = Feed(genes);
+  std::map<std::string, double> genes = CourseRecordGenes();
+  const LibraryWalk implicit = FeedSlope(genes, Slope);
   genes["St"] = 0;
   genes["Sl"] = 0;
   genes["Ss"] = 1;
-  const Walk explicit_defaults = Feed(genes);
+  const LibraryWalk explicit_defaults = FeedSlope(genes, Slope);
   EXPECT_EQ(implicit.targets, explicit_defaults.targets);
   ASSERT_GE(implicit.switches.size(), 2u);
   EXPECT_EQ(implicit.switches[0].to, GaitLibrary::kUp);
@@ -67,14 +39,14 @@ TEST(GaitLibraryCrestTest, DefaultsSwitchAsBefore) {
 }
 
 TEST(GaitLibraryCrestTest, EachCrestGeneLeavesTheUpGaitSooner) {
-  const std::map<std::string, double> base = LibraryGenes();
-  const double before = LeftUp(Feed(base));
+  const std::map<std::string, double> base = CourseRecordGenes();
+  const double before = LeftUp(FeedSlope(base, Slope));
   ASSERT_GT(before, 8.0);
   for (const auto& [gene, value] :
        std::vector<std::pair<std::string, double>>{{"St", 2.0}, {"Sl", 1.0}}) {
     std::map<std::string, double> genes = base;
     genes[gene] = value;
-    const Walk w = Feed(genes);
+    const LibraryWalk w = FeedSlope(genes, Slope);
     const double left = LeftUp(w);
     EXPECT_GT(left, 8.0) << gene;  // not before the reading falls
     EXPECT_LT(left, before - 0.1) << gene << " " << left << " vs " << before;
@@ -82,7 +54,7 @@ TEST(GaitLibraryCrestTest, EachCrestGeneLeavesTheUpGaitSooner) {
   // Ss 0 reads the cycle after a blend: the switch to up comes no later, and it still climbs.
   std::map<std::string, double> genes = base;
   genes["Ss"] = 0;
-  const Walk w = Feed(genes);
+  const LibraryWalk w = FeedSlope(genes, Slope);
   ASSERT_FALSE(w.switches.empty());
   EXPECT_EQ(w.switches[0].to, GaitLibrary::kUp);
   EXPECT_LE(LeftUp(w), before);
@@ -90,9 +62,9 @@ TEST(GaitLibraryCrestTest, EachCrestGeneLeavesTheUpGaitSooner) {
 
 TEST(GaitLibraryCrestTest, NegativeCrestGenesAreRefused) {
   for (const char* gene : {"St", "Sl", "Ss"}) {
-    std::map<std::string, double> genes = LibraryGenes();
+    std::map<std::string, double> genes = CourseRecordGenes();
     genes[gene] = -1;
-    EXPECT_THROW(GaitLibrary(genes, kTick), std::invalid_argument) << gene;
+    EXPECT_THROW(GaitLibrary(genes, kLibraryTick), std::invalid_argument) << gene;
   }
 }
 
