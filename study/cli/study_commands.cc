@@ -222,6 +222,17 @@ void RefuseMixedCheckFlags(const CourseSetCheckOptions& courses,
   }
 }
 
+// `check --courses`: the course set walked under the paper check's threads, pick and settings.
+void CheckCourseSet(const std::string& dir, const PaperCheckOptions& paper,
+                    CourseSetCheckOptions courses, bool json) {
+  courses.threads = paper.threads;
+  courses.rescored = paper.rescored;
+  courses.settings = paper.settings;
+  const CourseSetCheckReport report = RunCourseSetCheck(dir, courses);
+  WriteCourseSetCheckFiles(report);
+  std::cout << (json ? CourseSetCheckJson(report).dump(2) + "\n" : CourseSetCheckMarkdown(report));
+}
+
 void RegisterCheck(CLI::App& app, int& exit_code) {
   auto dir = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
@@ -262,13 +273,7 @@ void RegisterCheck(CLI::App& app, int& exit_code) {
       throw ConfigError("--no-view: not with --courses (a course set check writes no view page)");
     }
     if (!courses->set.empty()) {
-      courses->threads = options->threads;
-      courses->rescored = options->rescored;
-      courses->settings = options->settings;
-      const CourseSetCheckReport report = RunCourseSetCheck(*dir, *courses);
-      WriteCourseSetCheckFiles(report);
-      std::cout << (*json ? CourseSetCheckJson(report).dump(2) + "\n"
-                          : CourseSetCheckMarkdown(report));
+      CheckCourseSet(*dir, *options, *courses, *json);
       exit_code = 0;
       return;
     }
