@@ -9,18 +9,27 @@
 namespace walkopt::study_test {
 namespace {
 
-TEST(FrontRescoreCliTest, RescoresTheFrontAndPlacesAGaitBesideIt) {
-  TempDir tmp;
+// A 2-objective NSGA-II study of 8 evaluations of one 2 s run, run through the binary into
+// tmp/out; `problem_extra` adds lines to its problem mapping.
+std::string RunTinyFront(const TempDir& tmp, const std::string& head,
+                         const std::string& problem_extra) {
   const std::string config = tmp / "mo.yaml";
-  WriteFile(config,
-            "study: tiny_front\nseed: 3\nthreads: 2\n"
-            "problem:\n  type: walking\n  runs: 1\n  episode: {time_limit: 2.0}\n"
-            "  objectives: [speed, cost_of_transport]\n  reference_point: [0, 20]\n"
-            "optimizer: {name: 'pagmo:nsga2', params: {population: 8}}\n"
-            "budget: {max_evaluations: 8}\n");
+  WriteFile(config, head + "threads: 2\n" +
+                        "problem:\n  type: walking\n  runs: 1\n  episode: {time_limit: 2.0}\n" +
+                        problem_extra +
+                        "  objectives: [speed, cost_of_transport]\n  reference_point: [0, 20]\n"
+                        "optimizer: {name: 'pagmo:nsga2', params: {population: 8}}\n"
+                        "budget: {max_evaluations: 8}\n");
   const std::string out = tmp / "out";
   const CliResult run = RunStudyCli("run " + Quote(config) + " --out " + Quote(out));
-  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_EQ(run.code, 0) << run.err;
+  return out;
+}
+
+TEST(FrontRescoreCliTest, RescoresTheFrontAndPlacesAGaitBesideIt) {
+  TempDir tmp;
+  const std::string out = RunTinyFront(tmp, "study: tiny_front\nseed: 3\n", "");
+  ASSERT_FALSE(::testing::Test::HasFailure());
 
   const std::string gait = SourcePath("configs/gaits/cmaes_flat_coupled_many.yaml");
   const CliResult r = RunStudyCli("front-rescore " + Quote(out) + " --runs 2 --gait " +
@@ -66,17 +75,9 @@ TEST(FrontRescoreCliTest, RescoresTheFrontAndPlacesAGaitBesideIt) {
 
 TEST(FrontRescoreCliTest, ACrossEngineFrontIsRescoredOnEachEngineAndNamesThem) {
   TempDir tmp;
-  const std::string config = tmp / "mo2.yaml";
-  WriteFile(config,
-            "study: tiny_front_engines\nseed: 5\nthreads: 2\n"
-            "problem:\n  type: walking\n  runs: 1\n  episode: {time_limit: 2.0}\n"
-            "  engines: [simbody, mujoco]\n  engines_combine: mean\n"
-            "  objectives: [speed, cost_of_transport]\n  reference_point: [0, 20]\n"
-            "optimizer: {name: 'pagmo:nsga2', params: {population: 8}}\n"
-            "budget: {max_evaluations: 8}\n");
-  const std::string out = tmp / "out";
-  const CliResult run = RunStudyCli("run " + Quote(config) + " --out " + Quote(out));
-  ASSERT_EQ(run.code, 0) << run.err;
+  const std::string out = RunTinyFront(tmp, "study: tiny_front_engines\nseed: 5\n",
+                                       "  engines: [simbody, mujoco]\n  engines_combine: mean\n");
+  ASSERT_FALSE(::testing::Test::HasFailure());
   const CliResult r = RunStudyCli("front-rescore " + Quote(out) + " --runs 2");
   ASSERT_EQ(r.code, 0) << r.err;
   const CsvTable t = ReadCsv(out + "/pareto_rescored.csv");
